@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include "stride/common/config.hpp"
+
+using stride::common::Config;
+using stride::common::ConfigError;
+
+namespace {
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const ConfigError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST(Config, ReadsTypedValuesAndDefaults) {
+    auto c = Config::fromString("rate_hz: 200\nname: x\nsub: {gain: 1.5}\n", "f.yaml");
+    EXPECT_EQ(c.get<int>("rate_hz"), 200);
+    EXPECT_EQ(c.get<std::string>("name"), "x");
+    EXPECT_DOUBLE_EQ(c.get<double>("missing", 3.0), 3.0);
+    EXPECT_DOUBLE_EQ(c.section("sub").get<double>("gain"), 1.5);
+    EXPECT_NO_THROW(c.finish());
+}
+
+TEST(Config, UnknownKeyIsRejectedWithFileAndPath) {
+    auto c = Config::fromString("rate_hz: 200\nsub: {gain: 1.5, gian: 2}\n", "robot.yaml");
+    c.get<int>("rate_hz");
+    c.section("sub").get<double>("gain");
+    const std::string msg = errorOf([&] { c.finish(); });
+    EXPECT_NE(msg.find("robot.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("sub.gian"), std::string::npos) << msg;
+}
+
+TEST(Config, WrongTypeAndRangeNameKeyAndReason) {
+    auto c = Config::fromString("rate_hz: fast\ngain: 7\n", "g.yaml");
+    std::string msg = errorOf([&] { c.get<double>("rate_hz"); });
+    EXPECT_NE(msg.find("g.yaml: key 'rate_hz'"), std::string::npos) << msg;
+    msg = errorOf([&] { c.getInRange("gain", 0.0, 1.0); });
+    EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;
+    msg = errorOf([&] { c.get<double>("absent"); });
+    EXPECT_NE(msg.find("missing required key"), std::string::npos) << msg;
+}
+
+TEST(Config, NonFiniteAndWrongVectorSizeRejected) {
+    auto c = Config::fromString("x: .nan\nv: [1, 2]\n", "v.yaml");
+    EXPECT_NE(errorOf([&] { c.get<double>("x"); }).find("finite"), std::string::npos);
+    EXPECT_NE(errorOf([&] { c.getVector("v", 3, {}); }).find("expected 3"), std::string::npos);
+}
+
+TEST(Config, SyntaxErrorAndMissingFile) {
+    EXPECT_NE(errorOf([] { Config::fromString("a: [1, 2\n", "bad.yaml"); }).find("bad.yaml"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { Config::loadFile("/nonexistent/x.yaml"); }).find("cannot open"),
+              std::string::npos);
+}
+
+TEST(Config, ResolvedDumpHoldsDefaultsAndFileValues) {
+    auto c = Config::fromString("a: 1\ns: {b: 2}\n", "r.yaml");
+    c.get<int>("a");
+    c.section("s").get<int>("b");
+    c.section("s").get<double>("default_used", 0.5);
+    auto back = Config::fromString(c.dumpResolved());
+    EXPECT_EQ(back.get<int>("a"), 1);
+    EXPECT_EQ(back.section("s").get<int>("b"), 2);
+    EXPECT_DOUBLE_EQ(back.section("s").get<double>("default_used"), 0.5);
+}
