@@ -1,0 +1,162 @@
+#pragma once
+// Node: one process's LCM endpoint and fixed-rate loop.
+//
+// Clock modes
+//  - wall: ticks at absolute deadlines on CLOCK_MONOTONIC (clock_nanosleep semantics through
+//    ppoll on the LCM socket, so messages are handled while waiting); messages are stamped with
+//    CLOCK_REALTIME microseconds.
+//  - sim (lockstep): ticks when SIM_CLOCK reaches the next multiple of the period, then answers
+//    SIM_SYNC so the simulator may advance. Messages are handled strictly in arrival order and a
+//    tick runs as soon as its SIM_CLOCK message is handled, so a tick sees exactly the messages
+//    published before that clock message: runs are deterministic.
+//
+// Inputs are untrusted: subscribe() decodes itself and counts undecodable messages, messages the
+// validator rejects (NaN, out of range, wrong size), and out-of-order time stamps, per channel, in
+// PROC_STATUS. A rejected message never reaches the handler.
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stride/common/counters.hpp"
+#include "stride/common/loop_stats.hpp"
+
+namespace stride::node {
+
+enum class ClockMode { Wall, Sim };
+
+struct NodeOptions {
+    std::string name;
+    double rate_hz = 100.0;
+    ClockMode clock = ClockMode::Wall;
+    std::string lcm_url;           // empty: LCM_DEFAULT_URL or LCM's default (ttl=0)
+    bool realtime = false;         // SCHED_FIFO + mlockall (needs privileges; warns if refused)
+    int realtime_priority = 40;
+    double status_period_s = 1.0;  // PROC_STATUS period, in the loop's clock
+};
+
+// Returns "" when the message is acceptable, else a short reason ("nan", "size", "range", ...).
+template <typename Msg>
+using Validator = std::function<std::string(const Msg&)>;
+
+class Node {
+public:
+    explicit Node(NodeOptions options);
+    ~Node();
+    Node(const Node&) = delete;
+    Node& operator=(const Node&) = delete;
+
+    template <typename Msg>
+    void subscribe(const std::string& channel, std::function<void(const Msg&)> handler,
+                   Validator<Msg> validate = {});
+
+    template <typename Msg>
+    void publish(const std::string& channel, const Msg& msg) {
+        if (lcm_->publish(channel, &msg) != 0) counters_.increment(channel + "/publish_failed");
+    }
+
+    // Runs tick(now_us) at the configured rate until stop() or SIGINT/SIGTERM. now_us is the
+    // loop's time: CLOCK_REALTIME µs (wall) or simulated µs (sim).
+    void run(const std::function<void(int64_t now_us)>& tick);
+    void stop() { stop_requested_ = true; }
+
+    int64_t nowUs() const;
+    int64_t periodUs() const { return period_us_; }
+    const NodeOptions& options() const { return opts_; }
+    common::Counters& counters() { return counters_; }
+    // Free-text state reported in PROC_STATUS ("ok", "timeout: holding pose", ...).
+    void setState(std::string state) { state_ = std::move(state); }
+    lcm::LCM& lcm() { return *lcm_; }
+    // Handles every queued message without blocking (for start-up phases outside run()).
+    void drain();
+    // Counts a rejected input and prints the first few occurrences of each kind.
+    void reject(const std::string& channel, const std::string& reason);
+
+private:
+    struct SubscriptionBase {
+        virtual ~SubscriptionBase() = default;
+    };
+    template <typename Msg>
+    struct Subscription;
+
+    void runWall(const std::function<void(int64_t)>& tick);
+    void runSim(const std::function<void(int64_t)>& tick);
+    void doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us);
+    void publishStatus(int64_t now_us);
+    void onSimClock(int64_t utime);
+    void sendSync(int64_t clock_utime);
+    bool checkOrder(const std::string& channel, int64_t utime);
+
+    NodeOptions opts_;
+    int64_t period_us_;
+    std::unique_ptr<lcm::LCM> lcm_;
+    std::vector<std::unique_ptr<SubscriptionBase>> subs_;
+    common::Counters counters_;
+    common::LoopStats stats_;
+    std::string state_ = "ok";
+    volatile bool stop_requested_ = false;
+    int64_t last_status_us_ = -1;
+    int64_t window_start_us_ = -1;
+    std::vector<std::pair<std::string, int64_t>> last_utime_;
+    // Lockstep state.
+    int64_t sim_clock_us_ = -1;       // newest SIM_CLOCK seen
+    bool sim_clock_pending_ = false;  // a new clock arrived and has not been acted on
+    bool sim_clock_repeat_ = false;   // the simulator re-sent a clock: re-send our SYNC
+    int64_t next_due_us_ = -1;
+    int64_t last_sim_tick_us_ = -1;
+};
+
+template <typename Msg>
+struct Node::Subscription : Node::SubscriptionBase {
+    Node* node;
+    std::string channel;
+    std::function<void(const Msg&)> handler;
+    Validator<Msg> validate;
+    lcm::Subscription* sub = nullptr;
+
+    void onMessage(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+        Msg msg;
+        if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+            node->reject(channel, "undecodable");
+            return;
+        }
+        if (validate) {
+            const std::string why = validate(msg);
+            if (!why.empty()) {
+                node->reject(channel, why);
+                return;
+            }
+        }
+        if constexpr (requires { msg.utime; }) {
+            if (!node->checkOrder(channel, msg.utime)) return;
+        }
+        handler(msg);
+    }
+};
+
+template <typename Msg>
+void Node::subscribe(const std::string& channel, std::function<void(const Msg&)> handler,
+                     Validator<Msg> validate) {
+    auto s = std::make_unique<Subscription<Msg>>();
+    s->node = this;
+    s->channel = channel;
+    s->handler = std::move(handler);
+    s->validate = std::move(validate);
+    s->sub = lcm_->subscribe(channel, &Subscription<Msg>::onMessage, s.get());
+    // Latest-state loops: keep every queued message so none is lost between ticks.
+    s->sub->setQueueCapacity(0);
+    subs_.push_back(std::move(s));
+}
+
+// Validation helpers shared by the processes.
+bool allFinite(const double* v, std::size_t n);
+template <typename Vec>
+bool allFinite(const Vec& v) {
+    return allFinite(v.data(), v.size());
+}
+
+}  // namespace stride::node

@@ -1,0 +1,253 @@
+#include "stride/node/node.hpp"
+
+#include <poll.h>
+#include <sched.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <stdexcept>
+
+#include <stride/proc_status_t.hpp>
+#include <stride/sim_clock_t.hpp>
+#include <stride/sim_sync_t.hpp>
+
+namespace stride::node {
+namespace {
+
+volatile std::sig_atomic_t g_signal_stop = 0;
+void onSignal(int) { g_signal_stop = 1; }
+
+int64_t monoUs() {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
+}
+
+int64_t realUs() {
+    timespec ts{};
+    clock_gettime(CLOCK_REALTIME, &ts);
+    return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
+}
+
+}  // namespace
+
+bool allFinite(const double* v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(v[i])) return false;
+    }
+    return true;
+}
+
+Node::Node(NodeOptions options)
+    : opts_(std::move(options)),
+      period_us_(static_cast<int64_t>(std::llround(1e6 / opts_.rate_hz))),
+      stats_(period_us_) {
+    if (!(opts_.rate_hz > 0.0) || opts_.rate_hz > 20000.0) {
+        throw std::runtime_error(opts_.name + ": rate_hz " + std::to_string(opts_.rate_hz) +
+                                 " is out of range (0, 20000]");
+    }
+    lcm_ = std::make_unique<lcm::LCM>(opts_.lcm_url);
+    if (!lcm_->good()) {
+        throw std::runtime_error(
+            opts_.name + ": cannot open LCM (url '" + opts_.lcm_url +
+            "'). LCM needs a multicast route: run inside `tools/netns/stride-netns` or add "
+            "`ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo`.");
+    }
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    if (opts_.clock == ClockMode::Sim) {
+        subscribe<stride::sim_clock_t>(
+            "SIM_CLOCK", [this](const stride::sim_clock_t& m) { onSimClock(m.utime); },
+            [](const stride::sim_clock_t& m) { return m.utime < 0 ? "negative_time" : ""; });
+    }
+    if (opts_.realtime) {
+        sched_param sp{};
+        sp.sched_priority = opts_.realtime_priority;
+        if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+            std::fprintf(stderr, "%s: warning: SCHED_FIFO refused (%s); running SCHED_OTHER\n",
+                         opts_.name.c_str(), std::strerror(errno));
+        }
+        if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+            std::fprintf(stderr, "%s: warning: mlockall refused (%s)\n", opts_.name.c_str(),
+                         std::strerror(errno));
+        }
+    }
+}
+
+Node::~Node() = default;
+
+int64_t Node::nowUs() const {
+    if (opts_.clock == ClockMode::Sim) return sim_clock_us_ < 0 ? 0 : sim_clock_us_;
+    return realUs();
+}
+
+void Node::reject(const std::string& channel, const std::string& reason) {
+    const std::string key = channel + "/" + reason;
+    counters_.increment(key);
+    const int64_t n = counters_.get(key);
+    if (n <= 3 || (n & (n - 1)) == 0) {  // first few, then at powers of two
+        std::fprintf(stderr, "%s: rejected %s message (%s), %lld so far\n", opts_.name.c_str(),
+                     channel.c_str(), reason.c_str(), static_cast<long long>(n));
+    }
+}
+
+bool Node::checkOrder(const std::string& channel, int64_t utime) {
+    for (auto& [ch, last] : last_utime_) {
+        if (ch == channel) {
+            if (utime < last) {
+                reject(channel, "out_of_order");
+                return false;
+            }
+            last = utime;
+            return true;
+        }
+    }
+    last_utime_.emplace_back(channel, utime);
+    return true;
+}
+
+void Node::drain() {
+    while (lcm_->handleTimeout(0) > 0) {
+    }
+}
+
+void Node::run(const std::function<void(int64_t)>& tick) {
+    if (opts_.clock == ClockMode::Sim) {
+        runSim(tick);
+    } else {
+        runWall(tick);
+    }
+}
+
+bool shouldStop(bool requested) { return requested || g_signal_stop != 0; }
+
+void Node::doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us) {
+    if (window_start_us_ < 0) window_start_us_ = now_us;
+    const int64_t start = monoUs();
+    tick(now_us);
+    const int64_t end = monoUs();
+    // Jitter is measured against the deadline in the loop's clock; compute time always in
+    // wall microseconds (what the CPU actually spent).
+    const int64_t lateness = now_us - deadline_us;
+    stats_.recordTick(0, lateness, lateness + (end - start));
+    if (last_status_us_ < 0) last_status_us_ = now_us;
+    if (now_us - last_status_us_ >= static_cast<int64_t>(opts_.status_period_s * 1e6)) {
+        publishStatus(now_us);
+        last_status_us_ = now_us;
+    }
+}
+
+void Node::publishStatus(int64_t now_us) {
+    const auto w = stats_.takeWindow(now_us - window_start_us_);
+    window_start_us_ = now_us;
+    stride::proc_status_t m;
+    m.utime = now_us;
+    m.process = opts_.name;
+    m.pid = static_cast<int32_t>(getpid());
+    m.clock = opts_.clock == ClockMode::Sim ? "sim" : "wall";
+    m.rate_target_hz = opts_.rate_hz;
+    m.rate_achieved_hz = w.rate_achieved_hz;
+    m.jitter_p50_us = w.jitter_p50_us;
+    m.jitter_p99_us = w.jitter_p99_us;
+    m.jitter_max_us = w.jitter_max_us;
+    m.compute_mean_us = w.compute_mean_us;
+    m.compute_p99_us = w.compute_p99_us;
+    m.compute_max_us = w.compute_max_us;
+    m.compute_fraction = w.compute_fraction;
+    m.ticks = stats_.ticks();
+    m.overruns = stats_.overruns();
+    m.rejected_total = 0;
+    for (const auto& [name, value] : counters_.all()) {
+        m.counter_name.push_back(name);
+        m.counter_value.push_back(value);
+        if (name.find("/publish_failed") == std::string::npos) m.rejected_total += value;
+    }
+    m.num_counters = static_cast<int32_t>(m.counter_name.size());
+    m.state = state_;
+    lcm_->publish("PROC_STATUS", &m);
+}
+
+void Node::runWall(const std::function<void(int64_t)>& tick) {
+    const int fd = lcm_->getFileno();
+    int64_t deadline = common::nextGridTime(monoUs(), period_us_);
+    const int64_t real_minus_mono = realUs() - monoUs();
+    while (!shouldStop(stop_requested_)) {
+        // Wait for the deadline, handling messages as they arrive.
+        for (;;) {
+            const int64_t now = monoUs();
+            const int64_t left = deadline - now;
+            if (left <= 0) break;
+            pollfd pfd{fd, POLLIN, 0};
+            timespec ts{static_cast<time_t>(left / 1000000), static_cast<long>(left % 1000000) * 1000};
+            const int r = ppoll(&pfd, 1, &ts, nullptr);
+            if (r > 0 && (pfd.revents & POLLIN)) lcm_->handle();
+            if (shouldStop(stop_requested_)) return;
+        }
+        const int64_t start = monoUs();
+        if (start - deadline >= period_us_) stats_.recordOverrun();
+        doTick(tick, start + real_minus_mono, deadline + real_minus_mono);
+        deadline += period_us_;
+        const int64_t now = monoUs();
+        if (deadline <= now) deadline = common::nextGridTime(now, period_us_);  // skip, don't burst
+    }
+}
+
+void Node::onSimClock(int64_t utime) {
+    if (utime > sim_clock_us_) {
+        sim_clock_us_ = utime;
+        sim_clock_pending_ = true;
+    } else if (utime == sim_clock_us_) {
+        sim_clock_repeat_ = true;
+    }
+    // Older clocks (a restarted simulator) are ignored until time passes the newest seen; the
+    // simulator is expected to restart the whole group.
+}
+
+void Node::sendSync(int64_t clock_utime) {
+    stride::sim_sync_t s;
+    s.utime = clock_utime;
+    s.process = opts_.name;
+    s.next_due_utime = next_due_us_;
+    s.period_us = period_us_;
+    lcm_->publish("SIM_SYNC", &s);
+}
+
+void Node::runSim(const std::function<void(int64_t)>& tick) {
+    int64_t last_hello = -1;
+    while (!shouldStop(stop_requested_)) {
+        if (sim_clock_us_ < 0) {
+            // Announce ourselves until the first clock arrives, so the simulator waits for us.
+            const int64_t now = monoUs();
+            if (last_hello < 0 || now - last_hello > 200000) {
+                sendSync(-1);
+                last_hello = now;
+            }
+        }
+        // One message at a time: a tick must run before anything published after its clock.
+        lcm_->handleTimeout(50);
+        if (sim_clock_pending_) {
+            sim_clock_pending_ = false;
+            const int64_t now = sim_clock_us_;
+            if (next_due_us_ < 0 || now >= next_due_us_) {
+                const int64_t deadline = next_due_us_ < 0 ? now : next_due_us_;
+                if (next_due_us_ >= 0 && now - next_due_us_ >= period_us_) stats_.recordOverrun();
+                doTick(tick, now, deadline);
+                last_sim_tick_us_ = now;
+                next_due_us_ = common::nextGridTime(now, period_us_);
+                sendSync(now);
+            }
+        }
+        if (sim_clock_repeat_) {
+            sim_clock_repeat_ = false;
+            sendSync(sim_clock_us_);
+        }
+    }
+}
+
+}  // namespace stride::node

@@ -1,0 +1,53 @@
+#include "stride/node/options.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace stride::node {
+
+void addProcessOptions(CLI::App& app, ProcessArgs& args) {
+    app.add_option("--config", args.config_path, "process configuration YAML")->required();
+    app.add_option("--robot", args.robot_dir, "robot folder (robot.urdf, robot.yaml)");
+    app.add_option("--clock", args.clock, "wall (real time) or sim (lockstep on SIM_CLOCK)")
+        ->check(CLI::IsMember({"wall", "sim"}));
+    app.add_option("--lcm-url", args.lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, ttl=0)");
+    app.add_option("--run-dir", args.run_dir, "run folder: resolved config goes to config/");
+    app.add_flag("--realtime", args.realtime, "SCHED_FIFO + mlockall");
+}
+
+NodeOptions nodeOptions(const std::string& name, const ProcessArgs& args,
+                        const common::Config& section) {
+    NodeOptions o;
+    o.name = name;
+    o.rate_hz = section.getInRange("rate_hz", 1.0, 20000.0);
+    o.clock = args.clock == "sim" ? ClockMode::Sim : ClockMode::Wall;
+    o.lcm_url = args.lcm_url;
+    o.realtime = args.realtime;
+    return o;
+}
+
+void saveResolvedConfig(const ProcessArgs& args, const std::string& name,
+                        const common::Config& section) {
+    if (args.run_dir.empty()) return;
+    const auto dir = std::filesystem::path(args.run_dir) / "config";
+    std::filesystem::create_directories(dir);
+    std::ofstream out(dir / (name + ".yaml"));
+    out << "# " << name << ": resolved configuration (file values and defaults) from "
+        << section.file() << "\n"
+        << section.dumpResolved();
+}
+
+int guardedMain(const std::string& name, const std::function<int()>& main_body) {
+    try {
+        return main_body();
+    } catch (const common::ConfigError& e) {
+        std::fprintf(stderr, "%s: configuration error: %s\n", name.c_str(), e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: fatal: %s\n", name.c_str(), e.what());
+        return 1;
+    }
+}
+
+}  // namespace stride::node
