@@ -44,11 +44,14 @@ include(StrideHelpers)
 
 # Every library, process, tool and test folder that has a CMakeLists.txt is part of the build.
 add_subdirectory(lcmtypes)
+# Developer convenience: -DSTRIDE_SKIP_DIRS="tools/spy;tests/unit/tools" leaves folders out.
+set(STRIDE_SKIP_DIRS "" CACHE STRING "folders (relative to the source root) left out of the build")
 macro(stride_add_subdirs parent)
   file(GLOB _dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/${parent}/*)
   list(SORT _dirs)
   foreach(_d ${_dirs})
-    if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt)
+    file(RELATIVE_PATH _rel ${CMAKE_CURRENT_SOURCE_DIR} ${_d})
+    if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt AND NOT _rel IN_LIST STRIDE_SKIP_DIRS)
       add_subdirectory(${_d})
     endif()
   endforeach()

@@ -1,5 +1,6 @@
 #include "stride/node/options.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,20 @@ void addProcessOptions(CLI::App& app, ProcessArgs& args) {
     app.add_option("--lcm-url", args.lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, ttl=0)");
     app.add_option("--run-dir", args.run_dir, "run folder: resolved config goes to config/");
     app.add_flag("--realtime", args.realtime, "SCHED_FIFO + mlockall");
+}
+
+common::Config loadProcessSection(const ProcessArgs& args, const std::string& name) {
+    static const std::vector<std::string> known = {"sim", "servo_driver", "state_estimator",
+                                                   "step_planner", "walking_control"};
+    auto root = common::Config::loadFile(args.config_path);
+    for (const auto& kv : root.node()) {
+        const auto key = kv.first.as<std::string>();
+        if (std::find(known.begin(), known.end(), key) == known.end()) {
+            root.fail(key, "not a process section (known: sim, servo_driver, state_estimator, "
+                           "step_planner, walking_control)");
+        }
+    }
+    return root.section(name);
 }
 
 NodeOptions nodeOptions(const std::string& name, const ProcessArgs& args,

@@ -22,6 +22,10 @@ struct ProcessArgs {
 // Adds the shared options to a CLI11 app.
 void addProcessOptions(CLI::App& app, ProcessArgs& args);
 
+// Loads the process configuration file and returns the section of process `name`. Top-level keys
+// must name known processes, so a misspelt section stops start-up.
+common::Config loadProcessSection(const ProcessArgs& args, const std::string& name);
+
 // Node options from the process's config section (rate_hz) and the command line.
 NodeOptions nodeOptions(const std::string& name, const ProcessArgs& args,
                         const common::Config& section);

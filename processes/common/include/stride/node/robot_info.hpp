@@ -1,0 +1,27 @@
+#pragma once
+// What the process adapters need to know of the robot: joint order, joint limits (from the URDF)
+// and robot.yaml. Loading only; no algorithm.
+
+#include <string>
+#include <vector>
+
+#include "stride/actuation/command_guard.hpp"
+#include "stride/common/config.hpp"
+
+namespace stride::node {
+
+struct RobotInfo {
+    std::string dir;
+    std::string urdf_path;
+    std::vector<std::string> joint_names;          // canonical order of every joint array
+    std::vector<actuation::JointLimit> limits;     // same order
+};
+
+// Reads <dir>/robot.urdf (urdfdom) and the `joint_order` list of <dir>/robot.yaml. Throws
+// ConfigError naming the file and the problem (missing file, malformed URDF, unknown joint).
+RobotInfo loadRobotInfo(const std::string& robot_dir);
+
+// Index of each name of `names` in `info.joint_names`, -1 where unknown.
+std::vector<int> mapJoints(const RobotInfo& info, const std::vector<std::string>& names);
+
+}  // namespace stride::node

@@ -1,0 +1,62 @@
+#include "stride/node/robot_info.hpp"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace stride::node {
+
+RobotInfo loadRobotInfo(const std::string& robot_dir) {
+    RobotInfo info;
+    info.dir = robot_dir;
+    info.urdf_path = (std::filesystem::path(robot_dir) / "robot.urdf").string();
+    const std::string yaml_path = (std::filesystem::path(robot_dir) / "robot.yaml").string();
+    std::ifstream in(info.urdf_path);
+    if (!in) {
+        throw common::ConfigError(info.urdf_path +
+                                  ": URDF not found (check --robot; expected robot.urdf there)");
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    auto model = urdf::parseURDF(ss.str());
+    if (!model) {
+        throw common::ConfigError(info.urdf_path +
+                                  ": malformed URDF (urdfdom could not parse it; the parser's "
+                                  "message is above)");
+    }
+    auto robot_yaml = common::Config::loadFile(yaml_path);
+    info.joint_names = robot_yaml.get<std::vector<std::string>>("joint_order");
+    for (const auto& name : info.joint_names) {
+        auto joint = model->getJoint(name);
+        if (!joint) {
+            throw common::ConfigError(yaml_path + ": joint_order names '" + name +
+                                      "', which is not a joint of " + info.urdf_path);
+        }
+        actuation::JointLimit lim;
+        lim.name = name;
+        if (joint->limits) {
+            lim.lower_rad = joint->limits->lower;
+            lim.upper_rad = joint->limits->upper;
+            if (joint->limits->velocity > 0) lim.max_velocity_rad_s = joint->limits->velocity;
+        }
+        info.limits.push_back(lim);
+    }
+    return info;
+}
+
+std::vector<int> mapJoints(const RobotInfo& info, const std::vector<std::string>& names) {
+    std::vector<int> idx;
+    idx.reserve(names.size());
+    for (const auto& n : names) {
+        int found = -1;
+        for (std::size_t i = 0; i < info.joint_names.size(); ++i) {
+            if (info.joint_names[i] == n) found = static_cast<int>(i);
+        }
+        idx.push_back(found);
+    }
+    return idx;
+}
+
+}  // namespace stride::node

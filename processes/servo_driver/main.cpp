@@ -1,0 +1,165 @@
+// servo_driver: JOINT_CMD -> SERVO_CMD through the actuator control scheme (fused-angle paper
+// eq. 3), joint limits and the command guard; SERVO_STATE -> JOINT_STATE. On the robot the servo
+// bus replaces SERVO_CMD / SERVO_STATE; in simulation the simulator serves them.
+
+#include <stride/estop_t.hpp>
+#include <stride/joint_cmd_t.hpp>
+#include <stride/joint_state_t.hpp>
+#include <stride/servo_cmd_t.hpp>
+#include <stride/servo_state_t.hpp>
+
+#include <optional>
+
+#include "stride/actuation/actuator_control.hpp"
+#include "stride/actuation/command_guard.hpp"
+#include "stride/node/options.hpp"
+#include "stride/node/robot_info.hpp"
+
+namespace {
+
+using namespace stride;
+
+actuation::ActuatorParams actuatorParams(const common::Config& c) {
+    actuation::ActuatorParams p;
+    p.a0_rad_per_nm_v = c.get("a0_rad_per_nm_v", p.a0_rad_per_nm_v);
+    p.a1_rad_s_per_rad_v = c.get("a1_rad_s_per_rad_v", p.a1_rad_s_per_rad_v);
+    p.a2_rad_v = c.get("a2_rad_v", p.a2_rad_v);
+    p.a3_rad_v = c.get("a3_rad_v", p.a3_rad_v);
+    p.stribeck_velocity_rad_s = c.getInRange("stribeck_velocity_rad_s", p.stribeck_velocity_rad_s, 1e-4, 10.0);
+    p.full_p_gain = c.getInRange("full_p_gain", p.full_p_gain, 0.0, 1e4);
+    p.min_p_gain = c.getInRange("min_p_gain", p.min_p_gain, 0.0, 1e4);
+    p.max_offset_rad = c.getInRange("max_offset_rad", p.max_offset_rad, 0.0, 3.0);
+    return p;
+}
+
+class ServoDriver {
+public:
+    ServoDriver(node::Node& n, node::RobotInfo robot, actuation::CommandGuardParams guard_params,
+                actuation::ActuatorParams actuator)
+        : node_(n), robot_(std::move(robot)), guard_(robot_.limits, guard_params), actuator_(actuator) {
+        n.subscribe<joint_cmd_t>("JOINT_CMD", [this](const joint_cmd_t& m) { onJointCmd(m); },
+                                 [](const joint_cmd_t& m) -> std::string {
+                                     if (!node::allFinite(m.position_rad) ||
+                                         !node::allFinite(m.velocity_rad_s) ||
+                                         !node::allFinite(m.acceleration_rad_s2) ||
+                                         !node::allFinite(m.feedforward_torque_nm) ||
+                                         !node::allFinite(m.compliance))
+                                         return "nan";
+                                     return "";
+                                 });
+        n.subscribe<servo_state_t>("SERVO_STATE", [this](const servo_state_t& m) { onServoState(m); },
+                                   [](const servo_state_t& m) -> std::string {
+                                       if (!node::allFinite(m.position_rad) ||
+                                           !node::allFinite(m.velocity_rad_s) ||
+                                           !std::isfinite(m.battery_voltage_v))
+                                           return "nan";
+                                       return "";
+                                   });
+        n.subscribe<estop_t>("ESTOP", [this](const estop_t& m) { guard_.setEStop(m.stop); });
+    }
+
+    void tick(int64_t now_us) {
+        if (!servo_state_) return;  // nothing is known of the robot yet: command nothing
+        publishJointState(now_us);
+        const auto& cmd = guard_.current(now_us);
+        node_.setState(actuation::toString(guard_.mode()));
+        servo_cmd_t out;
+        out.utime = now_us;
+        out.source_utime = guard_.mode() == actuation::GuardMode::Commanded ? source_utime_ : 0;
+        out.num_joints = static_cast<int32_t>(robot_.joint_names.size());
+        out.name = robot_.joint_names;
+        out.position_rad.resize(out.num_joints);
+        out.p_gain.resize(out.num_joints);
+        for (int i = 0; i < out.num_joints; ++i) {
+            const auto sp = actuation::servoSetpoint(cmd.joints[i], joint_state_.battery_voltage_v,
+                                                     actuator_, cmd.use_feedforward);
+            out.position_rad[i] = sp.position_rad;
+            out.p_gain[i] = sp.p_gain;
+        }
+        out.torque_enabled = true;
+        node_.publish("SERVO_CMD", out);
+    }
+
+private:
+    void onJointCmd(const joint_cmd_t& m) {
+        const auto idx = node::mapJoints(robot_, m.name);
+        actuation::GuardedCommand cmd;
+        cmd.joints.resize(robot_.joint_names.size());
+        std::vector<bool> seen(robot_.joint_names.size(), false);
+        for (std::size_t k = 0; k < idx.size(); ++k) {
+            if (idx[k] < 0) return node_.reject("JOINT_CMD", "unknown_joint");
+            cmd.joints[idx[k]] = {m.position_rad[k], m.velocity_rad_s[k], m.feedforward_torque_nm[k],
+                                  m.compliance[k]};
+            seen[idx[k]] = true;
+        }
+        for (bool s : seen) {
+            if (!s) return node_.reject("JOINT_CMD", "missing_joint");
+        }
+        cmd.use_feedforward = m.use_feedforward;
+        const std::string why = guard_.accept(cmd, node_.nowUs());
+        if (!why.empty()) return node_.reject("JOINT_CMD", why);
+        source_utime_ = m.source_utime;
+    }
+
+    void onServoState(const servo_state_t& m) {
+        const auto idx = node::mapJoints(robot_, m.name);
+        joint_state_t js;
+        js.num_joints = static_cast<int32_t>(robot_.joint_names.size());
+        js.name = robot_.joint_names;
+        js.position_rad.assign(js.num_joints, 0.0);
+        js.velocity_rad_s.assign(js.num_joints, 0.0);
+        js.torque_nm.assign(js.num_joints, 0.0);
+        int found = 0;
+        for (std::size_t k = 0; k < idx.size(); ++k) {
+            if (idx[k] < 0) continue;  // a servo we do not drive (e.g. neck): ignore
+            js.position_rad[idx[k]] = m.position_rad[k];
+            js.velocity_rad_s[idx[k]] = m.velocity_rad_s[k];
+            js.torque_nm[idx[k]] = m.torque_nm[k];
+            ++found;
+        }
+        if (found != js.num_joints) return node_.reject("SERVO_STATE", "missing_joint");
+        js.battery_voltage_v = m.battery_voltage_v;
+        joint_state_ = std::move(js);
+        servo_state_ = true;
+        guard_.setHoldPose(joint_state_.position_rad);
+    }
+
+    void publishJointState(int64_t now_us) {
+        joint_state_.utime = now_us;
+        node_.publish("JOINT_STATE", joint_state_);
+    }
+
+    node::Node& node_;
+    node::RobotInfo robot_;
+    actuation::CommandGuard guard_;
+    actuation::ActuatorParams actuator_;
+    joint_state_t joint_state_;
+    bool servo_state_ = false;
+    int64_t source_utime_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::string name = "servo_driver";
+    return node::guardedMain(name, [&] {
+        CLI::App app{"Stride servo driver"};
+        node::ProcessArgs args;
+        node::addProcessOptions(app, args);
+        CLI11_PARSE(app, argc, argv);
+        auto cfg = node::loadProcessSection(args, name);
+        auto opts = node::nodeOptions(name, args, cfg);
+        actuation::CommandGuardParams gp;
+        gp.command_timeout_s = cfg.getInRange("command_timeout_s", gp.command_timeout_s, 0.005, 10.0);
+        gp.safe_compliance = cfg.getInRange("safe_compliance", gp.safe_compliance, 0.0, 1.0);
+        gp.max_step_rad = cfg.getInRange("max_step_rad", gp.max_step_rad, 0.0, 6.3);
+        auto actuator = actuatorParams(cfg.optionalSection("actuator"));
+        auto robot = node::loadRobotInfo(args.robot_dir);
+        cfg.finish();
+        node::saveResolvedConfig(args, name, cfg);
+        node::Node n(opts);
+        ServoDriver driver(n, std::move(robot), gp, actuator);
+        n.run([&](int64_t now) { driver.tick(now); });
+        return 0;
+    });
+}
