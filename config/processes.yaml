@@ -33,3 +33,6 @@ step_planner:
 
 walking_control:
   rate_hz: 200
+
+scenario:
+  rate_hz: 100                   # WALK_CMD rate and event time resolution

@@ -59,6 +59,21 @@ Config Config::optionalSection(const std::string& key) const {
     return Config(n, state_, path(key) + ".");
 }
 
+std::vector<Config> Config::sectionList(const std::string& key) const {
+    markUsed(key);
+    std::vector<Config> out;
+    const YAML::Node n = node_[key];
+    if (!n || n.IsNull()) return out;
+    if (!n.IsSequence()) fail(key, "must be a list");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        const std::string item = key + "[" + std::to_string(i) + "]";
+        if (!n[i].IsMap()) fail(item, "must be a mapping of keys");
+        markUsed(item);
+        out.push_back(Config(n[i], state_, path(item) + "."));
+    }
+    return out;
+}
+
 double Config::getInRange(const std::string& key, double fallback, double lo, double hi) const {
     const double v = get<double>(key, fallback);
     if (v < lo || v > hi) {
@@ -97,7 +112,14 @@ void Config::collectUnused(const YAML::Node& n, const std::string& prefix,
             out.push_back(key);
             continue;
         }
-        if (kv.second.IsMap()) {
+        if (kv.second.IsSequence()) {
+            for (std::size_t i = 0; i < kv.second.size(); ++i) {
+                const std::string item = key + "[" + std::to_string(i) + "]";
+                if (kv.second[i].IsMap() && state_->used.count(item)) {
+                    collectUnused(kv.second[i], item + ".", out);
+                }
+            }
+        } else if (kv.second.IsMap()) {
             // Only descend into sections that were opened as sections; a map read as a whole
             // value (e.g. get<std::map>) counts as used entirely.
             bool opened_as_section = false;

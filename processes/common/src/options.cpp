@@ -18,13 +18,13 @@ void addProcessOptions(CLI::App& app, ProcessArgs& args) {
 }
 
 common::Config loadProcessSection(const ProcessArgs& args, const std::string& name) {
-    static const std::vector<std::string> known = {"sim", "servo_driver", "state_estimator",
+    static const std::vector<std::string> known = {"sim", "scenario", "servo_driver", "state_estimator",
                                                    "step_planner", "walking_control"};
     auto root = common::Config::loadFile(args.config_path);
     for (const auto& kv : root.node()) {
         const auto key = kv.first.as<std::string>();
         if (std::find(known.begin(), known.end(), key) == known.end()) {
-            root.fail(key, "not a process section (known: sim, servo_driver, state_estimator, "
+            root.fail(key, "not a process section (known: sim, scenario, servo_driver, state_estimator, "
                            "step_planner, walking_control)");
         }
     }

@@ -67,3 +67,14 @@ TEST(Config, ResolvedDumpHoldsDefaultsAndFileValues) {
     EXPECT_EQ(back.section("s").get<int>("b"), 2);
     EXPECT_DOUBLE_EQ(back.section("s").get<double>("default_used"), 0.5);
 }
+
+TEST(Config, SectionListItemsAreChecked) {
+    auto c = Config::fromString("events:\n  - {t: 1, walk: {vx: 1}}\n  - {t: 2, typo: 3}\n", "s.yaml");
+    auto items = c.sectionList("events");
+    ASSERT_EQ(items.size(), 2u);
+    EXPECT_DOUBLE_EQ(items[0].get<double>("t"), 1.0);
+    items[0].section("walk").get<double>("vx");
+    items[1].get<double>("t");
+    const std::string msg = errorOf([&] { c.finish(); });
+    EXPECT_NE(msg.find("events[1].typo"), std::string::npos) << msg;
+}

@@ -33,6 +33,8 @@ public:
     Config section(const std::string& key) const;
     Config optionalSection(const std::string& key) const;
     bool has(const std::string& key) const;
+    // A list of mappings (e.g. scenario events); each item is checked by finish() like a section.
+    std::vector<Config> sectionList(const std::string& key) const;
 
     // Required value.
     template <typename T>

@@ -1,0 +1,4 @@
+# S1: stand still for 10 s.
+name: stand
+duration_s: 10
+events: []

@@ -1,0 +1,2 @@
+add_executable(stride-scenario main.cpp)
+target_link_libraries(stride-scenario PRIVATE stride_node)

@@ -1,0 +1,188 @@
+// scenario: plays a timed script of operator and world events (walking commands, pushes, terrain,
+// IMU errors, calibration commands) on the group's clock, then exits, which ends the run. In
+// lockstep it is a participant like any process, so events land on the same simulated instant
+// in every run.
+
+#include <stride/calib_cmd_t.hpp>
+#include <stride/nav_goal_t.hpp>
+#include <stride/sim_control_t.hpp>
+#include <stride/walk_cmd_t.hpp>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "stride/node/options.hpp"
+
+namespace {
+
+using namespace stride;
+
+struct Event {
+    int64_t t_us = 0;
+    std::string kind;
+    walk_cmd_t walk;
+    sim_control_t sim;
+    calib_cmd_t calib;
+    nav_goal_t nav;
+};
+
+void copy3(const std::vector<double>& v, double* out) { std::copy(v.begin(), v.end(), out); }
+
+Event parseEvent(const common::Config& c) {
+    Event e;
+    e.t_us = static_cast<int64_t>(std::llround(c.getInRange("t", 0.0, 1e6) * 1e6));
+    int kinds = 0;
+    if (c.has("walk")) {
+        ++kinds;
+        auto w = c.section("walk");
+        e.kind = "walk";
+        e.walk.walk = true;
+        e.walk.vx_m_s = w.getInRange("vx_m_s", 0.0, -2.0, 2.0);
+        e.walk.vy_m_s = w.getInRange("vy_m_s", 0.0, -2.0, 2.0);
+        e.walk.wz_rad_s = w.getInRange("wz_rad_s", 0.0, -5.0, 5.0);
+    }
+    if (c.has("stop")) {
+        ++kinds;
+        c.optionalSection("stop");
+        e.kind = "walk";
+        e.walk.walk = false;
+    }
+    if (c.has("push")) {
+        ++kinds;
+        auto p = c.section("push");
+        e.kind = "sim";
+        e.sim.command = sim_control_t::PUSH;
+        e.sim.link = p.get<std::string>("link", "trunk");
+        copy3(p.getVector("force_n", 3, {}), e.sim.force_n);
+        copy3(p.getVector("point_m", 3, {0, 0, 0}), e.sim.point_m);
+        e.sim.duration_s = p.getInRange("duration_s", 0.1, 0.0, 60.0);
+    }
+    if (c.has("terrain")) {
+        ++kinds;
+        auto p = c.section("terrain");
+        e.kind = "sim";
+        e.sim.command = sim_control_t::TERRAIN;
+        e.sim.step_height_m = p.getInRange("step_height_m", 0.0, -0.2, 0.2);
+        e.sim.step_x_m = p.getInRange("step_x_m", 0.0, -100.0, 100.0);
+        e.sim.slope_rad = p.getInRange("slope_rad", 0.0, -0.5, 0.5);
+    }
+    if (c.has("imu_errors")) {
+        ++kinds;
+        auto p = c.section("imu_errors");
+        e.kind = "sim";
+        e.sim.command = sim_control_t::IMU_ERRORS;
+        copy3(p.getVector("gyro_bias_rad_s", 3, {0, 0, 0}), e.sim.gyro_bias_rad_s);
+        copy3(p.getVector("gyro_scale", 3, {1, 1, 1}), e.sim.gyro_scale);
+        e.sim.temperature_c = p.getInRange("temperature_c", 35.0, -40.0, 120.0);
+    }
+    if (c.has("trunk_hold")) {
+        ++kinds;
+        auto p = c.section("trunk_hold");
+        e.kind = "sim";
+        e.sim.command = sim_control_t::TRUNK_HOLD;
+        e.sim.enable = p.get<bool>("enable", true);
+        copy3(p.getVector("pos_m", 3, {0, 0, 0.5}), e.sim.hold_pos_m);
+        copy3(p.getVector("rpy_rad", 3, {0, 0, 0}), e.sim.hold_rpy_rad);
+    }
+    if (c.has("calibrate")) {
+        ++kinds;
+        auto p = c.section("calibrate");
+        e.kind = "calib";
+        const auto k = p.get<std::string>("kind");
+        if (k == "gyro_scale_low") e.calib.kind = calib_cmd_t::GYRO_SCALE_LOW;
+        else if (k == "gyro_scale_high") e.calib.kind = calib_cmd_t::GYRO_SCALE_HIGH;
+        else if (k == "orientation_offset") e.calib.kind = calib_cmd_t::ORIENTATION_OFFSET;
+        else if (k == "gyro_bias") e.calib.kind = calib_cmd_t::GYRO_BIAS;
+        else p.fail("kind", "unknown calibration '" + k +
+                    "' (gyro_scale_low, gyro_scale_high, orientation_offset, gyro_bias)");
+        e.calib.duration_s = p.getInRange("duration_s", 5.0, 0.1, 600.0);
+        e.calib.reference_angle_rad = p.getInRange("reference_angle_rad", 0.0, -100.0, 100.0);
+    }
+    if (c.has("nav")) {
+        ++kinds;
+        auto p = c.section("nav");
+        e.kind = "nav";
+        const auto m = p.get<std::string>("mode");
+        if (m == "none") e.nav.mode = nav_goal_t::MODE_NONE;
+        else if (m == "direction") e.nav.mode = nav_goal_t::MODE_DIRECTION;
+        else if (m == "door") e.nav.mode = nav_goal_t::MODE_DOOR;
+        else if (m == "destination") e.nav.mode = nav_goal_t::MODE_DESTINATION;
+        else p.fail("mode", "unknown mode '" + m + "' (none, direction, door, destination)");
+        e.nav.heading_rad = p.getInRange("heading_rad", 0.0, -7.0, 7.0);
+        e.nav.door_y_m = p.getInRange("door_y_m", 0.0, -100.0, 100.0);
+        e.nav.door_gain = p.getInRange("door_gain", 0.8, 0.0, 10.0);
+        e.nav.target_x_m = p.getInRange("target_x_m", 0.0, -1000.0, 1000.0);
+        e.nav.target_y_m = p.getInRange("target_y_m", 0.0, -1000.0, 1000.0);
+        e.nav.speed_m_s = p.getInRange("speed_m_s", 0.1, 0.0, 2.0);
+    }
+    if (kinds != 1) {
+        c.fail("t", "each event needs exactly one of walk, stop, push, terrain, imu_errors, "
+                    "trunk_hold, calibrate, nav");
+    }
+    return e;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::string name = "scenario";
+    return node::guardedMain(name, [&] {
+        CLI::App app{"Stride scenario player"};
+        node::ProcessArgs args;
+        std::string scenario_path;
+        node::addProcessOptions(app, args);
+        app.add_option("--scenario", scenario_path, "scenario YAML (config/scenarios/)")->required();
+        CLI11_PARSE(app, argc, argv);
+        auto cfg = node::loadProcessSection(args, name);
+        auto opts = node::nodeOptions(name, args, cfg);
+        cfg.finish();
+
+        auto sc = common::Config::loadFile(scenario_path);
+        const auto scenario_name = sc.get<std::string>("name");
+        const double duration_s = sc.getInRange("duration_s", 0.001, 1e6);
+        std::vector<Event> events;
+        for (const auto& item : sc.sectionList("events")) events.push_back(parseEvent(item));
+        sc.finish();
+        std::stable_sort(events.begin(), events.end(),
+                         [](const Event& a, const Event& b) { return a.t_us < b.t_us; });
+        node::saveResolvedConfig(args, name, cfg);
+
+        node::Node n(opts);
+        int64_t start_us = -1;
+        std::size_t next = 0;
+        walk_cmd_t walk;
+        walk.walk = false;
+        walk.source = "scenario:" + scenario_name;
+        n.run([&](int64_t now) {
+            if (start_us < 0) start_us = now;
+            const int64_t t = now - start_us;
+            for (; next < events.size() && events[next].t_us <= t; ++next) {
+                auto& e = events[next];
+                std::fprintf(stderr, "scenario %s: t=%.3f s %s\n", scenario_name.c_str(), t * 1e-6,
+                             e.kind.c_str());
+                if (e.kind == "walk") {
+                    walk.walk = e.walk.walk;
+                    walk.vx_m_s = e.walk.vx_m_s;
+                    walk.vy_m_s = e.walk.vy_m_s;
+                    walk.wz_rad_s = e.walk.wz_rad_s;
+                } else if (e.kind == "sim") {
+                    e.sim.utime = now;
+                    n.publish("SIM_CONTROL", e.sim);
+                } else if (e.kind == "calib") {
+                    e.calib.utime = now;
+                    n.publish("CALIB_CMD", e.calib);
+                } else if (e.kind == "nav") {
+                    e.nav.utime = now;
+                    n.publish("NAV_GOAL", e.nav);
+                }
+            }
+            walk.utime = now;
+            n.publish("WALK_CMD", walk);
+            if (t >= static_cast<int64_t>(duration_s * 1e6)) {
+                std::fprintf(stderr, "scenario %s: done at t=%.3f s\n", scenario_name.c_str(), t * 1e-6);
+                n.stop();
+            }
+        });
+        return 0;
+    });
+}
