@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -27,11 +28,11 @@ RobotInfo loadRobotInfo(const std::string& robot_dir) {
                                   "message is above)");
     }
     auto robot_yaml = common::Config::loadFile(yaml_path);
-    info.joint_names = robot_yaml.get<std::vector<std::string>>("joint_order");
+    info.joint_names = robot_yaml.get<std::vector<std::string>>("joints");
     for (const auto& name : info.joint_names) {
         auto joint = model->getJoint(name);
         if (!joint) {
-            throw common::ConfigError(yaml_path + ": joint_order names '" + name +
+            throw common::ConfigError(yaml_path + ": joints names '" + name +
                                       "', which is not a joint of " + info.urdf_path);
         }
         actuation::JointLimit lim;
@@ -42,6 +43,14 @@ RobotInfo loadRobotInfo(const std::string& robot_dir) {
             if (joint->limits->velocity > 0) lim.max_velocity_rad_s = joint->limits->velocity;
         }
         info.limits.push_back(lim);
+    }
+    const auto halt = robot_yaml.section("halt_pose");
+    const auto positions = halt.section("positions_rad");
+    const auto gains = halt.section("p_gains");
+    const double full_gain = robot_yaml.section("servo").get<double>("full_p_gain");
+    for (const auto& name : info.joint_names) {
+        info.halt_positions_rad.push_back(positions.get<double>(name));
+        info.halt_compliance.push_back(std::clamp(gains.get<double>(name) / full_gain, 0.0, 1.0));
     }
     return info;
 }

@@ -15,9 +15,11 @@ struct RobotInfo {
     std::string urdf_path;
     std::vector<std::string> joint_names;          // canonical order of every joint array
     std::vector<actuation::JointLimit> limits;     // same order
+    std::vector<double> halt_positions_rad;        // robot.yaml halt_pose, same order
+    std::vector<double> halt_compliance;           // halt_pose p_gains / servo.full_p_gain
 };
 
-// Reads <dir>/robot.urdf (urdfdom) and the `joint_order` list of <dir>/robot.yaml. Throws
+// Reads <dir>/robot.urdf (urdfdom) and the `joints` list (canonical order) of <dir>/robot.yaml. Throws
 // ConfigError naming the file and the problem (missing file, malformed URDF, unknown joint).
 RobotInfo loadRobotInfo(const std::string& robot_dir);
 

@@ -1,0 +1,2 @@
+add_executable(stride-walking-control main.cpp)
+target_link_libraries(stride-walking-control PRIVATE stride_node)
