@@ -6,7 +6,7 @@ sim:
   sensor_rate_hz: 1000           # SERVO_STATE and IMU
   truth_rate_hz: 1000            # SIM_TRUTH
   lockstep:
-    participants: [servo_driver, state_estimator, step_planner, walking_control]
+    participants: [servo_driver, state_estimator, step_planner, walking_control, scenario]
     startup_timeout_s: 30        # wait this long for every participant's hello
     resend_after_s: 0.1          # re-send SIM_CLOCK if a participant has not answered
     drop_after_s: 2.0            # then stop waiting for it (reported)
