@@ -183,6 +183,16 @@ Eigen::Isometry3d LegKinematics::forward(const Vector6d& q) const {
 }
 
 LegIkResult LegKinematics::inverse(const Eigen::Isometry3d& sole_in_trunk) const {
+    // The ankle roll has two solutions (hip "above" or "below" the ankle in the foot frame, i.e.
+    // the leg-foot angle beyond 90 deg). Prefer the one inside the joint limits, then the one with
+    // the smaller angles; the hip-above one wins every ordinary standing or walking pose.
+    const LegIkResult a = solve(sole_in_trunk, 1.0);
+    const LegIkResult b = solve(sole_in_trunk, -1.0);
+    if (a.within_limits != b.within_limits) return a.within_limits ? a : b;
+    return a.q.squaredNorm() <= b.q.squaredNorm() + 1e-12 ? a : b;
+}
+
+LegIkResult LegKinematics::solve(const Eigen::Isometry3d& sole_in_trunk, double branch) const {
     const auto& g = geometry_;
     const auto& s = g.axis_sign;
     LegIkResult r;
@@ -192,11 +202,12 @@ LegIkResult LegKinematics::inverse(const Eigen::Isometry3d& sole_in_trunk) const
     const Eigen::Matrix3d Rp = Rt * g.foot_rot0.transpose();
     // Hip seen from the ankle in the R' frame: v = Rx(-t5) w with w in the sagittal plane.
     const Eigen::Vector3d v = Rp.transpose() * (g.hip_point_m - ankle);
-    const double t5 = std::atan2(v.y(), v.z());
-    const double wz = std::hypot(v.y(), v.z());
+    const double t5 = std::atan2(branch * v.y(), branch * v.z());
+    const double wz = branch * std::hypot(v.y(), v.z());
     const double wx = v.x();
 
-    // Knee from the triangle: d^2 = L1^2 + L2^2 + 2 L1 L2 cos(t3 + a2 - a1).
+    // Knee from the triangle: d^2 = L1^2 + L2^2 + 2 L1 L2 cos(t3 + a2 - a1). Branch: thigh-shank
+    // angle t3 + a2 - a1 >= 0, the knee bent forwards of the collinear (maximum reach) pose.
     const double L1 = g.thighLength();
     const double L2 = g.shankLength();
     const double d = std::hypot(wx, wz);
@@ -210,14 +221,12 @@ LegIkResult LegKinematics::inverse(const Eigen::Isometry3d& sole_in_trunk) const
     const double t3 = delta - (alpha_shank_ - alpha_thigh_);
 
     // Ankle pitch: -w = Ry(-t4) u with u = Ry(-t3) thigh + shank (sagittal vectors).
-    const Eigen::Vector2d ux_z = [&] {
-        const double ct = std::cos(t3), st = std::sin(t3);
-        // Ry(-t3) applied to (x, z): x' = x cos - z sin, z' = x sin + z cos.
-        const Eigen::Vector2d& th = g.thigh_xz_m;
-        return Eigen::Vector2d(th.x() * ct - th.y() * st + g.shank_xz_m.x(),
-                               th.x() * st + th.y() * ct + g.shank_xz_m.y());
-    }();
-    const double t4 = sagittalAngle(ux_z.x(), ux_z.y()) - sagittalAngle(-wx, -wz);
+    const double ct = std::cos(t3), st = std::sin(t3);
+    const Eigen::Vector2d& th = g.thigh_xz_m;
+    // Ry(-t3) applied to (x, z): x' = x cos - z sin, z' = x sin + z cos.
+    const double ux = th.x() * ct - th.y() * st + g.shank_xz_m.x();
+    const double uz = th.x() * st + th.y() * ct + g.shank_xz_m.y();
+    const double t4 = sagittalAngle(ux, uz) - sagittalAngle(-wx, -wz);
 
     // Hip: Rz(t0) Rx(t1) Ry(P) = R' Rx(-t5), decomposed as ZXY Euler angles.
     const Eigen::Matrix3d M = Rp * rotX(-t5);

@@ -90,15 +90,22 @@ class LegKinematics {
     Eigen::Isometry3d forward(const Vector6d& q) const;
     /// Ankle point A in the trunk frame.
     Eigen::Vector3d anklePoint(const Vector6d& q) const;
-    /// Closed-form inverse of forward(): sole pose in the trunk frame -> leg angles (knee bent
-    /// forwards branch, hip above the ankle in the foot frame). Angles are wrapped to (-pi, pi].
+    /// Closed-form inverse of forward(): sole pose in the trunk frame -> leg angles, wrapped to
+    /// (-pi, pi]. Of the two knee solutions it returns the one bent forwards of the collinear
+    /// (maximum reach) thigh-shank pose, i.e. knee >= 0 when thigh and shank are straight (as on
+    /// the kid robot); a hyperextended knee comes back mirrored. Of the two ankle roll solutions
+    /// it prefers the one within the joint limits, then the one with the smaller angles.
     LegIkResult inverse(const Eigen::Isometry3d& sole_in_trunk) const;
+    /// Collinear thigh-shank knee angle (0 for straight links): the knee branch boundary.
+    double straightKneeAngle() const { return alpha_thigh_ - alpha_shank_; }
 
     /// Copies leg angles in and out of a full RobotModel joint vector (needs q_index).
     Vector6d extract(const Eigen::VectorXd& q_full) const;
     void insert(const Vector6d& q_leg, Eigen::VectorXd& q_full) const;
 
   private:
+    LegIkResult solve(const Eigen::Isometry3d& sole_in_trunk, double branch) const;
+
     LegGeometry geometry_;
     double alpha_thigh_ = 0.0;  // thigh / shank directions at q = 0 (pitch angle from -z)
     double alpha_shank_ = 0.0;
