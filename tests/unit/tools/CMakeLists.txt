@@ -42,3 +42,7 @@ target_include_directories(test_lcmschema SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_
 target_compile_definitions(test_lcmschema PRIVATE
   STRIDE_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm"
   STRIDE_LCM_SCHEMA_DIR="${STRIDE_LCM_SCHEMA_DIR}")
+
+# Helper process for the network tests: publishes any schema type at a fixed rate.
+add_executable(stride_test_publisher test_publisher.cpp)
+target_link_libraries(stride_test_publisher PRIVATE stride_lcmschema PkgConfig::LCM)

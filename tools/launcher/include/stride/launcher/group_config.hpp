@@ -1,0 +1,91 @@
+#pragma once
+// Process group files of stride-launch (YAML), with ${VAR} expansion and --set overrides. Every
+// problem is reported as "FILE:LINE: KEY: REASON" before anything is started.
+//
+// Schema (see docs/tools.md):
+//   group: NAME                       required, [A-Za-z0-9_.-]+
+//   vars: {NAME: VALUE, ...}          variables for ${NAME} (override with --set NAME=VALUE)
+//   env: {NAME: VALUE, ...}           environment of every process; LCM_DEFAULT_URL here is also
+//                                     the launcher's own LCM URL (GROUP_STATUS)
+//   logger:                           lcm-logger, started first and stopped last
+//     enabled: false
+//     channels: ".*"                  regex of the channels to log
+//     file: log.lcmlog                relative to the run folder
+//     quiet_period_s: 0.75            wait after the last process stopped before stopping it
+//   processes:
+//     - name: NAME                    required, unique, [A-Za-z0-9_.-]+
+//       exec: "prog args"             required, run with /bin/bash -c
+//       respawn: false
+//       stop_signal: SIGINT           SIGINT|SIGTERM|SIGHUP|SIGQUIT|SIGUSR1|SIGUSR2|SIGKILL|number
+//       stop_timeout_s: 3             then SIGKILL of the whole process tree
+//       depends_on: [NAME, ...]       started after these (and stopped before them)
+//       start_delay_s: 0              wait after the last dependency started
+//       env: {NAME: VALUE}
+//       cwd: DIR
+//       autostart: true               false: only by `stride-launch start NAME`
+//       stop_group_on_exit: false     true: when it exits, stop the group (exit code = its code)
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace stride::launcher {
+
+class GroupConfigError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+struct ProcessConfig {
+    std::string name;
+    std::string exec;
+    bool respawn = false;
+    int stop_signal = 2;  // SIGINT
+    double stop_timeout_s = 3.0;
+    std::vector<std::string> depends_on;
+    double start_delay_s = 0.0;
+    std::map<std::string, std::string> env;
+    std::string cwd;
+    bool autostart = true;
+    bool stop_group_on_exit = false;
+};
+
+struct LoggerConfig {
+    bool enabled = false;
+    std::string channels = ".*";
+    std::string file = "log.lcmlog";
+    double quiet_period_s = 0.75;
+    double stop_timeout_s = 3.0;
+};
+
+struct GroupConfig {
+    std::string file;  // the group file as given
+    std::string group;
+    std::map<std::string, std::string> vars;  // resolved
+    std::map<std::string, std::string> env;
+    LoggerConfig logger;
+    std::vector<ProcessConfig> processes;  // in start order (dependencies first)
+    const ProcessConfig* find(const std::string& name) const;
+};
+
+// Loads and validates a group file. `builtin_vars` (BIN, ROOT, RUNDIR, ...) are available to
+// ${VAR}; `sets` are "--set" arguments: NAME=VALUE sets a variable, a dotted KEY=VALUE
+// (logger.enabled=false, env.NAME=V, processes.NAME.respawn=true) overrides a value of the file.
+// Lookup order of ${NAME}: --set, vars:, builtins, the environment; ${NAME:-default} gives a
+// default, $$ a literal $.
+GroupConfig loadGroupConfig(const std::string& path,
+                            const std::map<std::string, std::string>& builtin_vars,
+                            const std::vector<std::string>& sets);
+GroupConfig parseGroupConfig(const std::string& yaml_text, const std::string& origin,
+                             const std::map<std::string, std::string>& builtin_vars,
+                             const std::vector<std::string>& sets);
+
+// The resolved configuration as YAML (every default written out; loadable again).
+std::string dumpGroupConfig(const GroupConfig& cfg);
+
+// "SIGINT" / "INT" / "2" -> 2; -1 if not a known signal.
+int parseSignal(const std::string& s);
+std::string signalName(int sig);
+
+}  // namespace stride::launcher
