@@ -46,3 +46,32 @@ target_compile_definitions(test_lcmschema PRIVATE
 # Helper process for the network tests: publishes any schema type at a fixed rate.
 add_executable(stride_test_publisher test_publisher.cpp)
 target_link_libraries(stride_test_publisher PRIVATE stride_lcmschema PkgConfig::LCM)
+
+stride_add_gtest(NAME test_logexport SOURCES test_logexport.cpp
+                 DEPS stride_logexport stride_lcmtypes)
+target_compile_definitions(test_logexport PRIVATE STRIDE_LCM_SCHEMA_DIR="${STRIDE_LCM_SCHEMA_DIR}")
+add_dependencies(test_logexport stride-logexport)
+
+stride_add_gtest(NAME test_spy_monitor SOURCES test_spy_monitor.cpp DEPS stride_spy stride_lcmtypes)
+target_compile_definitions(test_spy_monitor PRIVATE STRIDE_LCM_SCHEMA_DIR="${STRIDE_LCM_SCHEMA_DIR}")
+
+stride_add_gtest(NAME test_launcher_config SOURCES test_launcher_config.cpp DEPS stride_launcher)
+add_dependencies(test_launcher_config stride-launch)
+
+# Network tests: every test case runs in its own private network namespace (the emulator is
+# used for test discovery and for running each case).
+set(CMAKE_CROSSCOMPILING_EMULATOR ${_netns})
+stride_add_gtest(NAME test_tools_net SOURCES test_tools_net.cpp
+                 DEPS stride_launcher stride_logexport stride_lcmtypes yaml-cpp TIMEOUT 60
+                 LABELS "unit;netns")
+unset(CMAKE_CROSSCOMPILING_EMULATOR)
+target_compile_definitions(test_tools_net PRIVATE STRIDE_LCM_SCHEMA_DIR="${STRIDE_LCM_SCHEMA_DIR}")
+add_dependencies(test_tools_net stride-launch stride-spy stride_test_publisher)
+
+# lcm-spy launcher script: JVM start, class path, discovery and fingerprints (headless, no GUI).
+if(Java_FOUND)
+  add_test(NAME lcmspy.ScriptAndTypesJar
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_lcmspy.sh ${STRIDE_SOURCE_DIR} ${STRIDE_LCM_JAR}
+                   $<TARGET_FILE:stride-logexport>)
+  set_tests_properties(lcmspy.ScriptAndTypesJar PROPERTIES TIMEOUT 120 LABELS unit)
+endif()

@@ -250,13 +250,17 @@ void applySet(const Ctx& ctx, YAML::Node root, const std::string& set,
                                    ": use processes.NAME.KEY=VALUE");
         YAML::Node procs = root["processes"];
         YAML::Node found;
+        bool have = false;
         if (procs && procs.IsSequence()) {
             for (std::size_t k = 0; k < procs.size(); ++k) {
                 YAML::Node p = procs[k];
-                if (p.IsMap() && p["name"] && p["name"].Scalar() == path[1]) found.reset(p);
+                if (p.IsMap() && p["name"] && p["name"].Scalar() == path[1]) {
+                    found.reset(p);
+                    have = true;
+                }
             }
         }
-        if (!found)
+        if (!have)
             throw GroupConfigError(ctx.file() + ": --set " + set + ": no process named '" +
                                    path[1] + "'");
         cur.reset(found);

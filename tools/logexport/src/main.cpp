@@ -117,8 +117,10 @@ int main(int argc, char** argv) {
         "Export channels of an LCM log (.lcmlog) as CSV, list channels, or print per channel "
         "statistics. Types are decoded from the .lcm schema."};
     std::string log, channel, out, all_dir, schema_dir;
-    bool list = false, stats = false, json = false;
-    app.add_option("log", log, "LCM log file")->required();
+    bool list = false, stats = false, json = false, types = false;
+    app.add_option("log", log, "LCM log file");
+    app.add_flag("--types", types,
+                 "print the schema's types with their fingerprints (no log needed)");
     app.add_option("-c,--channel", channel, "channel to export as CSV");
     app.add_option("-o,--out", out, "CSV output file (default: stdout)");
     app.add_option("--all-channels", all_dir,
@@ -131,6 +133,22 @@ int main(int argc, char** argv) {
                    "folder of the .lcm files (default: env STRIDE_LCM_SCHEMA_DIR, else the "
                    "project's lcmtypes/)");
     CLI11_PARSE(app, argc, argv);
+    if (types) {
+        try {
+            const auto schema = stride::lcmschema::Schema::loadDefault(schema_dir);
+            for (const auto& t : schema.types())
+                std::printf("%s %016llx\n", t.fullName().c_str(),
+                            static_cast<unsigned long long>(t.fingerprint));
+            return 0;
+        } catch (const std::exception& e) {
+            std::cerr << "stride-logexport: " << e.what() << "\n";
+            return 1;
+        }
+    }
+    if (log.empty()) {
+        std::cerr << "stride-logexport: missing the log file (see --help)\n";
+        return 2;
+    }
     const int modes =
         (list ? 1 : 0) + (stats ? 1 : 0) + (!channel.empty() ? 1 : 0) + (!all_dir.empty() ? 1 : 0);
     if (modes != 1) {

@@ -1,0 +1,526 @@
+// Tools on a real LCM bus (UDP multicast), each test in a fresh private network namespace
+// (ctest runs this binary through tools/netns/stride-netns): stride-spy on live publishers and
+// stride-launch with dummy process groups.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <filesystem>
+#include <lcm/lcm-cpp.hpp>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <stride/group_status_t.hpp>
+#include <thread>
+
+#include "stride/launcher/control.hpp"
+#include "stride/launcher/netns.hpp"
+#include "stride/launcher/proc_tree.hpp"
+#include "stride/lcmschema/schema.hpp"
+#include "stride/logexport/lcmlog.hpp"
+#include "subprocess.hpp"
+
+namespace fs = std::filesystem;
+namespace sl = stride::launcher;
+namespace tt = stride::tools_test;
+
+namespace {
+
+const stride::lcmschema::Schema& schema() {
+    static const auto s = stride::lcmschema::Schema::loadDirectory(STRIDE_LCM_SCHEMA_DIR);
+    return s;
+}
+
+// Receives GROUP_STATUS in a background thread.
+class StatusListener {
+  public:
+    StatusListener() {
+        lc_.subscribe("GROUP_STATUS", &StatusListener::on, this);
+        thread_ = std::thread([this] {
+            while (!stop_) lc_.handleTimeout(20);
+        });
+    }
+    ~StatusListener() {
+        stop_ = true;
+        thread_.join();
+    }
+    std::vector<stride::group_status_t> messages() {
+        std::lock_guard<std::mutex> l(m_);
+        return msgs_;
+    }
+    // The newest message in which process `name` satisfies pred.
+    template <typename Pred>
+    bool seen(const std::string& name, Pred&& pred) {
+        for (const auto& s : messages())
+            for (int i = 0; i < s.num_procs; ++i)
+                if (s.name[static_cast<std::size_t>(i)] == name &&
+                    pred(s, static_cast<std::size_t>(i)))
+                    return true;
+        return false;
+    }
+
+  private:
+    void on(const lcm::ReceiveBuffer*, const std::string&, const stride::group_status_t* m) {
+        std::lock_guard<std::mutex> l(m_);
+        msgs_.push_back(*m);
+    }
+    lcm::LCM lc_;
+    std::thread thread_;
+    std::atomic<bool> stop_{false};
+    std::mutex m_;
+    std::vector<stride::group_status_t> msgs_;
+};
+
+class Launcher {
+  public:
+    Launcher(const std::string& dir, const std::string& yaml, std::vector<std::string> extra = {})
+        : dir_(dir), run_(dir + "/run") {
+        {
+            std::ofstream f(dir + "/group.yaml");
+            f << yaml;
+        }
+        std::vector<std::string> argv = {tt::bin("stride-launch"), "run", dir + "/group.yaml",
+                                         "--out", run_};
+        argv.insert(argv.end(), extra.begin(), extra.end());
+        child_ = std::make_unique<tt::Child>(argv, dir + "/launcher.out");
+    }
+    ~Launcher() {
+        if (child_->alive()) {
+            child_->signal(SIGTERM);
+            child_->wait(15.0);
+        }
+    }
+    const std::string& run() const { return run_; }
+    std::string sock() const { return run_ + "/control.sock"; }
+    tt::Child& child() { return *child_; }
+    std::string output() const { return tt::readFile(dir_ + "/launcher.out"); }
+    std::string procLog(const std::string& name) const {
+        return tt::readFile(run_ + "/logs/" + name + ".log");
+    }
+    sl::StatusReply status() const {
+        try {
+            return sl::parseStatus(sl::controlRequest(sock(), "status", 2.0));
+        } catch (const std::exception& e) {
+            sl::StatusReply r;
+            r.error = e.what();
+            return r;
+        }
+    }
+    // Waits until every listed process is in `state`.
+    bool waitState(const std::vector<std::string>& names, const std::string& state,
+                   double timeout_s = 10.0) const {
+        return tt::waitFor(
+            [&] {
+                const auto s = status();
+                if (!s.ok) return false;
+                for (const auto& n : names) {
+                    const auto* p = s.find(n);
+                    if (p == nullptr || p->state != state) return false;
+                }
+                return true;
+            },
+            timeout_s);
+    }
+    tt::Result client(const std::string& args) const {
+        return tt::run(tt::bin("stride-launch") + " " + args + " --run " + run_);
+    }
+
+  private:
+    std::string dir_, run_;
+    std::unique_ptr<tt::Child> child_;
+};
+
+// Live processes whose command line is exactly `argv` (NUL-separated in /proc/PID/cmdline).
+std::vector<pid_t> processesWithCmdline(const std::vector<std::string>& argv) {
+    std::string want;
+    for (const auto& a : argv) want += a + '\0';
+    std::vector<pid_t> out;
+    for (const auto& p : sl::scanProcesses()) {
+        if (p.state == 'Z') continue;
+        if (tt::readFile("/proc/" + std::to_string(p.pid) + "/cmdline") == want)
+            out.push_back(p.pid);
+    }
+    return out;
+}
+
+// Processes still carrying the launcher's marker in their environment.
+std::vector<pid_t> leftovers(pid_t launcher) {
+    std::vector<pid_t> out;
+    const std::string prefix = "STRIDE_LAUNCH_ID=" + std::to_string(launcher) + ":";
+    for (const auto& p : sl::scanProcesses()) {
+        if (p.state == 'Z') continue;
+        std::ifstream f("/proc/" + std::to_string(p.pid) + "/environ", std::ios::binary);
+        std::string item;
+        while (std::getline(f, item, '\0'))
+            if (item.rfind(prefix, 0) == 0) out.push_back(p.pid);
+    }
+    return out;
+}
+
+std::string uniqueSleep(int k) {
+    // sleep accepts fractions: a unique argument identifies the test's processes.
+    return std::to_string(1000 + k) + "." + std::to_string(getpid());
+}
+
+}  // namespace
+
+TEST(NetNamespace, LoopbackMulticastIsSetUp) {
+    EXPECT_TRUE(sl::hasMulticastRoute()) << "tests must run under tools/netns/stride-netns";
+    lcm::LCM lc;
+    EXPECT_TRUE(lc.good());
+}
+
+TEST(Spy, ReportsRateJitterTypeAndLastMessage) {
+    const tt::TempDir tmp("spy_live");
+    const std::string& dir = tmp.str();
+    tt::Child fast({tt::bin("stride_test_publisher"), "IMU", "stride.imu_t", "200", "1000", "3"},
+                   dir + "/fast.out");
+    tt::Child slow(
+        {tt::bin("stride_test_publisher"), "WALK_CMD", "stride.walk_cmd_t", "50", "250", "4"},
+        dir + "/slow.out");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const auto r = tt::run(tt::bin("stride-spy") + " --once --duration 2 --json --channel IMU");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const YAML::Node j = YAML::Load(r.out);  // JSON is YAML
+    std::map<std::string, YAML::Node> ch;
+    for (std::size_t i = 0; i < j["channels"].size(); ++i) {
+        const YAML::Node c = j["channels"][i];
+        ch.emplace(c["channel"].as<std::string>(), c);
+    }
+    ASSERT_TRUE(ch.count("IMU")) << r.out;
+    ASSERT_TRUE(ch.count("WALK_CMD")) << r.out;
+    EXPECT_EQ(ch["IMU"]["type"].as<std::string>(), "stride.imu_t");
+    EXPECT_EQ(ch["WALK_CMD"]["type"].as<std::string>(), "stride.walk_cmd_t");
+    EXPECT_NEAR(ch["IMU"]["rate_hz"].as<double>(), 200.0, 10.0);
+    EXPECT_NEAR(ch["WALK_CMD"]["rate_hz"].as<double>(), 50.0, 2.5);
+    EXPECT_NEAR(ch["IMU"]["period_mean_ms"].as<double>(), 5.0, 0.25);
+    EXPECT_GE(ch["IMU"]["period_max_ms"].as<double>(), 5.0 * 0.95);
+    EXPECT_GE(ch["IMU"]["period_std_ms"].as<double>(), 0.0);
+    EXPECT_GT(ch["IMU"]["bytes_per_s"].as<double>(), 0.0);
+    EXPECT_NEAR(ch["IMU"]["count"].as<double>(), 400.0, 40.0);
+    const YAML::Node m = j["message"];
+    EXPECT_EQ(m["type"].as<std::string>(), "stride.imu_t");
+    const auto seq = m["fields"]["seq"].as<int64_t>();
+    EXPECT_GE(seq, 300);
+    EXPECT_LT(seq, 1000);
+    EXPECT_TRUE(m["fields"]["gyro_rad_s[2]"].IsDefined());
+    EXPECT_TRUE(m["fields"]["temperature_c"].IsDefined());
+
+    const auto t = tt::run(tt::bin("stride-spy") + " --once --duration 0.5 --channel WALK_CMD");
+    EXPECT_EQ(t.exit_code, 0) << t.err;
+    EXPECT_NE(t.out.find("stride.walk_cmd_t"), std::string::npos) << t.out;
+    EXPECT_NE(t.out.find("  source"), std::string::npos) << t.out;
+    EXPECT_NE(t.out.find("  vx_m_s"), std::string::npos) << t.out;
+}
+
+TEST(Launcher, RespawnAfterSigkillIsReportedInStatusAndLog) {
+    const tt::TempDir tmp("launch_respawn");
+    const std::string& dir = tmp.str();
+    StatusListener lcm_status;
+    Launcher l(dir, R"(group: respawn_test
+processes:
+  - name: worker
+    exec: "sleep 60"
+    respawn: true
+  - name: oneshot
+    exec: "sleep 61"
+)");
+    ASSERT_TRUE(l.waitState({"worker", "oneshot"}, "running")) << l.output();
+    const auto before = l.status();
+    const int pid = before.find("worker")->pid;
+    ASSERT_GT(pid, 0);
+    kill(pid, SIGKILL);
+    ASSERT_TRUE(tt::waitFor(
+        [&] {
+            const auto s = l.status();
+            const auto* p = s.find("worker");
+            return p && p->state == "running" && p->pid != pid && p->restarts == 1;
+        },
+        10.0))
+        << l.output();
+    EXPECT_EQ(l.status().find("worker")->last_exit, -9);
+    // On LCM: GROUP_STATUS shows the crash and the respawn.
+    EXPECT_TRUE(tt::waitFor(
+        [&] {
+            return lcm_status.seen("worker", [](const stride::group_status_t& s, std::size_t i) {
+                return s.restarts[i] == 1 && s.last_exit_code[i] == -9 && s.state[i] == "running" &&
+                       s.group == "respawn_test";
+            });
+        },
+        3.0));
+    EXPECT_TRUE(lcm_status.seen("worker", [](const stride::group_status_t& s, std::size_t i) {
+        return s.state[i] == "backoff" || s.restarts[i] == 1;  // published on change
+    }));
+    // Reported, not hidden: the launcher's stderr and the process's own log.
+    EXPECT_NE(l.output().find("[worker] CRASHED: killed by signal 9 (SIGKILL)"), std::string::npos)
+        << l.output();
+    EXPECT_NE(l.procLog("worker").find("killed by signal 9 (SIGKILL)"), std::string::npos);
+    EXPECT_NE(l.procLog("worker").find("respawning in 10 ms"), std::string::npos)
+        << l.procLog("worker");
+    EXPECT_NE(l.procLog("worker").find("start #2"), std::string::npos);
+
+    // Not respawned: failed, and the crash is reported too.
+    kill(before.find("oneshot")->pid, SIGKILL);
+    ASSERT_TRUE(l.waitState({"oneshot"}, "failed")) << l.output();
+    EXPECT_EQ(l.status().find("oneshot")->last_exit, -9);
+    EXPECT_NE(l.output().find("[oneshot] FAILED: killed by signal 9"), std::string::npos);
+    EXPECT_TRUE(tt::waitFor(
+        [&] {
+            return lcm_status.seen("oneshot", [](const stride::group_status_t& s, std::size_t i) {
+                return s.state[i] == "failed";
+            });
+        },
+        3.0));
+
+    l.child().signal(SIGTERM);
+    EXPECT_EQ(l.child().wait(15.0), 0) << l.output();
+    EXPECT_TRUE(leftovers(l.child().pid()).empty());
+}
+
+TEST(Launcher, RespawnBackoffDoubles) {
+    const tt::TempDir tmp("launch_backoff");
+    const std::string& dir = tmp.str();
+    Launcher l(dir, R"(group: backoff
+processes:
+  - name: crasher
+    exec: "false"
+    respawn: true
+)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    const auto s = l.status();
+    ASSERT_TRUE(s.ok) << s.error;
+    // 10 + 20 + 40 + ... ms: a handful of restarts in 1.5 s, not hundreds.
+    EXPECT_GE(s.find("crasher")->restarts, 3);
+    EXPECT_LE(s.find("crasher")->restarts, 15);
+    EXPECT_EQ(s.find("crasher")->last_exit, 1);
+    const std::string out = l.output();
+    std::regex re("respawn #[0-9]+ in ([0-9]+) ms");
+    std::vector<int> delays;
+    for (auto it = std::sregex_iterator(out.begin(), out.end(), re); it != std::sregex_iterator();
+         ++it)
+        delays.push_back(std::stoi((*it)[1]));
+    ASSERT_GE(delays.size(), 4u) << out;
+    EXPECT_EQ(delays[0], 10);
+    EXPECT_EQ(delays[1], 20);
+    EXPECT_EQ(delays[2], 40);
+    EXPECT_EQ(delays[3], 80);
+    for (int d : delays) EXPECT_LE(d, 1000);
+}
+
+TEST(Launcher, StopReachesTheWholeProcessTree) {
+    const tt::TempDir tmp("launch_tree");
+    const std::string& dir = tmp.str();
+    const std::string s1 = uniqueSleep(1), s2 = uniqueSleep(2), s3 = uniqueSleep(3),
+                      s4 = uniqueSleep(4), s5 = uniqueSleep(5), s6 = uniqueSleep(6);
+    {
+        std::ofstream f(dir + "/tree.sh");
+        f << "#!/bin/bash\n"
+          << "sleep " << s1 << " &\n"                            // child
+          << "bash -c 'sleep " << s2 << " & wait' &\n"           // grandchild
+          << "setsid sleep " << s3 << " &\n"                     // left the process group
+          << "(setsid bash -c 'sleep " << s4 << " & wait' &)\n"  // orphaned at once, own group
+          << "nohup sleep " << s5
+          << " >/dev/null 2>&1 &\n"
+          // orphaned, own session, ignores SIGTERM: only the SIGKILL after stop_timeout_s ends it
+          << "(setsid bash -c 'trap \"\" TERM; sleep " << s6 << "' &)\n"
+          << "wait\n";
+    }
+    fs::permissions(dir + "/tree.sh", fs::perms::owner_all);
+    Launcher l(dir, "group: tree\nprocesses:\n  - name: tree\n    exec: " + dir +
+                        "/tree.sh\n    stop_signal: SIGTERM\n    stop_timeout_s: 2\n"
+                        "  - name: bystander\n    exec: sleep 62\n");
+    ASSERT_TRUE(l.waitState({"tree", "bystander"}, "running")) << l.output();
+    ASSERT_TRUE(tt::waitFor(
+        [&] {
+            for (const auto& s : {s1, s2, s3, s4, s5, s6})
+                if (processesWithCmdline({"sleep", s}).empty()) return false;
+            return true;
+        },
+        5.0));
+    const auto r = l.client("stop tree --timeout 10");
+    EXPECT_EQ(r.exit_code, 0) << r.err << l.output();
+    EXPECT_EQ(l.status().find("tree")->state, "stopped");
+    for (const auto& s : {s1, s2, s3, s4, s5, s6})
+        EXPECT_TRUE(processesWithCmdline({"sleep", s}).empty()) << "sleep " << s << " survived\n"
+                                                                << l.output();
+    EXPECT_NE(l.output().find("[tree] did not stop within 2 s: SIGKILL"), std::string::npos)
+        << l.output();
+    EXPECT_EQ(l.status().find("bystander")->state, "running");
+    l.child().signal(SIGINT);
+    EXPECT_EQ(l.child().wait(15.0), 0);
+    EXPECT_TRUE(leftovers(l.child().pid()).empty());
+}
+
+TEST(Launcher, StopTimeoutEscalatesToSigkill) {
+    const tt::TempDir tmp("launch_sigkill");
+    const std::string& dir = tmp.str();
+    Launcher l(dir, R"(group: stubborn
+processes:
+  - name: stubborn
+    exec: "bash -c 'trap \"\" TERM INT; while true; do sleep 0.05; done'"
+    stop_signal: SIGTERM
+    stop_timeout_s: 1
+)");
+    ASSERT_TRUE(l.waitState({"stubborn"}, "running")) << l.output();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the trap is installed
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = l.client("stop stubborn");
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.exit_code, 0) << r.err << l.output();
+    const auto s = l.status();
+    EXPECT_EQ(s.find("stubborn")->state, "stopped");
+    EXPECT_EQ(s.find("stubborn")->last_exit, -9);
+    EXPECT_GE(took, 0.9);  // it waited for stop_timeout_s before SIGKILL
+    EXPECT_NE(l.output().find("[stubborn] did not stop within 1 s: SIGKILL"), std::string::npos)
+        << l.output();
+    EXPECT_NE(l.procLog("stubborn").find("SIGKILL"), std::string::npos);
+    l.child().signal(SIGTERM);
+    EXPECT_EQ(l.child().wait(15.0), 0);
+}
+
+TEST(Launcher, LoggerStartsFirstStopsLastAndKeepsEveryMessage) {
+    const tt::TempDir tmp("launch_logger");
+    const std::string& dir = tmp.str();
+    // The publisher exits right after its last message and ends the group: the logger must still
+    // get everything (it is stopped last, after a quiet period).
+    Launcher l(dir,
+               "group: logged\nlogger: {enabled: true, channels: \".*\"}\nprocesses:\n"
+               "  - name: pub\n    exec: \"" +
+                   tt::bin("stride_test_publisher") +
+                   " IMU stride.imu_t 500 600 7\"\n    stop_group_on_exit: true\n"
+                   "  - name: other\n    exec: sleep 63\n    depends_on: [pub]\n");
+    ASSERT_EQ(l.child().wait(25.0), 0) << l.output();
+    const std::string log = l.run() + "/log.lcmlog";
+    ASSERT_TRUE(fs::exists(log)) << l.output();
+    const auto st = stride::logexport::computeLogStats(log, &schema());
+    ASSERT_TRUE(st.channels.count("IMU")) << l.output();
+    EXPECT_EQ(st.channels.at("IMU").count, 600) << l.output();
+    EXPECT_EQ(st.channels.at("IMU").type, "stride.imu_t");
+    EXPECT_FALSE(st.truncated);
+    // Every seq once.
+    std::set<int64_t> seqs;
+    stride::logexport::LogReader rd(log);
+    stride::logexport::LogEvent ev;
+    while (rd.next(ev)) {
+        if (ev.channel != "IMU") continue;
+        int64_t seq = 0;
+        for (int i = 0; i < 8; ++i) seq = (seq << 8) | ev.data[16 + static_cast<std::size_t>(i)];
+        seqs.insert(seq);
+    }
+    EXPECT_EQ(seqs.size(), 600u);
+    EXPECT_EQ(*seqs.rbegin(), 599);
+    // GROUP_STATUS went into the log as well, including the final state.
+    ASSERT_TRUE(st.channels.count("GROUP_STATUS"));
+    EXPECT_EQ(st.channels.at("GROUP_STATUS").type, "stride.group_status_t");
+    // Order: logger started before pub, stopped after everything else.
+    const std::string out = l.output();
+    const auto logger_start = out.find("[lcm-logger] started");
+    const auto pub_start = out.find("[pub] started");
+    const auto other_start = out.find("[other] started");
+    const auto other_stopped = out.find("[other] stopped");
+    const auto logger_stop = out.find("[lcm-logger] stopping");
+    ASSERT_NE(logger_start, std::string::npos) << out;
+    ASSERT_NE(pub_start, std::string::npos) << out;
+    ASSERT_NE(other_start, std::string::npos) << out;
+    ASSERT_NE(other_stopped, std::string::npos) << out;
+    ASSERT_NE(logger_stop, std::string::npos) << out;
+    EXPECT_LT(logger_start, pub_start);
+    EXPECT_LT(pub_start, other_start);  // depends_on
+    EXPECT_LT(other_stopped, logger_stop);
+    // Run folder contents.
+    EXPECT_TRUE(fs::exists(l.run() + "/group.yaml"));
+    EXPECT_NE(l.procLog("pub").find("published 600"), std::string::npos);
+    EXPECT_NE(l.procLog("lcm-logger").find("Opening log file"), std::string::npos);
+    const auto resolved = YAML::LoadFile(l.run() + "/group.yaml");
+    EXPECT_EQ(resolved["processes"][0]["name"].as<std::string>(), "pub");
+    EXPECT_EQ(resolved["logger"]["enabled"].as<bool>(), true);
+}
+
+TEST(Launcher, ControlCommandsAndDurations) {
+    const tt::TempDir tmp("launch_control");
+    const std::string& dir = tmp.str();
+    Launcher l(dir, R"(group: ctl
+processes:
+  - name: a
+    exec: "sleep 64"
+  - name: b
+    exec: "sleep 65"
+    depends_on: [a]
+    start_delay_s: 0.3
+  - name: manual
+    exec: "sleep 66"
+    autostart: false
+)",
+               {"--duration", "25"});
+    ASSERT_TRUE(l.waitState({"a", "b"}, "running")) << l.output();
+    auto s = l.status();
+    EXPECT_EQ(s.find("manual")->state, "waiting");
+    EXPECT_EQ(s.group, "ctl");
+    EXPECT_GE(s.find("a")->uptime_s, s.find("b")->uptime_s + 0.2);  // start_delay_s after a
+
+    auto r = l.client("restart a");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    s = l.status();
+    EXPECT_EQ(s.find("a")->state, "running");
+    EXPECT_EQ(s.find("a")->restarts, 1);
+    r = l.client("start manual");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(l.status().find("manual")->state, "running");
+    r = l.client("stop all");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    s = l.status();
+    for (const auto& n : {"a", "b", "manual"}) EXPECT_EQ(s.find(n)->state, "stopped") << n;
+    EXPECT_TRUE(l.child().alive());  // stop all keeps the launcher
+    r = l.client("start all");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    r = l.client("status");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.out.find("manual"), std::string::npos);
+    r = l.client("stop nope");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("no process 'nope'"), std::string::npos) << r.err;
+    const auto reply = sl::controlRequest(l.sock(), "dance");
+    EXPECT_EQ(reply.rfind("error: unknown command 'dance'", 0), 0u) << reply;
+    r = l.client("shutdown");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(l.child().wait(15.0), 0) << l.output();
+    EXPECT_TRUE(leftovers(l.child().pid()).empty());
+    EXPECT_FALSE(fs::exists(l.sock()));
+}
+
+TEST(Launcher, DurationEndsTheRun) {
+    const tt::TempDir tmp("launch_duration");
+    const std::string& dir = tmp.str();
+    Launcher l(dir, "group: d\nprocesses:\n  - {name: a, exec: sleep 67}\n", {"--duration", "1"});
+    EXPECT_EQ(l.child().wait(10.0), 0) << l.output();
+    EXPECT_NE(l.output().find("--duration 1 s reached"), std::string::npos) << l.output();
+    EXPECT_TRUE(leftovers(l.child().pid()).empty());
+}
+
+TEST(Launcher, IsolatedRunsInItsOwnNetworkNamespace) {
+    const tt::TempDir tmp("launch_isolated");
+    const std::string& dir = tmp.str();
+    StatusListener outside;
+    Launcher l(dir,
+               "group: iso\nlogger: {enabled: true}\nprocesses:\n  - name: pub\n    exec: \"" +
+                   tt::bin("stride_test_publisher") + " IMU stride.imu_t 200 100 9 30\"\n",
+               {"--isolated"});
+    ASSERT_TRUE(l.waitState({"pub", "lcm-logger"}, "running")) << l.output();
+    const auto s = l.status();  // the pathname socket reaches into the namespace
+    EXPECT_TRUE(s.isolated);
+    const std::string mine = fs::read_symlink("/proc/self/ns/net").string();
+    const std::string theirs =
+        fs::read_symlink("/proc/" + std::to_string(s.launcher_pid) + "/ns/net").string();
+    EXPECT_NE(mine, theirs);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    // Traffic stays inside: nothing reached this namespace ...
+    EXPECT_TRUE(outside.messages().empty());
+    // ... but the group's own logger got it all.
+    l.child().signal(SIGINT);
+    ASSERT_EQ(l.child().wait(15.0), 0) << l.output();
+    const auto st = stride::logexport::computeLogStats(l.run() + "/log.lcmlog", &schema());
+    ASSERT_TRUE(st.channels.count("IMU")) << l.output();
+    EXPECT_EQ(st.channels.at("IMU").count, 100);
+    // nsexec runs a command in the group's namespace (while it runs): checked with status only.
+}
