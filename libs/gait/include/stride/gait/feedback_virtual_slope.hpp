@@ -1,0 +1,52 @@
+// Virtual slope walking (fused-angle paper §V-E): when the trunk is tilted sagittally, lift the
+// feet more at one swing extremity, as if walking up or down a slope, so a swinging foot does not
+// strike the ground early. theta_v = sharp deadband of d_theta, scaled asymmetrically depending on
+// whether the robot is tilted in its walking direction; scaled by the sagittal gait command v_gx;
+// applied to the inverse kinematic foot height as a linear function of the sagittal swing.
+//
+// Geometry: a forward tilt (d_theta > 0) lowers the front of the swing, so the feet are lifted
+// there; a backward tilt lifts them at the back. Walking forwards, forward tilt uses the
+// "ascending" gain (tilted in the walking direction), backward tilt the "descending" gain.
+#pragma once
+
+namespace stride::gait {
+
+/// Defaults: min angle 0.04 rad (xs1; code/xs0 0.1). Gain: xs1 uses 0.13 m/rad for the adult robot
+/// (leg link 0.336 m); scaled by leg length to 0.08 m/rad for the kid-size robot (legs 0.2 m). xs1
+/// leaves the descending gain unset, so it defaults to the ascending one. Upstream also ships this
+/// disabled (tuning/noLegVirtual), so the defaults are a starting point.
+struct VirtualSlopeParams {
+    bool enabled = true;
+    double min_angle_rad = 0.04;
+    double gain_ascending_m_per_rad = 0.08;
+    double gain_descending_m_per_rad = 0.08;
+};
+
+struct VirtualSlopeOutput {
+    /// Height difference between the two swing extremities (m): > 0 lift at the front end of the
+    /// walking direction's swing, < 0 at the rear. Exactly 0 when disabled.
+    double height_gradient_m = 0.0;
+};
+
+class VirtualSlope {
+  public:
+    explicit VirtualSlope(const VirtualSlopeParams& p = {}) : p_(p) {}
+
+    /// pitch_deviation_rad: d_theta (possibly mean filtered by the caller); gcv_x: sagittal gait
+    /// command velocity (dimensionless, sign = walking direction).
+    VirtualSlopeOutput update(double pitch_deviation_rad, double gcv_x);
+    const VirtualSlopeOutput& output() const { return out_; }
+
+    /// Foot height offset (m, >= 0) for a leg at normalised sagittal swing position
+    /// swing in [-1, 1] (+1: the touchdown end of the swing in the walking direction, i.e. the
+    /// front when walking forwards; -1 the lift-off end): linear in swing, zero at the low end.
+    double footHeightOffset(double swing) const;
+    static double footHeightOffset(const VirtualSlopeOutput& o, double swing);
+    const VirtualSlopeParams& params() const { return p_; }
+
+  private:
+    VirtualSlopeParams p_;
+    VirtualSlopeOutput out_;
+};
+
+}  // namespace stride::gait
