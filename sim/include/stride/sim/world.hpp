@@ -1,0 +1,151 @@
+#pragma once
+// The simulated robot below the servo bus: a Bullet (double precision) btMultiBody built from a
+// URDF, position-controlled servos (servo_model.hpp), an IMU (imu_model.hpp), foot-ground contact,
+// pushes, terrain and a kinematic trunk hold. Pure library: no LCM, no clock, no I/O besides
+// reading the URDF; fixed steps; the same inputs give bit-identical outputs.
+//
+// Bullet is kept out of this header so that users need neither its headers nor its
+// BT_USE_DOUBLE_PRECISION define.
+
+#include "stride/sim/imu_model.hpp"
+#include "stride/sim/robot_description.hpp"
+#include "stride/sim/servo_model.hpp"
+#include "stride/sim/types.hpp"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace stride::sim {
+
+struct SolverParams {
+    double time_step_s = 0.001;  // one fixed Bullet step per World::step()
+    int solver_iterations = 60;  // sequential-impulse iterations per step
+    double contact_erp = 0.2;    // share of the penetration removed per step (m_erp2; split
+                                 // impulse does nothing for multibodies)
+    double friction_erp = 0.2;
+    double joint_limit_erp = 0.2;  // m_erp, used by the joint limit constraints
+    double linear_slop_m = 1e-4;   // penetration tolerated without correction
+    double warmstarting_factor = 0.85;
+    double link_linear_damping = 0.0;  // btMultiBody air drag; Bullet's default is 0.04
+    double link_angular_damping = 0.0;
+    double max_joint_velocity_rad_s = 50.0;  // Bullet's per-coordinate safety clamp
+};
+
+struct ContactParams {
+    double ground_friction = 1.0;  // Bullet multiplies the two bodies' coefficients
+    double link_friction = 1.0;
+    double restitution = 0.0;
+    double collision_margin_m = 0.001;  // boxes shrink by it internally; keep small for the feet
+    double contact_force_threshold_n = 1.0;  // normal force above which a foot is "in contact"
+    bool friction_anchors = true;  // feet: fewer slips of the contact points while standing
+    bool self_collision = true;    // between different limbs only (legs, arms), never the trunk
+};
+
+struct FallParams {
+    double min_trunk_height_m = 0.25;  // trunk origin above the ground below this: fallen
+    double max_tilt_rad = 1.0472;      // trunk z axis tilted more than this (60 deg): fallen
+};
+
+struct TerrainParams {
+    double step_height_m = 0.0;  // floor height for x >= step_x_m (0: flat); may be negative
+    double step_x_m = 0.5;
+    double slope_rad = 0.0;  // the whole floor rises by tan(slope) per metre of x
+};
+
+struct WorldParams {
+    std::string urdf_path;
+    // Joint order of every joint-indexed vector; each must be a revolute joint of the URDF, and
+    // every movable URDF joint must be listed.
+    std::vector<std::string> joint_names = kidJointNames();
+    // Per joint, in joint_names order; empty: ServoParams{} for every joint.
+    std::vector<ServoParams> servos;
+    double battery_voltage_v = 15.0;  // V_B of eq. (1)
+    ImuParams imu;
+    std::string imu_link = "imu";
+    std::array<std::string, 2> foot_links = {"left_foot", "right_foot"};
+    Eigen::Vector3d sole_offset_m = Eigen::Vector3d(0.0, 0.0, -0.039);  // in the foot frame
+    Eigen::Vector3d gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -9.81);
+    SolverParams solver;
+    ContactParams contact;
+    FallParams fall;
+    TerrainParams terrain;
+    std::vector<double> initial_joint_positions_rad;                // empty: zero pose
+    Eigen::Vector3d initial_base_xy_yaw = Eigen::Vector3d::Zero();  // x, y, yaw of the trunk
+    std::uint64_t seed = 1;                                         // IMU noise
+};
+
+class World {
+  public:
+    // Loads the URDF and places the robot standing (reset() with the initial pose). Throws
+    // SimError for a missing or malformed URDF, unknown or missing joint names, unknown IMU or
+    // foot links, or out-of-range parameters.
+    explicit World(const WorldParams& params);
+    ~World();
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    std::size_t numJoints() const;
+    const std::vector<std::string>& jointNames() const;
+    // Index of a joint name, or SimError.
+    std::size_t jointIndex(const std::string& name) const;
+    const RobotDescription& description() const;
+    const WorldParams& params() const;
+    double totalMass() const;
+
+    // All servo setpoints, in joint order (size numJoints()); they hold until changed. Throws
+    // SimError on a size mismatch or a non-finite value. Initially every servo is limp.
+    void setServoCommand(const std::vector<ServoCommand>& commands);
+    void setServoCommand(std::size_t joint, const ServoCommand& command);
+    void setBatteryVoltage(double volts);
+
+    // Advances by one fixed step (SolverParams::time_step_s), or n of them.
+    void step();
+    void step(int n);
+    double time_s() const;
+    std::int64_t stepCount() const;
+    double timeStep_s() const;
+
+    // Readings after the last step (servos: encoder position, velocity, motor torque estimate,
+    // winding temperature; IMU: one sample per step).
+    std::vector<ServoReading> servos() const;
+    ImuReading imu() const;
+    ImuModel& imuModel();
+    Truth truth() const;
+    // World pose of any URDF link frame (merged fixed links included).
+    Eigen::Isometry3d linkPose(const std::string& link) const;
+
+    // Force (world frame, N) at a point given in the URDF frame of `link`, for duration_s
+    // (rounded to whole steps, at least one). Several pushes add up.
+    void applyPush(const std::string& link, const Eigen::Vector3d& force_world_n,
+                   const Eigen::Vector3d& point_link_m, double duration_s);
+
+    // Replaces the floor: a step of step_height_m for x >= step_x_m and/or a slope about y.
+    void setTerrain(double step_height_m, double step_x_m, double slope_rad);
+    double groundHeight(double x_m, double y_m) const;
+
+    // Holds the trunk kinematically at pos / rpy (R = Rz * Ry * Rx), moving from there with the
+    // given constant world-frame velocities; the joints keep being simulated (servos, gravity).
+    // Calling again re-targets; enable = false releases the trunk with the hold velocity.
+    void holdTrunk(bool enable, const Eigen::Vector3d& pos_m, const Eigen::Vector3d& rpy_rad,
+                   const Eigen::Vector3d& lin_vel_m_s = Eigen::Vector3d::Zero(),
+                   const Eigen::Vector3d& ang_vel_rad_s = Eigen::Vector3d::Zero());
+    bool trunkHeld() const;
+
+    // Places the robot in joint pose q (joint order), at rest, standing on the floor below
+    // base_xy_yaw (lowest collision point touching the floor, no drop). Releases a trunk hold and
+    // ends pushes; servo commands, time, IMU and servo temperatures carry on.
+    void reset(const std::vector<double>& joint_positions_rad,
+               const Eigen::Vector3d& base_xy_yaw = Eigen::Vector3d::Zero());
+
+    struct Impl;
+
+  private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace stride::sim
