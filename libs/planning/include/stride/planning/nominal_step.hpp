@@ -1,0 +1,70 @@
+// Stage 1 of the step-timing paper (§II-B): nominal step length, width, duration and DCM offset
+// from the desired walking velocity and the step bounds, eq. (6)–(10).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace stride::planning {
+
+enum class Foot : std::uint8_t { kLeft, kRight };
+inline Foot otherFoot(Foot f) {
+    return f == Foot::kLeft ? Foot::kRight : Foot::kLeft;
+}
+inline const char* toString(Foot f) {
+    return f == Foot::kLeft ? "left" : "right";
+}
+
+/// Bounds on the landing point relative to the stance foot (stance frame) and on the step
+/// duration. Defaults: Table I of the step-timing paper.
+struct StepLimits {
+    double step_length_min_m = -0.5;  ///< L_min, forward displacement u_x
+    double step_length_max_m = 0.5;   ///< L_max
+    /// W bounds the lateral foot separation |u_y|; the side is mirrored by the stance foot
+    /// (left stance: u_y ∈ [−W_max, −W_min], right stance: u_y ∈ [W_min, W_max]), so the swing
+    /// foot never crosses the stance foot closer than W_min.
+    double step_width_min_m = 0.1;     ///< W_min
+    double step_width_max_m = 0.4;     ///< W_max
+    double step_duration_min_s = 0.2;  ///< T_min
+    double step_duration_max_s = 0.8;  ///< T_max
+};
+
+/// How the lateral velocity bounds the nominal duration in eq. (7).
+enum class LateralTimingBound : std::uint8_t {
+    /// The per-step lateral drift W_nom = v_y T is added to the pelvis width l_p on one step and
+    /// subtracted on the next, so both separations l_p ± W_nom must lie in [W_min, W_max]:
+    /// |v_y| T ≤ min(W_max − l_p, l_p − W_min). Consistent with the bounds of eq. (14).
+    kFootSeparation,
+    /// Eq. (7) as printed: W_min / |v_y| ≤ T ≤ W_max / |v_y| (the drift itself in [W_min, W_max]).
+    kPaperEq7,
+};
+
+struct NominalStepParams {
+    StepLimits limits;
+    double pelvis_width_m = 0.2;  ///< l_p, default lateral foot separation (§IV-A: 20 cm)
+    LateralTimingBound lateral_timing_bound = LateralTimingBound::kFootSeparation;
+};
+
+struct NominalStep {
+    double duration_s = 0.0;  ///< T_nom, eq. (9)
+    double tau = 1.0;         ///< τ_nom = e^{ω0 T_nom}, eq. (12)
+    double length_m = 0.0;    ///< L_nom = v_x T_nom
+    double width_m = 0.0;     ///< W_nom = v_y T_nom (lateral drift per step)
+    /// Nominal landing point in the stance frame: (L_nom, ∓l_p + W_nom), − for left stance.
+    Eigen::Vector2d landing_m = Eigen::Vector2d::Zero();
+    /// Nominal DCM offset b = ξ_T − u_T at the end of this step, eq. (10).
+    Eigen::Vector2d dcm_offset_m = Eigen::Vector2d::Zero();
+    double duration_lower_bound_s = 0.0;  ///< B_l, eq. (8)
+    double duration_upper_bound_s = 0.0;  ///< B_u, eq. (8)
+    /// False when B_l > B_u: the velocity cannot be reached within the bounds; T_nom is then
+    /// clamped to [T_min, T_max] and L_nom / W_nom saturated (the achieved velocity is lower).
+    bool velocity_feasible = true;
+};
+
+/// Stage 1 for a step on `stance` with desired velocity (v_x, v_y) in the stance (heading) frame.
+/// For a velocity component of zero its bound is ignored, as in the paper; for negative
+/// velocities the interval is derived from v T ∈ [min, max] (eq. 7 assumes v > 0).
+NominalStep computeNominalStep(const NominalStepParams& params, double omega,
+                               const Eigen::Vector2d& velocity_m_s, Foot stance);
+
+}  // namespace stride::planning

@@ -1,0 +1,10 @@
+stride_add_gtest(NAME test_planning
+  SOURCES test_lipm.cpp test_nominal_step.cpp test_step_adaptation.cpp test_swing_trajectory.cpp
+          test_step_planner.cpp
+  DEPS stride_planning)
+
+# Allocation check of the per-cycle solves: malloc/calloc/realloc are wrapped at link time and
+# operator new is replaced in the test, both counting while a flag is set.
+stride_add_gtest(NAME test_planning_no_alloc SOURCES test_no_alloc.cpp DEPS stride_planning)
+target_link_options(test_planning_no_alloc PRIVATE
+  -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)

@@ -1,0 +1,107 @@
+// Stage 1, eq. (6)–(10), against hand-computed values for several velocities.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stride/planning/lipm.hpp"
+#include "stride/planning/nominal_step.hpp"
+
+namespace sp = stride::planning;
+
+namespace {
+
+const double kW = sp::LipmParams{}.omega();
+
+void expectEq10(const sp::NominalStep& n, sp::Foot stance, double lp) {
+    const double tau = std::exp(kW * n.duration_s);
+    EXPECT_NEAR(n.tau, tau, 1e-12);
+    EXPECT_NEAR(n.dcm_offset_m.x(), n.length_m / (tau - 1.0), 1e-12);
+    const double sign = stance == sp::Foot::kLeft ? 1.0 : -1.0;  // (−1)^n
+    EXPECT_NEAR(n.dcm_offset_m.y(), sign * lp / (1.0 + tau) - n.width_m / (1.0 - tau), 1e-12);
+}
+
+}  // namespace
+
+TEST(NominalStep, ForwardVelocitiesMatchEq9) {
+    sp::NominalStepParams p;
+    struct Case {
+        double vx, t_nom;
+    };
+    // B_l = max(L_min/|v|, T_min), B_u = min(L_max/|v|, T_max), T = (B_l + B_u)/2.
+    const Case cases[] = {{0.0, 0.5},
+                          {0.3, 0.5},
+                          {0.5, 0.5},
+                          {1.0, 0.35},
+                          {1.5, (0.2 + 1 / 3.0) / 2},
+                          {2.5, 0.2},
+                          {-0.8, (0.2 + 0.625) / 2}};
+    for (const Case& c : cases) {
+        for (sp::Foot stance : {sp::Foot::kLeft, sp::Foot::kRight}) {
+            const sp::NominalStep n = sp::computeNominalStep(p, kW, {c.vx, 0.0}, stance);
+            EXPECT_TRUE(n.velocity_feasible);
+            EXPECT_NEAR(n.duration_s, c.t_nom, 1e-12) << "v " << c.vx;
+            EXPECT_NEAR(n.length_m, c.vx * c.t_nom, 1e-12);
+            EXPECT_NEAR(n.width_m, 0.0, 1e-15);
+            EXPECT_NEAR(n.landing_m.y(), stance == sp::Foot::kLeft ? -0.2 : 0.2, 1e-15);
+            expectEq10(n, stance, 0.2);
+        }
+    }
+    // The paper's S6 (1 m/s) and S7 (in place) values.
+    const sp::NominalStep s6 = sp::computeNominalStep(p, kW, {1.0, 0.0}, sp::Foot::kLeft);
+    EXPECT_NEAR(s6.duration_lower_bound_s, 0.2, 1e-15);
+    EXPECT_NEAR(s6.duration_upper_bound_s, 0.5, 1e-15);
+    EXPECT_NEAR(s6.length_m, 0.35, 1e-12);
+}
+
+TEST(NominalStep, UnreachableVelocitySaturates) {
+    sp::NominalStepParams p;
+    const sp::NominalStep n = sp::computeNominalStep(p, kW, {3.0, 0.0}, sp::Foot::kLeft);
+    EXPECT_FALSE(n.velocity_feasible);
+    EXPECT_NEAR(n.duration_s, 0.2, 1e-12);
+    EXPECT_NEAR(n.length_m, 0.5, 1e-12);
+}
+
+TEST(NominalStep, LateralVelocityBothBoundModes) {
+    sp::NominalStepParams p;
+    // Paper eq. (7) as printed: W_min/|v_y| = 0.5 ≤ T ≤ min(W_max/|v_y| = 2, T_max = 0.8).
+    p.lateral_timing_bound = sp::LateralTimingBound::kPaperEq7;
+    sp::NominalStep n = sp::computeNominalStep(p, kW, {0.0, 0.2}, sp::Foot::kRight);
+    EXPECT_NEAR(n.duration_s, 0.65, 1e-12);
+    EXPECT_NEAR(n.width_m, 0.13, 1e-12);
+    EXPECT_NEAR(n.landing_m.y(), 0.2 + 0.13, 1e-12);
+    expectEq10(n, sp::Foot::kRight, 0.2);
+    // Foot-separation mode: |W| ≤ min(W_max − l_p, l_p − W_min) = 0.1 → T ≤ 0.5.
+    p.lateral_timing_bound = sp::LateralTimingBound::kFootSeparation;
+    n = sp::computeNominalStep(p, kW, {0.0, 0.2}, sp::Foot::kLeft);
+    EXPECT_NEAR(n.duration_s, 0.35, 1e-12);
+    EXPECT_NEAR(n.width_m, 0.07, 1e-12);
+    EXPECT_NEAR(n.landing_m.y(), -0.2 + 0.07, 1e-12);
+    expectEq10(n, sp::Foot::kLeft, 0.2);
+    // Combined with forward walking.
+    n = sp::computeNominalStep(p, kW, {1.0, -0.1}, sp::Foot::kRight);
+    EXPECT_NEAR(n.duration_s, 0.35, 1e-12);
+    EXPECT_NEAR(n.width_m, -0.035, 1e-12);
+    expectEq10(n, sp::Foot::kRight, 0.2);
+}
+
+// The nominal offsets of eq. (10) make the undisturbed gait periodic: stepping at T_nom onto
+// the nominal landing points reproduces b_nom at every touchdown.
+TEST(NominalStep, OffsetsAreTheFixedPointOfTheLipmGait) {
+    sp::NominalStepParams p;
+    for (const Eigen::Vector2d& v : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.4, 0.15),
+                                     Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-0.3, -0.1)}) {
+        sp::Foot stance = sp::Foot::kLeft;
+        Eigen::Vector2d foot(0, 0);
+        // DCM at the start of the first (left) step = end offset of a right-stance step.
+        Eigen::Vector2d xi = foot + sp::computeNominalStep(p, kW, v, sp::Foot::kRight).dcm_offset_m;
+        for (int k = 0; k < 6; ++k) {
+            const sp::NominalStep n = sp::computeNominalStep(p, kW, v, stance);
+            const Eigen::Vector2d xi_T = sp::dcmAfter(xi, foot, kW, n.duration_s);
+            const Eigen::Vector2d next = foot + n.landing_m;
+            EXPECT_LT(((xi_T - next) - n.dcm_offset_m).norm(), 1e-12) << v.transpose();
+            foot = next;
+            xi = xi_T;
+            stance = sp::otherFoot(stance);
+        }
+    }
+}
