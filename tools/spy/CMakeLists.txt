@@ -4,4 +4,4 @@ target_include_directories(stride_spy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(stride_spy PUBLIC stride_lcmschema)
 
 add_executable(stride-spy src/main.cpp)
-target_link_libraries(stride-spy PRIVATE stride_spy PkgConfig::LCM)
+target_link_libraries(stride-spy PRIVATE stride_spy stride_netns PkgConfig::LCM)

@@ -513,7 +513,14 @@ TEST(Launcher, IsolatedRunsInItsOwnNetworkNamespace) {
     const std::string theirs =
         fs::read_symlink("/proc/" + std::to_string(s.launcher_pid) + "/ns/net").string();
     EXPECT_NE(mine, theirs);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    // nsexec joins the group's namespace: the spy sees its traffic there.
+    const auto spy = tt::run(tt::bin("stride-launch") + " nsexec --run " + l.run() + " -- " +
+                             tt::bin("stride-spy") + " --once -d 1 --json");
+    EXPECT_EQ(spy.exit_code, 0) << spy.err;
+    EXPECT_NE(spy.out.find("\"channel\": \"IMU\", \"type\": \"stride.imu_t\""), std::string::npos)
+        << spy.out;
+    ASSERT_TRUE(tt::waitFor(
+        [&] { return l.procLog("pub").find("published 100") != std::string::npos; }, 10.0));
     // Traffic stays inside: nothing reached this namespace ...
     EXPECT_TRUE(outside.messages().empty());
     // ... but the group's own logger got it all.
@@ -522,5 +529,51 @@ TEST(Launcher, IsolatedRunsInItsOwnNetworkNamespace) {
     const auto st = stride::logexport::computeLogStats(l.run() + "/log.lcmlog", &schema());
     ASSERT_TRUE(st.channels.count("IMU")) << l.output();
     EXPECT_EQ(st.channels.at("IMU").count, 100);
-    // nsexec runs a command in the group's namespace (while it runs): checked with status only.
+}
+
+TEST(Launcher, IsolatesByDefaultWithoutAMulticastRoute) {
+    const tt::TempDir tmp("launch_autoiso");
+    const std::string& dir = tmp.str();
+    // This test's own namespace: remove the route, as on a host without multicast.
+    ASSERT_EQ(std::system("ip route del 224.0.0.0/4 dev lo"), 0);
+    ASSERT_FALSE(sl::hasMulticastRoute());
+    Launcher l(dir, "group: auto\nprocesses:\n  - {name: a, exec: sleep 68}\n");
+    ASSERT_TRUE(l.waitState({"a"}, "running")) << l.output();
+    EXPECT_TRUE(l.status().isolated);
+    EXPECT_NE(l.output().find("no multicast route on this host"), std::string::npos) << l.output();
+    l.child().signal(SIGTERM);
+    EXPECT_EQ(l.child().wait(15.0), 0) << l.output();
+    // --no-isolated refuses nothing here (ttl=0), but LCM itself cannot start without a route.
+    Launcher m(dir, "group: host\nprocesses:\n  - {name: a, exec: sleep 69}\n", {"--no-isolated"});
+    EXPECT_EQ(m.child().wait(15.0), 1) << m.output();
+    EXPECT_NE(m.output().find("cannot open LCM"), std::string::npos) << m.output();
+}
+
+TEST(Launcher, StopGroupOnExitPropagatesTheExitCode) {
+    const tt::TempDir tmp("launch_exitcode");
+    const std::string& dir = tmp.str();
+    Launcher l(dir, R"(group: scenario
+processes:
+  - name: scenario
+    exec: "bash -c 'sleep 0.3; exit 3'"
+    stop_group_on_exit: true
+  - name: helper
+    exec: "sleep 70"
+)");
+    EXPECT_EQ(l.child().wait(15.0), 3) << l.output();
+    EXPECT_NE(l.output().find("[scenario] FAILED: exited with code 3"), std::string::npos)
+        << l.output();
+    EXPECT_TRUE(leftovers(l.child().pid()).empty());
+}
+
+TEST(Launcher, LcmUrlWithTtlIsRefusedOnTheHostNetwork) {
+    const tt::TempDir tmp("launch_ttl");
+    const std::string& dir = tmp.str();
+    Launcher l(dir,
+               "group: ttl\nenv: {LCM_DEFAULT_URL: \"udpm://239.255.76.67:7667?ttl=1\"}\n"
+               "processes:\n  - {name: a, exec: sleep 71}\n",
+               {"--no-isolated"});
+    EXPECT_EQ(l.child().wait(10.0), 2);
+    EXPECT_NE(l.output().find("has ttl=1: multicast could leave this host"), std::string::npos)
+        << l.output();
 }

@@ -349,12 +349,33 @@ int main(int argc, char** argv) {
     auto* stop = addClient("stop", "stop a process (or all); the launcher keeps running", true);
     auto* restart = addClient("restart", "stop then start a process (or all)", true);
     auto* shutdown = addClient("shutdown", "stop the whole group and end the launcher", false);
-    auto* nsexec = app.add_subcommand("nsexec",
-                                      "run CMD in the network namespace of a running "
-                                      "(isolated) group, e.g. stride-spy");
-    nsexec->add_option("-r,--run", run_flag, "run folder (default: STRIDE_RUN_DIR, runs/latest)");
-    nsexec->prefix_command();  // everything after the options is the command
+    // nsexec is parsed by hand (below): everything after its options is the command.
+    app.add_subcommand("nsexec",
+                       "[-r RUNDIR] [--] CMD...: run CMD in the network namespace of "
+                       "a running (isolated) group, e.g. stride-spy");
 
+    if (argc >= 2 && std::string(argv[1]) == "nsexec") {
+        int i = 2;
+        for (; i < argc; ++i) {
+            const std::string a = argv[i];
+            if ((a == "-r" || a == "--run") && i + 1 < argc) {
+                run_flag = argv[++i];
+            } else if (a.rfind("--run=", 0) == 0) {
+                run_flag = a.substr(6);
+            } else if (a == "--") {
+                ++i;
+                break;
+            } else {
+                break;
+            }
+        }
+        for (; i < argc; ++i) cmd.push_back(argv[i]);
+        if (cmd.empty()) {
+            std::cerr << "usage: stride-launch nsexec [-r RUNDIR] [--] CMD [ARGS...]\n";
+            return 2;
+        }
+        return cmdNsexec(run_flag, cmd);
+    }
     CLI11_PARSE(app, argc, argv);
 
     if (run->parsed()) {
@@ -373,15 +394,6 @@ int main(int argc, char** argv) {
             std::cerr << "stride-launch: bad group file: " << e.what() << "\n";
             return 2;
         }
-    }
-    if (nsexec->parsed()) {
-        cmd = nsexec->remaining();
-        if (!cmd.empty() && cmd.front() == "--") cmd.erase(cmd.begin());
-        if (cmd.empty()) {
-            std::cerr << "stride-launch nsexec: missing command\n";
-            return 2;
-        }
-        return cmdNsexec(run_flag, cmd);
     }
     for (auto* c : {status, start, stop, restart, shutdown})
         if (c->parsed()) return cmdClient(c->get_name(), target, run_flag, !no_wait, timeout);

@@ -11,6 +11,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <sstream>
 
+#include "stride/launcher/netns.hpp"
 #include "stride/lcmschema/codec.hpp"
 #include "stride/lcmschema/schema.hpp"
 #include "stride/spy/monitor.hpp"
@@ -180,6 +181,12 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         std::cerr << "stride-spy: " << e.what() << " (types are shown as fingerprints)\n";
     }
+    const char* env_url = std::getenv("LCM_DEFAULT_URL");
+    const std::string eff_url = !url.empty() ? url : (env_url && *env_url ? env_url : "udpm://");
+    if (eff_url.rfind("udpm://", 0) == 0 && !stride::launcher::hasMulticastRoute())
+        std::cerr << "stride-spy: warning: no multicast route in this network namespace; a group "
+                     "started by stride-launch runs in its own namespace: use "
+                     "`stride-launch nsexec stride-spy ...`\n";
     lcm::LCM lc(url);
     if (!lc.good()) {
         std::cerr << "stride-spy: cannot open LCM" << (url.empty() ? "" : " URL " + url)
