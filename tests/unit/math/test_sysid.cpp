@@ -20,6 +20,23 @@ std::vector<double> sortedPoleMagnitudes(const StateSpace& m) {
     return v;
 }
 
+// Relative frequency response error max_w |G_fit(jw) - G_true(jw)| / |G_true(jw)| over the band
+// the excitation covers.
+double maxResponseError(const StateSpace& fit, const StateSpace& truth) {
+    auto G = [](const StateSpace& m, double w) {
+        const Eigen::MatrixXcd sI =
+            std::complex<double>(0.0, w) * Eigen::MatrixXcd::Identity(m.states(), m.states()) -
+            m.A.cast<std::complex<double>>();
+        return (m.C.cast<std::complex<double>>() * sI.inverse() * m.B.cast<std::complex<double>>())(
+            0, 0);
+    };
+    double e = 0.0;
+    for (double w : {1.0, 3.0, 10.0, 16.0, 30.0, 60.0, 100.0, 236.0}) {
+        e = std::max(e, std::abs(G(fit, w) - G(truth, w)) / std::abs(G(truth, w)));
+    }
+    return e;
+}
+
 struct Data {
     std::vector<double> u, y;
 };
@@ -99,7 +116,11 @@ TEST(Sysid, RecoversPaperModelFromNoisyDataToAFewPercent) {
     const SecondOrderFit fit = fitSecondOrder(d.u, d.y, dt);
     ASSERT_TRUE(fit.has_continuous) << fit.continuous_error;
     const auto pm = sortedPoleMagnitudes(fit.continuous_model);
-    EXPECT_NEAR(pm[0], 16.77, 0.03 * 16.77);
+    // The model has a zero at -19.3 rad/s next to its slow pole (-16.77), so the slow pole alone is
+    // weakly identifiable (spread ~10 % over noise seeds at this noise level) while the frequency
+    // response, the fast pole and the DC gain are accurate to a few percent.
+    EXPECT_LT(maxResponseError(fit.continuous_model, paperSagittalModel()), 0.03);
+    EXPECT_NEAR(pm[0], 16.77, 0.15 * 16.77);
     EXPECT_NEAR(pm[1], 236.3, 0.05 * 236.3);
     const double g_fit = dcGain(fit.continuous_model)(0, 0);
     const double g_true = dcGain(paperSagittalModel())(0, 0);
