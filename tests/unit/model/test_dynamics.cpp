@@ -169,6 +169,10 @@ TEST(Dynamics, GravityInFrame) {
     const Eigen::Vector3d g = RobotModel::gravityInFrame(pitched);
     EXPECT_TRUE(g.isApprox(pitched.conjugate() * kG, 1e-15));
     EXPECT_GT(g.x(), 0.0);  // nose down: gravity points forwards in the trunk frame
+    const RobotModel m = RobotModel::fromUrdfFile(dataPath("test_tree.urdf"));
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(m.numDofs(), 0.3);
+    const Eigen::VectorXd z = Eigen::VectorXd::Zero(m.numDofs());
+    EXPECT_LT((m.inverseDynamics(2, q, z, z, pitched) - m.gravityTorques(2, q, g)).norm(), 1e-15);
 }
 
 TEST(FeedForwardTorques, CombinesTrunkInertiaWithWeightedSupportGravity) {

@@ -124,6 +124,13 @@ class RobotModel {
     Eigen::VectorXd inverseDynamics(int root, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                     const Eigen::VectorXd& qdd,
                                     const Eigen::Vector3d& gravity_in_root_m_s2) const;
+    /// Same with gravity from the root link's orientation in the world (z up, |g| = g_m_s2).
+    Eigen::VectorXd inverseDynamics(int root, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                    const Eigen::VectorXd& qdd,
+                                    const Eigen::Quaterniond& world_from_root,
+                                    double g_m_s2 = kStandardGravity_m_s2) const {
+        return inverseDynamics(root, q, qd, qdd, gravityInFrame(world_from_root, g_m_s2));
+    }
     /// Same, writing into `tau` (resized if needed).
     void inverseDynamics(int root, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                          const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_in_root_m_s2,
