@@ -160,6 +160,18 @@ std::string formatTuning(const LqrTuning& t) {
       << "  closed-loop poles with these PD gains: " << fmtPoles(t.pd_closed_loop_poles) << "\n"
       << "As gait gains (if u is the gait's corrective activation, u_a = g_P e_P + g_D e_D):\n"
       << "  g_P = " << -t.pd.kp << ", g_D = " << -t.pd.kd << " s\n";
+    // eq. (22) divides by 1 + Kd C B: when it is <= 0, or Kp has the destabilising sign at DC, the
+    // PD law reproduces K only through the instantaneous u -> d' feedthrough (C B != 0), which a
+    // filtered, delayed derivative does not have. Such gains need a different Q / R.
+    const double cb = (t.model.C * t.model.B)(0, 0);
+    const double loop = 1.0 + t.pd.kd * cb;
+    const double dc = math::dcGain(t.model)(0, 0);
+    if (loop <= 0.0 || t.pd.kp * dc < 0.0) {
+        s << "WARNING: 1 + Kd C B = " << loop << ", Kp * DC gain = " << t.pd.kp * dc
+          << ": these PD gains realise the LQR gain only through the direct u -> d' coupling and "
+             "feed d back with the destabilising sign; increase R (--u-scale < 1) or lower the "
+             "weight of the second state (--x-max) before using them.\n";
+    }
     return s.str();
 }
 
