@@ -15,9 +15,9 @@
 // contained it quiet, so the onset of a motion (seen by the detector a few samples late) never
 // reaches the estimate. Contributing samples are averaged with weight dt: a running mean of all
 // rest time so far, which turns into a first-order low-pass of time constant averaging_time_s once
-// that much rest time has been averaged (so the estimate keeps following slow drift and
-// temperature changes). While moving, the accumulated weight decays with forget_time_s, so a bias learned long
-// ago counts less against a new rest interval. Sudden changes: once a rest interval has averaged
+// that much rest time has been averaged (so the estimate keeps following slow drift). While
+// moving, the accumulated weight decays with forget_time_s, so a bias learned long ago counts
+// less against a new rest interval. Sudden changes: once a rest interval has averaged
 // change_test_time_s, its mean is compared with the estimate it started from; if they differ by
 // more than change_threshold_sigma standard deviations (from the noise seen at rest and both
 // averaging times) on any axis, the old estimate is dropped and the interval mean replaces it.
