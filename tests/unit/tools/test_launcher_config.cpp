@@ -154,6 +154,13 @@ TEST(LauncherConfig, ErrorsNameFileLineKeyAndReason) {
     }
 }
 
+TEST(LauncherConfig, ExampleGroupIsValid) {
+    const auto r = tt::run(tt::bin("stride-launch") + " check " + STRIDE_SOURCE_DIR +
+                           "/tools/launcher/examples/dummy.yaml --set PERIOD=0.1");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("sleep 0.1"), std::string::npos) << r.out;
+}
+
 TEST(LauncherConfig, Signals) {
     EXPECT_EQ(sl::parseSignal("SIGTERM"), SIGTERM);
     EXPECT_EQ(sl::parseSignal("term"), SIGTERM);

@@ -1,4 +1,4 @@
-// stride-launch: procman-like launcher of Stride process groups (see docs/tools.md).
+// stride-launch: procman-like launcher of Stride process groups (see tools/launcher/README.md).
 //   stride-launch run GROUP.yaml [--out RUNDIR] [--isolated|--no-isolated] [--duration S]
 //                                [--set KEY=VALUE]...
 //   stride-launch check GROUP.yaml [--set KEY=VALUE]...      validate, print the resolved group

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -211,6 +212,8 @@ int main(int argc, char** argv) {
         if (end > 0) wake = std::min(wake, end);
         const int timeout_ms = static_cast<int>(std::max<int64_t>(0, (wake - now) / 1000) + 1);
         if (lc.handleTimeout(std::min(timeout_ms, 100)) < 0) {
+            if (g_stop || errno == EINTR) continue;  // Ctrl-C interrupts the wait
+            if (tty && !once) std::cout << "\033[?25h" << std::flush;
             std::cerr << "stride-spy: LCM receive error\n";
             return 1;
         }

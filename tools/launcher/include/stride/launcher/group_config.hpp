@@ -2,7 +2,7 @@
 // Process group files of stride-launch (YAML), with ${VAR} expansion and --set overrides. Every
 // problem is reported as "FILE:LINE: KEY: REASON" before anything is started.
 //
-// Schema (see docs/tools.md):
+// Schema (see tools/launcher/README.md):
 //   group: NAME                       required, [A-Za-z0-9_.-]+
 //   vars: {NAME: VALUE, ...}          variables for ${NAME} (override with --set NAME=VALUE)
 //   env: {NAME: VALUE, ...}           environment of every process; LCM_DEFAULT_URL here is also
