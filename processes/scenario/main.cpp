@@ -20,10 +20,10 @@ using namespace stride;
 struct Event {
     int64_t t_us = 0;
     std::string kind;
-    walk_cmd_t walk;
-    sim_control_t sim;
-    calib_cmd_t calib;
-    nav_goal_t nav;
+    walk_cmd_t walk{};
+    sim_control_t sim{};
+    calib_cmd_t calib{};
+    nav_goal_t nav{};
 };
 
 void copy3(const std::vector<double>& v, double* out) { std::copy(v.begin(), v.end(), out); }
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
         node::Node n(opts);
         int64_t start_us = -1;
         std::size_t next = 0;
-        walk_cmd_t walk;
+        walk_cmd_t walk{};
         walk.walk = false;
         walk.source = "scenario:" + scenario_name;
         n.run([&](int64_t now) {

@@ -63,7 +63,7 @@ public:
         publishJointState(now_us);
         const auto& cmd = guard_.current(now_us);
         node_.setState(actuation::toString(guard_.mode()));
-        servo_cmd_t out;
+        servo_cmd_t out{};
         out.utime = now_us;
         out.source_utime = guard_.mode() == actuation::GuardMode::Commanded ? source_utime_ : 0;
         out.num_joints = static_cast<int32_t>(robot_.joint_names.size());
@@ -103,7 +103,7 @@ private:
 
     void onServoState(const servo_state_t& m) {
         const auto idx = node::mapJoints(robot_, m.name);
-        joint_state_t js;
+        joint_state_t js{};
         js.num_joints = static_cast<int32_t>(robot_.joint_names.size());
         js.name = robot_.joint_names;
         js.position_rad.assign(js.num_joints, 0.0);
@@ -133,7 +133,7 @@ private:
     node::RobotInfo robot_;
     actuation::CommandGuard guard_;
     actuation::ActuatorParams actuator_;
-    joint_state_t joint_state_;
+    joint_state_t joint_state_{};
     bool servo_state_ = false;
     int64_t source_utime_ = 0;
 };

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
         n.subscribe<step_plan_t>("STEP_PLAN", [&](const step_plan_t&) {}, checkPlan);
 
         const int nj = static_cast<int>(robot.joint_names.size());
-        joint_cmd_t cmd;
+        joint_cmd_t cmd{};
         cmd.num_joints = nj;
         cmd.name = robot.joint_names;
         cmd.position_rad = robot.halt_positions_rad;

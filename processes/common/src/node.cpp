@@ -127,6 +127,8 @@ void Node::run(const std::function<void(int64_t)>& tick) {
 
 bool shouldStop(bool requested) { return requested || g_signal_stop != 0; }
 
+bool Node::stopRequested() const { return shouldStop(stop_requested_); }
+
 void Node::doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us) {
     if (window_start_us_ < 0) window_start_us_ = now_us;
     const int64_t start = monoUs();

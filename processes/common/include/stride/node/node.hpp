@@ -73,6 +73,15 @@ public:
     lcm::LCM& lcm() { return *lcm_; }
     // Handles every queued message without blocking (for start-up phases outside run()).
     void drain();
+    // Handles at most one message, waiting up to timeout_ms; >0 handled, 0 timeout.
+    int handleOne(int timeout_ms) { return lcm_->handleTimeout(timeout_ms); }
+    // For loops that own their schedule (the simulator is the lockstep clock master): runs one
+    // tick with the same timing statistics and PROC_STATUS as run().
+    void runTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us) {
+        doTick(tick, now_us, deadline_us);
+    }
+    // True once SIGINT/SIGTERM arrived or stop() was called.
+    bool stopRequested() const;
     // Counts a rejected input and prints the first few occurrences of each kind.
     void reject(const std::string& channel, const std::string& reason);
 
