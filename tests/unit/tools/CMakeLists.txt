@@ -60,10 +60,13 @@ add_dependencies(test_launcher_config stride-launch)
 
 # Network tests: every test case runs in its own private network namespace (the emulator is
 # used for test discovery and for running each case).
+# Discovery at ctest time (PRE_TEST): building must not need the right to create namespaces.
 set(CMAKE_CROSSCOMPILING_EMULATOR ${_netns})
+set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
 stride_add_gtest(NAME test_tools_net SOURCES test_tools_net.cpp
                  DEPS stride_launcher stride_logexport stride_lcmtypes yaml-cpp TIMEOUT 60
                  LABELS "unit;netns")
+unset(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE)
 unset(CMAKE_CROSSCOMPILING_EMULATOR)
 target_compile_definitions(test_tools_net PRIVATE STRIDE_LCM_SCHEMA_DIR="${STRIDE_LCM_SCHEMA_DIR}")
 add_dependencies(test_tools_net stride-launch stride-spy stride_test_publisher)

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <stride/group_status_t.hpp>
 #include <thread>
 
@@ -410,6 +411,14 @@ TEST(Launcher, LoggerStartsFirstStopsLastAndKeepsEveryMessage) {
     }
     EXPECT_EQ(seqs.size(), 600u);
     EXPECT_EQ(*seqs.rbegin(), 599);
+    // CSV export of the lcm-logger log: one row per message, seq in its column.
+    std::ostringstream csv;
+    const auto res = stride::logexport::exportCsv(log, "IMU", schema(), csv);
+    EXPECT_EQ(res.rows, 600);
+    EXPECT_EQ(res.columns.at(1), "seq");
+    EXPECT_EQ(csv.str().substr(0, csv.str().find('\n')),
+              "log_utime,utime,seq,gyro_rad_s[0],gyro_rad_s[1],gyro_rad_s[2],accel_m_s2[0],"
+              "accel_m_s2[1],accel_m_s2[2],temperature_c");
     // GROUP_STATUS went into the log as well, including the final state.
     ASSERT_TRUE(st.channels.count("GROUP_STATUS"));
     EXPECT_EQ(st.channels.at("GROUP_STATUS").type, "stride.group_status_t");

@@ -673,7 +673,8 @@ struct Supervisor::Impl {
 
     int pollTimeoutMs() const {
         const TimePoint now = Clock::now();
-        double t = opt.status_period_s;
+        // Next 1 Hz status publication.
+        double t = std::max(0.0, opt.status_period_s - secondsBetween(last_status, now));
         for (const auto& p : procs) {
             if (p.state == ProcState::Stopping) t = std::min(t, 0.02);
             if (p.state == ProcState::Backoff)
