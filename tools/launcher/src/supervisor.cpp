@@ -396,15 +396,13 @@ struct Supervisor::Impl {
         int status = 0;
         pid_t pid;
         while ((pid = waitpid(-1, &status, WNOHANG)) > 0) {
-            bool mine = false;
+            // Not one of ours: an orphan of some tree, re-parented to us (child subreaper).
             for (auto& p : procs) {
                 if (p.pid == pid) {
                     onExit(p, status);
-                    mine = true;
                     break;
                 }
             }
-            (void)mine;  // else: an orphan of some tree, re-parented to us (subreaper)
         }
     }
 
