@@ -283,8 +283,7 @@ struct World::Impl {
         si.m_restitution = 0.0;
         si.m_linearSlop = s.linear_slop_m;
         si.m_warmstartingFactor = s.warmstarting_factor;
-        si.m_leastSquaresResidualThreshold =
-            0.0;  // always all iterations: fixed cost, deterministic
+        si.m_leastSquaresResidualThreshold = s.residual_threshold;
         si.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_SIMD;
 
         const int n_links = static_cast<int>(desc.bodies.size()) - 1;
@@ -801,7 +800,12 @@ std::vector<ServoReading> World::servos() const {
         const int link = s.joint_body[j] - 1;
         out[j].position_rad = ServoModel::quantize(s.servo_params[j], s.mb().getJointPos(link));
         out[j].velocity_rad_s = s.mb().getJointVel(link);
+        // From the motor current: the drive torque less the back-EMF share at this speed.
         out[j].torque_nm = s.efforts[j].motor_torque_nm;
+        if (s.commands[j].torque_enabled) {
+            out[j].torque_nm -=
+                ServoModel::backEmfDamping(s.servo_params[j]) * out[j].velocity_rad_s;
+        }
         out[j].temperature_c = s.temperatures_c[j];
     }
     return out;

@@ -24,13 +24,16 @@ namespace stride::sim {
 
 struct SolverParams {
     double time_step_s = 0.001;  // one fixed Bullet step per World::step()
-    int solver_iterations = 60;  // sequential-impulse iterations per step
+    int solver_iterations = 50;  // sequential-impulse iterations per step
     double contact_erp = 0.2;    // share of the penetration removed per step (m_erp2; split
                                  // impulse does nothing for multibodies)
     double friction_erp = 0.2;
     double joint_limit_erp = 0.2;  // m_erp, used by the joint limit constraints
     double linear_slop_m = 1e-4;   // penetration tolerated without correction
     double warmstarting_factor = 0.85;
+    // Solver stops early once the squared velocity residual is below this (0: always all
+    // iterations). Still deterministic: the same state gives the same number of iterations.
+    double residual_threshold = 0.0;
     double link_linear_damping = 0.0;  // btMultiBody air drag; Bullet's default is 0.04
     double link_angular_damping = 0.0;
     double max_joint_velocity_rad_s = 50.0;  // Bullet's per-coordinate safety clamp
@@ -102,6 +105,7 @@ class World {
     void setServoCommand(const std::vector<ServoCommand>& commands);
     void setServoCommand(std::size_t joint, const ServoCommand& command);
     void setBatteryVoltage(double volts);
+    double batteryVoltage() const;
 
     // Advances by one fixed step (SolverParams::time_step_s), or n of them.
     void step();
@@ -110,8 +114,8 @@ class World {
     std::int64_t stepCount() const;
     double timeStep_s() const;
 
-    // Readings after the last step (servos: encoder position, velocity, motor torque estimate,
-    // winding temperature; IMU: one sample per step).
+    // Readings after the last step (servos: encoder position, velocity, torque estimate from the
+    // motor current (drive torque less back-EMF), winding temperature; IMU: one sample per step).
     std::vector<ServoReading> servos() const;
     ImuReading imu() const;
     ImuModel& imuModel();
