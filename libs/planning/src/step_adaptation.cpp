@@ -8,6 +8,7 @@ namespace stride::planning {
 namespace {
 enum Var { kUx = 0, kUy = 1, kTau = 2, kBx = 3, kBy = 4, kNumVars = 5 };
 constexpr double kBoundTol = 1e-9;
+constexpr double kMultiplierTol = 1e-9;
 }  // namespace
 
 StepAdaptationQp::StepAdaptationQp(const StepAdaptationParams& params, const StepLimits& limits,
@@ -32,7 +33,9 @@ const StepAdaptationResult& StepAdaptationQp::solve(const StepAdaptationInput& i
     r = StepAdaptationResult{};
 
     // Duration bounds: never in the past, lifted when the step is overdue.
-    const double t_earliest = t + params_.min_time_to_touchdown_s;
+    double t_earliest = t + params_.min_time_to_touchdown_s;
+    if (in.previous_step_duration_s > t && in.previous_step_duration_s < t_earliest)
+        t_earliest = in.previous_step_duration_s;
     double t_lo = std::max(limits_.step_duration_min_s, t_earliest);
     double t_hi = limits_.step_duration_max_s;
     if (!params_.timing_adaptation_enabled) {
@@ -95,17 +98,27 @@ const StepAdaptationResult& StepAdaptationQp::solve(const StepAdaptationInput& i
     r.offset_error_m = r.dcm_offset_m - nom.dcm_offset_m;
     r.nominal_offset_met = r.offset_error_m.cwiseAbs().maxCoeff() <= params_.offset_tolerance_m;
 
+    // A bound counts as hit when the solution is on it and it is binding (nonzero multiplier):
+    // a nominal value that merely coincides with a bound (e.g. T_nom = t + margin on the last
+    // cycle of an undisturbed step) is not reported.
+    const auto binding = [&](int var) {
+        return st == math::QpStatus::kOptimal && std::abs(qp_result_.y_bound[var]) > kMultiplierTol;
+    };
     const auto at = [](double v, double b) {
         return std::abs(v - b) <= kBoundTol * (1 + std::abs(b));
     };
-    r.length_at_bound = at(r.landing_local_m.x(), limits_.step_length_min_m) ||
-                        at(r.landing_local_m.x(), limits_.step_length_max_m);
-    r.width_at_min = at(std::abs(r.landing_local_m.y()), limits_.step_width_min_m);
-    r.width_at_max = at(std::abs(r.landing_local_m.y()), limits_.step_width_max_m);
-    r.duration_at_min = at(r.step_duration_s, limits_.step_duration_min_s);
-    r.duration_at_max = at(r.step_duration_s, limits_.step_duration_max_s);
-    r.duration_at_elapsed =
+    const bool ux_bound = binding(kUx), uy_bound = binding(kUy);
+    const bool tau_bound = params_.timing_adaptation_enabled && binding(kTau);
+    r.length_at_bound = ux_bound && (at(r.landing_local_m.x(), limits_.step_length_min_m) ||
+                                     at(r.landing_local_m.x(), limits_.step_length_max_m));
+    r.width_at_min = uy_bound && at(std::abs(r.landing_local_m.y()), limits_.step_width_min_m);
+    r.width_at_max = uy_bound && at(std::abs(r.landing_local_m.y()), limits_.step_width_max_m);
+    const bool at_elapsed =
         t_earliest > limits_.step_duration_min_s && at(r.step_duration_s, t_earliest);
+    r.duration_at_elapsed = tau_bound && at_elapsed;
+    r.duration_at_min =
+        tau_bound && !at_elapsed && at(r.step_duration_s, limits_.step_duration_min_s);
+    r.duration_at_max = tau_bound && at(r.step_duration_s, limits_.step_duration_max_s);
     return r;
 }
 

@@ -49,6 +49,7 @@ void DcmStepPlanner::beginStep(double time_s, Foot stance, const Eigen::Vector2d
     plan_.touchdown_time_s = time_s + plan_.nominal.duration_s;
     plan_.landing_world_m = plan_.stance.toWorld(plan_.nominal.landing_m);
     plan_.adaptation = StepAdaptationResult{};
+    first_cycle_of_step_ = true;
     swing_.start(Eigen::Vector3d(liftoff_world_m.x(), liftoff_world_m.y(), 0.0));
     plan_.swing = swing_.state();
 }
@@ -63,7 +64,9 @@ const StepPlan& DcmStepPlanner::update(double time_s, const Eigen::Vector2d& dcm
     in.dcm_local_m = plan_.stance.toLocal(dcm_world_m);
     in.stance = plan_.stance_foot;
     in.nominal = plan_.nominal;
+    in.previous_step_duration_s = first_cycle_of_step_ ? -1.0 : plan_.adaptation.step_duration_s;
     plan_.adaptation = qp_.solve(in);
+    first_cycle_of_step_ = false;
     plan_.touchdown_time_s = plan_.step_start_time_s + plan_.adaptation.step_duration_s;
     plan_.landing_world_m = plan_.stance.toWorld(plan_.adaptation.landing_local_m);
     if (params_.swing.enabled) {

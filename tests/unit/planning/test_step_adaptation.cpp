@@ -127,6 +127,20 @@ TEST(StepAdaptation, TauLowerBoundLateInStep) {
             EXPECT_TRUE(r.duration_at_min);
         }
     }
+    // A touchdown already planned less than one margin ahead is not postponed by the margin
+    // (1 kHz control with a 5 ms margin would otherwise never land).
+    {
+        sp::StepAdaptationInput late;
+        late.time_in_step_s = 0.347;
+        late.previous_step_duration_s = 0.35;
+        late.dcm_local_m = nominalDcm(n, 0.347);
+        late.stance = sp::Foot::kLeft;
+        late.nominal = n;
+        const sp::StepAdaptationResult& rl = qp.solve(late);
+        EXPECT_NEAR(rl.step_duration_s, 0.35, 1e-9);
+        late.previous_step_duration_s = -1.0;  // without the previous plan: t + margin
+        EXPECT_NEAR(qp.solve(late).step_duration_s, 0.352, 1e-9);
+    }
     // Past T_max: the upper bound is lifted, landing as soon as possible, flagged.
     sp::StepAdaptationInput in;
     in.time_in_step_s = 0.85;

@@ -88,6 +88,7 @@ class DcmStepPlanner {
     StepPlan plan_;
     Eigen::Vector2d velocity_m_s_ = Eigen::Vector2d::Zero();
     double next_heading_rad_ = 0.0;
+    bool first_cycle_of_step_ = true;
 };
 
 }  // namespace stride::planning
