@@ -1,5 +1,5 @@
 # The full process group in simulation, lockstep (deterministic, faster than real time).
-# Variables: ${BIN} (build/bin), ${ROOT} (source tree), ${RUN_DIR} (run folder), ${SCENARIO}.
+# Built-in variables: ${BIN} (build/bin), ${ROOT} (source tree), ${RUNDIR} (run folder), ${SCENARIO}.
 group: sim
 env:
   LCM_DEFAULT_URL: "udpm://239.255.76.67:7667?ttl=0"
@@ -8,7 +8,7 @@ vars:
   ROBOT: "${ROOT}/config/robots/kid"
   CLOCK: sim
   SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
-  COMMON: "--config ${CONFIG} --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUN_DIR}"
+  COMMON: "--config ${CONFIG} --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
 logger: {enabled: true, channels: ".*"}
 processes:
   - name: sim

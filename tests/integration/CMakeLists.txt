@@ -1,0 +1,13 @@
+# Simulator-in-the-loop tests: every test binary runs inside its own private network namespace
+# (tools/netns/stride-netns), so parallel tests never hear each other and nothing leaves loopback.
+set(_netns ${STRIDE_SOURCE_DIR}/tools/netns/stride-netns)
+file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(_t ${_tests})
+  get_filename_component(_n ${_t} NAME_WE)
+  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes PkgConfig::LCM
+                   LABELS integration TIMEOUT 600)
+  set_target_properties(integration_${_n} PROPERTIES CROSSCOMPILING_EMULATOR ${_netns})
+  # The group's programs must be built before the test runs.
+  add_dependencies(integration_${_n} stride-sim stride-servo-driver stride-state-estimator
+                   stride-step-planner stride-walking-control stride-scenario stride-launch stride-fuzz)
+endforeach()

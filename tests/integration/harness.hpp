@@ -1,0 +1,61 @@
+#pragma once
+// Simulator-in-the-loop test harness: runs the real process group under the real launcher (and
+// lcm-logger) in lockstep, inside the test's private network namespace, and reads the log.
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "log_reader.hpp"
+
+namespace stride::testing {
+
+inline std::string sourceDir() { return STRIDE_SOURCE_DIR; }
+inline std::string binDir() { return std::string(STRIDE_BINARY_DIR) + "/bin"; }
+
+struct GroupRun {
+    std::string dir;
+    int exit_code = -1;
+    std::string logPath() const { return dir + "/log.lcmlog"; }
+    std::string launcherLog() const { return dir + "/launcher.out"; }
+};
+
+// Exit status of a shell command (127 etc. as the shell reports).
+inline int shell(const std::string& cmd) {
+    const int r = std::system(cmd.c_str());
+    if (r == -1) return -1;
+    return WIFEXITED(r) ? WEXITSTATUS(r) : 128 + WTERMSIG(r);
+}
+
+inline std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Runs config/groups/<group>.yaml with the given scenario (a file under config/scenarios or a
+// path) into <build>/test-runs/<name>, in the foreground, until the scenario ends.
+inline GroupRun runGroup(const std::string& name, const std::string& scenario,
+                         const std::vector<std::string>& sets = {},
+                         const std::string& group = "sim") {
+    GroupRun run;
+    run.dir = std::string(STRIDE_BINARY_DIR) + "/test-runs/" + name;
+    std::filesystem::remove_all(run.dir);
+    std::filesystem::create_directories(run.dir);
+    std::string scen = scenario;
+    if (scen.find('/') == std::string::npos) scen = sourceDir() + "/config/scenarios/" + scen + ".yaml";
+    std::string cmd = binDir() + "/stride-launch run " + sourceDir() + "/config/groups/" + group +
+                      ".yaml --out " + run.dir + " --set SCENARIO=" + scen;
+    for (const auto& s : sets) cmd += " --set '" + s + "'";
+    cmd += " > " + run.launcherLog() + " 2>&1";
+    run.exit_code = shell(cmd);
+    return run;
+}
+
+}  // namespace stride::testing
