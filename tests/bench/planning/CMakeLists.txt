@@ -1,0 +1,1 @@
+stride_add_benchmark(NAME bench_planning SOURCES bench_planning.cpp DEPS stride_planning)
