@@ -85,7 +85,8 @@ double ServoModel::friction(const ServoParams& p, double qd_rad_s) {
 }
 
 ServoEffort ServoModel::evaluate(const ServoParams& p, const ServoCommand& cmd, double q_meas_rad,
-                                 double qd_rad_s, double battery_voltage_v) {
+                                 double qd_rad_s, double battery_voltage_v,
+                                 double max_stiffness_nm_rad) {
     ServoEffort e;
     const double beta = std::exp(-std::abs(qd_rad_s) / p.stribeck_velocity_rad_s);
     // At rest the full breakaway (static) friction is available to hold the joint.
@@ -94,8 +95,9 @@ ServoEffort ServoModel::evaluate(const ServoParams& p, const ServoCommand& cmd, 
     if (cmd.torque_enabled) {
         const double tau_max = maxTorque(p, battery_voltage_v);
         // eq. (1), saturated by the driver at full duty.
-        const double tau = p.torque_constant_nm_per_rad_v * battery_voltage_v * cmd.p_gain *
-                           (cmd.position_rad - q_meas_rad);
+        const double stiffness = std::min(
+            p.torque_constant_nm_per_rad_v * battery_voltage_v * cmd.p_gain, max_stiffness_nm_rad);
+        const double tau = stiffness * (cmd.position_rad - q_meas_rad);
         e.motor_torque_nm = std::clamp(tau, -tau_max, tau_max);
         // Torque-speed line: back-EMF of the driven motor, tau_max at rest, 0 at no-load speed.
         resist += backEmfDamping(p) * std::abs(qd_rad_s);

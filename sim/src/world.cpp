@@ -150,6 +150,7 @@ struct World::Impl {
     std::vector<ServoCommand> commands;
     std::vector<ServoEffort> efforts;
     std::vector<double> temperatures_c;
+    std::vector<double> max_stiffness;  // numerical cap per joint (SolverParams)
     double battery_v = 15.0;
     ImuModel imu;
     ImuReading imu_reading;
@@ -254,7 +255,31 @@ struct World::Impl {
             foot_in_body[static_cast<std::size_t>(f)] = ff.body_to_frame;
         }
         for (const auto& b : desc.bodies) inertial.push_back(inertialFrame(b));
+        computeStiffnessLimits();
         terrain = params.terrain;
+    }
+
+    // Lower bound of the inertia a joint moves about its axis, whatever the other joints do: the
+    // child link about the axis, plus every deeper link's smallest principal moment.
+    void computeStiffnessLimits() {
+        max_stiffness.assign(joint_body.size(), std::numeric_limits<double>::infinity());
+        const double factor = params.solver.servo_stiffness_limit;
+        if (!(factor > 0.0)) return;
+        for (std::size_t j = 0; j < joint_body.size(); ++j) {
+            const int jb = joint_body[j];
+            const Body& child = desc.bodies[static_cast<std::size_t>(jb)];
+            const Eigen::Vector3d& a = child.axis;
+            const Eigen::Vector3d c_perp = child.com_m - child.com_m.dot(a) * a;
+            double i_min = a.dot(child.inertia_kg_m2 * a) + child.mass_kg * c_perp.squaredNorm();
+            for (std::size_t b = 1; b < desc.bodies.size(); ++b) {
+                int up = desc.bodies[b].parent;
+                while (up > 0 && up != jb) up = desc.bodies[static_cast<std::size_t>(up)].parent;
+                if (up != jb) continue;
+                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(desc.bodies[b].inertia_kg_m2);
+                i_min += es.eigenvalues().minCoeff();
+            }
+            max_stiffness[j] = factor * i_min / (dt * dt);
+        }
     }
 
     // ---- scene construction -------------------------------------------------------------
@@ -605,8 +630,8 @@ struct World::Impl {
             const ServoParams& p = servo_params[j];
             const double q = m.getJointPos(link);
             const double qd = m.getJointVel(link);
-            const ServoEffort e =
-                ServoModel::evaluate(p, commands[j], ServoModel::quantize(p, q), qd, battery_v);
+            const ServoEffort e = ServoModel::evaluate(p, commands[j], ServoModel::quantize(p, q),
+                                                       qd, battery_v, max_stiffness[j]);
             m.addJointTorque(link, e.motor_torque_nm);
             scene->friction_motors[j]->setMaxAppliedImpulse(e.resist_torque_nm * dt);
             efforts[j] = e;

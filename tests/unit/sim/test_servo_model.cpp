@@ -158,3 +158,40 @@ TEST(ServoInWorld, TorqueOffIsLimpAndTheRobotFalls) {
     EXPECT_TRUE(w.truth().fallen);
     for (const auto& r : w.servos()) EXPECT_EQ(r.torque_nm, 0.0);
 }
+
+TEST(ServoInWorld, HighestFirmwareGainStaysStableOnALightFoot) {
+    // p_gain 254 on the ankles (foot in the air): the stiffness cap keeps the explicit servo
+    // spring stable where the real servo's rotor inertia would. With the encoder step the servos
+    // buzz by a tick or two (as real ones do at such gains); without it they are still.
+    for (const bool quantised : {true, false}) {
+        WorldParams p = kidParams();
+        if (!quantised) {
+            for (auto& s : p.servos) s.position_resolution_rad = 0.0;
+        }
+        World w(p);
+        w.holdTrunk(true, Eigen::Vector3d(0, 0, 1.0), Eigen::Vector3d::Zero());
+        auto cmd = stride::sim::test::kidConfig().haltCommands();
+        for (auto& c : cmd) c.p_gain = 254.0;
+        w.setServoCommand(cmd);
+        w.step(1000);
+        double vmax = 0.0, emax = 0.0;
+        for (int i = 0; i < 1000; ++i) {
+            w.step();
+            const Truth t = w.truth();
+            for (std::size_t j = 0; j < cmd.size(); ++j) {
+                vmax = std::max(vmax, std::abs(t.joint_vel_rad_s[j]));
+                emax = std::max(emax, std::abs(t.joint_pos_rad[j] - cmd[j].position_rad));
+            }
+        }
+        EXPECT_LT(emax, quantised ? 0.01 : 0.002) << quantised;
+        EXPECT_LT(vmax, quantised ? 2.0 : 1e-3) << quantised;
+    }
+    // Normal gains are never capped: the torque is exactly eq. (1).
+    const ServoParams p = legServoParams();
+    EXPECT_DOUBLE_EQ(ServoModel::evaluate(p, ServoCommand{0.01, 32.0, true}, 0.0, 0.0, 15.0, 1e9)
+                         .motor_torque_nm,
+                     0.196 * 15.0 * 32.0 * 0.01);
+    EXPECT_DOUBLE_EQ(ServoModel::evaluate(p, ServoCommand{0.01, 32.0, true}, 0.0, 0.0, 15.0, 50.0)
+                         .motor_torque_nm,
+                     0.5);
+}

@@ -10,6 +10,7 @@
 
 #include "stride/sim/types.hpp"
 
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -55,8 +56,12 @@ class ServoModel {
     static double quantize(const ServoParams& p, double q_rad);
 
     // Torques for one control tick, from the encoder position q_meas and the true velocity.
-    static ServoEffort evaluate(const ServoParams& p, const ServoCommand& cmd, double q_meas_rad,
-                                double qd_rad_s, double battery_voltage_v);
+    // max_stiffness_nm_rad caps K_c * V_B * K_p: a numerical safeguard the simulator sets per
+    // joint (see SolverParams::servo_stiffness_limit), infinite by default.
+    static ServoEffort evaluate(
+        const ServoParams& p, const ServoCommand& cmd, double q_meas_rad, double qd_rad_s,
+        double battery_voltage_v,
+        double max_stiffness_nm_rad = std::numeric_limits<double>::infinity());
 
     // Friction of eq. (2) alone, signed, as a function of velocity (for tests and plots).
     static double friction(const ServoParams& p, double qd_rad_s);

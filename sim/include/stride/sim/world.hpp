@@ -37,6 +37,12 @@ struct SolverParams {
     double link_linear_damping = 0.0;  // btMultiBody air drag; Bullet's default is 0.04
     double link_angular_damping = 0.0;
     double max_joint_velocity_rad_s = 50.0;  // Bullet's per-coordinate safety clamp
+    // The servo spring is explicit, so a joint whose moved inertia I is small goes unstable once
+    // K_c V_B K_p dt^2 / I nears 2 (the real servo's rotor inertia, which Bullet cannot model,
+    // prevents that). Stiffness is capped at this factor times I_min / dt^2, with I_min a lower
+    // bound of the inertia the joint moves. With 1.0 only the ankles above p_gain ~130 are
+    // affected; 0 disables the cap.
+    double servo_stiffness_limit = 1.0;
 };
 
 struct ContactParams {
