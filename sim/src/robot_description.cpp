@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <sstream>
 
 namespace stride::sim {
@@ -207,6 +208,9 @@ const Frame& RobotDescription::frame(const std::string& link) const {
 }
 
 RobotDescription parseRobotDescription(const std::string& urdf_xml, const std::string& origin) {
+    // console_bridge's output handler is process-global: one parse at a time.
+    static std::mutex parse_mutex;
+    const std::lock_guard<std::mutex> lock(parse_mutex);
     CaptureHandler capture;
     console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
     console_bridge::useOutputHandler(&capture);

@@ -602,7 +602,9 @@ struct World::Impl {
         imu_point_vel = imuPointVelocity();
         for (auto& e : efforts) e = ServoEffort{};
         feet_contact = {};
+        const std::int64_t seq = imu_reading.seq;  // the sensor keeps counting across resets
         imu_reading = ImuReading{};
+        imu_reading.seq = seq;
         imu_reading.time_s = static_cast<double>(steps) * dt;
         imu_reading.temperature_c = imu.temperature();
     }

@@ -65,7 +65,7 @@ servo:
       thermal_time_constant_s: 200.0
   ambient_temperature_c: 25.0
 
-# Halt pose: bent knees, hip and ankle pitch compensating so the feet are flat and the trunk is
+# Halt pose (also the simulator's initial pose): bent knees, hip and ankle pitch compensating so the feet are flat and the trunk is
 # upright (ankle below hip), a slightly wide stance, arms down with the elbows a little bent.
 # p_gains are full_p_gain times the igus halt efforts (arm 0.2, hip yaw 0.65, hip roll 0.8,
 # hip pitch 0.8, knee 0.8, ankle pitch 1.0, ankle roll 0.65).
