@@ -41,26 +41,31 @@ benchmark::Counter percentOfPeriod() {
                                                     benchmark::Counter::kInvert);
 }
 
-// Inputs seen by the step QP: undisturbed and pushed DCMs over a step, both stances, 1 m/s and
-// in place, so the active set varies between calls as in a control loop.
+// Inputs seen by the step QP in a control loop: consecutive cycles of a step (DCM evolving
+// along the LIPM solution), one disturbance per step episode (none, or a push of up to 15 cm
+// of DCM error), both stances, 1 m/s and in place.
 std::vector<sp::StepAdaptationInput> stepInputs() {
     std::vector<sp::StepAdaptationInput> in;
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> U(-1, 1);
     const double w = sp::LipmParams{}.omega();
     sp::NominalStepParams np;
-    for (double v : {1.0, 0.0}) {
-        for (sp::Foot st : {sp::Foot::kLeft, sp::Foot::kRight}) {
-            const sp::NominalStep n = sp::computeNominalStep(np, w, {v, 0.0}, st);
-            for (int k = 0; k < 64; ++k) {
-                sp::StepAdaptationInput x;
-                x.time_in_step_s = n.duration_s * k / 64.0;
-                x.dcm_local_m =
-                    (n.landing_m + n.dcm_offset_m) / n.tau * std::exp(w * x.time_in_step_s);
-                if (k % 2) x.dcm_local_m += 0.15 * Eigen::Vector2d(U(rng), U(rng));
-                x.stance = st;
-                x.nominal = n;
-                in.push_back(x);
+    for (int episode = 0; episode < 4; ++episode) {
+        for (double v : {1.0, 0.0}) {
+            for (sp::Foot st : {sp::Foot::kLeft, sp::Foot::kRight}) {
+                const sp::NominalStep n = sp::computeNominalStep(np, w, {v, 0.0}, st);
+                const Eigen::Vector2d push = episode == 0
+                                                 ? Eigen::Vector2d::Zero()
+                                                 : Eigen::Vector2d(0.15 * U(rng), 0.15 * U(rng));
+                for (int k = 0; k < 40; ++k) {
+                    sp::StepAdaptationInput x;
+                    x.time_in_step_s = 0.2 * k / 40.0;
+                    x.dcm_local_m = ((n.landing_m + n.dcm_offset_m) / n.tau + push) *
+                                    std::exp(w * x.time_in_step_s);
+                    x.stance = st;
+                    x.nominal = n;
+                    in.push_back(x);
+                }
             }
         }
     }
@@ -95,11 +100,14 @@ void BM_StepQpSolve(benchmark::State& state) {
     const auto inputs = stepInputs();
     sp::StepAdaptationQp qp({}, sp::StepLimits{}, sp::LipmParams{}.omega());
     std::size_t i = 0;
+    long iterations = 0, solves = 0;
     for (auto _ : state) {
         if (!warm) qp.resetWarmStart();
-        benchmark::DoNotOptimize(qp.solve(inputs[i]).tau);
+        iterations += qp.solve(inputs[i]).qp_iterations;
+        ++solves;
         i = (i + 1) % inputs.size();
     }
+    state.counters["qp_iterations"] = static_cast<double>(iterations) / std::max(solves, 1L);
     state.counters["pct_of_5ms"] = percentOfPeriod();
     state.SetLabel(warm ? "warm start (planner default)" : "cold start");
 }
@@ -129,7 +137,8 @@ void BM_PlannerCycle(benchmark::State& state) {
         if (k % 60 == 0)
             planner.reset(0.0, sp::Foot::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0, {1.0, 0.0});
         const Eigen::Vector2d xi =
-            Eigen::Vector2d(0.0, 0.1) + inputs[static_cast<std::size_t>(k % 64)].dcm_local_m;
+            Eigen::Vector2d(0.0, 0.1) +
+            inputs[static_cast<std::size_t>(k % 40 + 40 * ((k / 60) % 4))].dcm_local_m;
         benchmark::DoNotOptimize(planner.update(t, xi, {1.0, 0.0}).touchdown_time_s);
         ++k;
     }
