@@ -1,6 +1,10 @@
 # Simulator-in-the-loop tests: every test binary runs inside its own private network namespace
 # (tools/netns/stride-netns), so parallel tests never hear each other and nothing leaves loopback.
 set(_netns ${STRIDE_SOURCE_DIR}/tools/netns/stride-netns)
+# Counts every message on the live network (receiver of the replay test).
+add_executable(stride-lcm-count lcm_count.cpp)
+target_link_libraries(stride-lcm-count PRIVATE PkgConfig::LCM)
+
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(_t ${_tests})
   get_filename_component(_n ${_t} NAME_WE)
@@ -9,5 +13,5 @@ foreach(_t ${_tests})
   set_target_properties(integration_${_n} PROPERTIES CROSSCOMPILING_EMULATOR ${_netns})
   # The group's programs must be built before the test runs.
   add_dependencies(integration_${_n} stride-sim stride-servo-driver stride-state-estimator
-                   stride-step-planner stride-walking-control stride-scenario stride-launch stride-fuzz)
+                   stride-step-planner stride-walking-control stride-scenario stride-launch stride-fuzz stride-lcm-count)
 endforeach()

@@ -94,15 +94,22 @@ TEST(Group, StandsTenSecondsLogsEveryChannelAtRateAndReplays) {
         EXPECT_EQ(status.at(p).back().rejected_total, 0) << p << " rejected inputs in a clean run";
     }
 
-    // Replay: play the log into a fresh namespace and record it there; every message arrives.
-    const std::string replay = run.dir + "/replay.lcmlog";
-    const std::string cmd = sourceDir() + "/tools/netns/stride-netns bash -c 'lcm-logger -q -f " + replay +
-                            " & L=$!; sleep 0.5; lcm-logplayer -s 4 " + run.logPath() +
-                            "; sleep 1; kill -INT $L; wait $L'";
+    // Replay: lcm-logplayer plays the log into a fresh network namespace where a receiver with
+    // an unbounded queue counts every message per channel.
+    const std::string counts = run.dir + "/replay-counts.txt";
+    const std::string cmd = sourceDir() + "/tools/netns/stride-netns bash -c 'nice -n -10 " + binDir() +
+                            "/stride-lcm-count 3 > " + counts + " & C=$!; sleep 0.5; lcm-logplayer " +
+                            run.logPath() + " && wait $C'";
     ASSERT_EQ(shell(cmd), 0);
-    LogReader replayed(replay);
+    std::map<std::string, long> received;
+    {
+        std::istringstream in(readFile(counts));
+        std::string ch;
+        long n;
+        while (in >> ch >> n) received[ch] = n;
+    }
     for (const auto& ch : log.channels()) {
-        EXPECT_EQ(replayed.count(ch), log.count(ch)) << "replay lost messages on " << ch;
+        EXPECT_EQ(received[ch], static_cast<long>(log.count(ch))) << "replay lost messages on " << ch;
     }
 }
 
