@@ -1,0 +1,228 @@
+// stride-bench-report: system figures of a group run from its log — real-time factor (simulated /
+// wall time), per-process compute time as a fraction of the period, period jitter (from
+// PROC_STATUS) and the sensor-to-servo-command latency (SERVO_CMD utime - source_utime, and the
+// partial latencies of EST_STATE and JOINT_CMD).
+#include <CLI/CLI.hpp>
+#include <stride/est_state_t.hpp>
+#include <stride/joint_cmd_t.hpp>
+#include <stride/proc_status_t.hpp>
+#include <stride/servo_cmd_t.hpp>
+#include <stride/sim_clock_t.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "stride/logexport/lcmlog.hpp"
+
+namespace {
+
+// Nearest-rank quantile; NaN for no data.
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
+    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+    return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+}
+double maxOf(const std::vector<double>& v) {
+    return v.empty() ? std::nan("") : *std::max_element(v.begin(), v.end());
+}
+
+struct Proc {
+    std::string clock;
+    double rate_target_hz = 0.0;
+    std::vector<double> rate, jit50, jit99, jitmax, cmean, cp99, cmax, frac;
+    int64_t ticks = 0, overruns = 0, rejected = 0;
+    std::string state;
+};
+
+struct Latency {
+    std::vector<double> us;
+    int64_t missing = 0;  // source_utime unset (<= 0)
+};
+
+template <class T>
+bool decode(const stride::logexport::LogEvent& ev, T& m) {
+    return m.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) >= 0;
+}
+
+void addLatency(Latency& l, int64_t utime, int64_t source_utime) {
+    if (source_utime <= 0) {
+        ++l.missing;
+        return;
+    }
+    l.us.push_back(static_cast<double>(utime - source_utime));
+}
+
+void printLatency(const char* what, const Latency& l) {
+    if (l.us.empty()) {
+        std::printf("  %-34s no samples with source_utime (%lld without)\n", what,
+                    static_cast<long long>(l.missing));
+        return;
+    }
+    std::printf("  %-34s %9.0f %9.0f %9.0f %9.0f %8zu\n", what, quantile(l.us, 0.5),
+                quantile(l.us, 0.99), maxOf(l.us), *std::min_element(l.us.begin(), l.us.end()),
+                l.us.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"System figures of a group run from its log"};
+    std::string log, title;
+    double wall_s = 0.0, skip_s = 1.0;
+    app.add_option("log", log, "the run's log.lcmlog")->required();
+    app.add_option("--wall-s", wall_s,
+                   "wall time measured around the run (start-up included) [s]: adds the "
+                   "real-time factor simulated time / this");
+    app.add_option("--skip-s", skip_s,
+                   "leave out PROC_STATUS windows and latency samples of the first S seconds of "
+                   "the log (start-up)")
+        ->capture_default_str();
+    app.add_option("--title", title, "heading");
+    CLI11_PARSE(app, argc, argv);
+
+    std::map<std::string, Proc> procs;
+    Latency lat_servo, lat_joint, lat_est;
+    std::vector<double> rtf_msg;
+    int64_t clk_first_utime = -1, clk_last_utime = -1, clk_first_log = 0, clk_last_log = 0;
+    int64_t log_first = -1, log_last = 0, clk_count = 0, paused = 0;
+    bool lockstep = false;
+    int64_t bad = 0;
+    try {
+        stride::logexport::LogReader reader(log);
+        stride::logexport::LogEvent ev;
+        while (reader.next(ev)) {
+            if (log_first < 0) log_first = ev.timestamp_us;
+            log_last = ev.timestamp_us;
+            const bool warm = static_cast<double>(ev.timestamp_us - log_first) >= skip_s * 1e6;
+            if (ev.channel == "SIM_CLOCK") {
+                stride::sim_clock_t m{};
+                if (!decode(ev, m)) {
+                    ++bad;
+                    continue;
+                }
+                if (clk_first_utime < 0) {
+                    clk_first_utime = m.utime;
+                    clk_first_log = ev.timestamp_us;
+                }
+                clk_last_utime = m.utime;
+                clk_last_log = ev.timestamp_us;
+                ++clk_count;
+                lockstep = m.lockstep;
+                if (m.paused) ++paused;
+                if (warm && m.real_time_factor > 0.0) rtf_msg.push_back(m.real_time_factor);
+            } else if (ev.channel == "PROC_STATUS") {
+                stride::proc_status_t m{};
+                if (!decode(ev, m)) {
+                    ++bad;
+                    continue;
+                }
+                auto& p = procs[m.process];
+                p.clock = m.clock;
+                p.rate_target_hz = m.rate_target_hz;
+                p.ticks = m.ticks;
+                p.overruns = m.overruns;
+                p.rejected = m.rejected_total;
+                p.state = m.state;
+                if (!warm) continue;
+                p.rate.push_back(m.rate_achieved_hz);
+                p.jit50.push_back(m.jitter_p50_us);
+                p.jit99.push_back(m.jitter_p99_us);
+                p.jitmax.push_back(m.jitter_max_us);
+                p.cmean.push_back(m.compute_mean_us);
+                p.cp99.push_back(m.compute_p99_us);
+                p.cmax.push_back(m.compute_max_us);
+                p.frac.push_back(m.compute_fraction);
+            } else if (ev.channel == "SERVO_CMD" && warm) {
+                stride::servo_cmd_t m{};
+                if (!decode(ev, m))
+                    ++bad;
+                else
+                    addLatency(lat_servo, m.utime, m.source_utime);
+            } else if (ev.channel == "JOINT_CMD" && warm) {
+                stride::joint_cmd_t m{};
+                if (!decode(ev, m))
+                    ++bad;
+                else
+                    addLatency(lat_joint, m.utime, m.source_utime);
+            } else if (ev.channel == "EST_STATE" && warm) {
+                stride::est_state_t m{};
+                if (!decode(ev, m))
+                    ++bad;
+                else
+                    addLatency(lat_est, m.utime, m.source_utime);
+            }
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "stride-bench-report: %s\n", e.what());
+        return 1;
+    }
+    if (log_first < 0) {
+        std::fprintf(stderr, "stride-bench-report: %s has no events\n", log.c_str());
+        return 1;
+    }
+
+    if (!title.empty()) std::printf("=== %s ===\n", title.c_str());
+    std::printf("log %s: %.2f s of log\n", log.c_str(), (log_last - log_first) / 1e6);
+    if (bad > 0)
+        std::printf("  (%lld undecodable messages skipped)\n", static_cast<long long>(bad));
+
+    std::printf("\nReal-time factor (simulated s / wall s)\n");
+    if (clk_count == 0) {
+        std::printf("  no SIM_CLOCK in the log\n");
+    } else {
+        const double sim_s = (clk_last_utime - clk_first_utime) / 1e6;
+        const double clk_wall_s = (clk_last_log - clk_first_log) / 1e6;
+        std::printf("  clock mode                          %s\n", lockstep ? "lockstep" : "wall");
+        std::printf("  simulated time                      %.3f s (%lld SIM_CLOCK steps%s)\n",
+                    sim_s, static_cast<long long>(clk_count), paused > 0 ? ", some paused" : "");
+        if (clk_wall_s > 0)
+            std::printf("  RTF, SIM_CLOCK span in the log      %.3f (%.3f s wall)\n",
+                        sim_s / clk_wall_s, clk_wall_s);
+        if (wall_s > 0)
+            std::printf(
+                "  RTF, around the whole run           %.3f (%.3f s wall incl. start/stop)\n",
+                sim_s / wall_s, wall_s);
+        if (!rtf_msg.empty())
+            std::printf("  SIM_CLOCK real_time_factor          p50 %.3f  min %.3f  max %.3f\n",
+                        quantile(rtf_msg, 0.5), *std::min_element(rtf_msg.begin(), rtf_msg.end()),
+                        maxOf(rtf_msg));
+    }
+
+    std::printf(
+        "\nPer process (PROC_STATUS windows after the first %.1f s; medians over the "
+        "1 s windows, max = worst window)\n",
+        skip_s);
+    std::printf("  %-16s %5s %7s %8s %9s %9s %9s %8s %8s %9s %9s %8s %8s\n", "process", "clock",
+                "rate_hz", "achieved", "cmp_mean", "cmp_p99", "cmp_max", "frac", "frac_max",
+                "jit_p50", "jit_p99", "jit_max", "overrun");
+    std::printf("  %-16s %5s %7s %8s %9s %9s %9s %8s %8s %9s %9s %8s %8s\n", "", "", "", "", "us",
+                "us", "us", "p99/T", "p99/T", "us", "us", "us", "");
+    if (procs.empty()) std::printf("  no PROC_STATUS in the log\n");
+    for (const auto& [name, p] : procs) {
+        std::printf(
+            "  %-16s %5s %7.0f %8.1f %9.1f %9.1f %9.1f %8.4f %8.4f %9.1f %9.1f %8.0f %8lld\n",
+            name.c_str(), p.clock.c_str(), p.rate_target_hz, quantile(p.rate, 0.5),
+            quantile(p.cmean, 0.5), quantile(p.cp99, 0.5), maxOf(p.cmax), quantile(p.frac, 0.5),
+            maxOf(p.frac), quantile(p.jit50, 0.5), quantile(p.jit99, 0.5), maxOf(p.jitmax),
+            static_cast<long long>(p.overruns));
+    }
+    std::printf(
+        "  (frac = compute p99 / period; jitter = |start - deadline|; in lockstep the "
+        "jitter is on the simulated clock)\n");
+
+    std::printf(
+        "\nLatency, utime - source_utime (source = the IMU sample the chain started "
+        "from)%s\n",
+        lockstep ? " — lockstep: simulated microseconds" : "");
+    std::printf("  %-34s %9s %9s %9s %9s %8s\n", "", "p50 us", "p99 us", "max us", "min us",
+                "samples");
+    printLatency("IMU -> EST_STATE", lat_est);
+    printLatency("IMU -> JOINT_CMD", lat_joint);
+    printLatency("IMU -> SERVO_CMD (sensor-to-servo)", lat_servo);
+    return 0;
+}

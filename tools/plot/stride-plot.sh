@@ -1,0 +1,353 @@
+#!/usr/bin/env bash
+# stride-plot.sh RUN_DIR|LOG [--out DIR]: PNG plots of a run (fused angles estimate vs truth,
+# ZMP/CoP, CoM/DCM, footsteps, gait phase/frequency, leg joint commands vs positions, process
+# compute fractions). Channels are exported to CSV with stride-logexport (kept in OUT/csv/), true
+# fused angles come from stride-truth-csv; gnuplot draws. A plot whose channels are not in the
+# log is skipped with a note. Default OUT: RUN_DIR/plots (or the log's folder/plots).
+#
+# Tools are looked up in $STRIDE_BIN, $STRIDE_BUILD_DIR/bin, <root>/build/bin, then PATH.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+prog="stride-plot"
+
+usage() {
+    echo "usage: stride-plot.sh RUN_DIR|LOG [--out DIR]" >&2
+    exit 2
+}
+
+src="" out=""
+while [[ $# -gt 0 ]]; do
+    case "$1" in
+        --out) [[ $# -ge 2 ]] || usage; out="$2"; shift 2 ;;
+        -h|--help) usage ;;
+        -*) echo "$prog: unknown option '$1'" >&2; usage ;;
+        *) [[ -z "$src" ]] || usage; src="$1"; shift ;;
+    esac
+done
+[[ -n "$src" ]] || usage
+
+if [[ -d "$src" ]]; then
+    log="$src/log.lcmlog"
+    [[ -n "$out" ]] || out="$src/plots"
+else
+    log="$src"
+    [[ -n "$out" ]] || out="$(dirname "$src")/plots"
+fi
+if [[ ! -f "$log" ]]; then
+    echo "$prog: no log at '$log' (give a run folder holding log.lcmlog, or an .lcmlog file)" >&2
+    exit 1
+fi
+
+find_tool() {
+    local name="$1" d
+    for d in "${STRIDE_BIN:-}" "${STRIDE_BUILD_DIR:+$STRIDE_BUILD_DIR/bin}" "$ROOT/build/bin"; do
+        if [[ -n "$d" && -x "$d/$name" ]]; then echo "$d/$name"; return 0; fi
+    done
+    command -v "$name" 2>/dev/null && return 0
+    echo "$prog: '$name' not found (build it: cmake --build build --target $name, or set STRIDE_BIN)" >&2
+    return 1
+}
+LOGEXPORT="$(find_tool stride-logexport)"
+TRUTHCSV="$(find_tool stride-truth-csv)"
+if ! command -v gnuplot >/dev/null; then
+    echo "$prog: gnuplot not found (apt-get install gnuplot-nox)" >&2
+    exit 1
+fi
+# pngcairo where the installed gnuplot has it, else the libgd png terminal.
+if gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1; then
+    TERM_OPTS="pngcairo font 'Sans,10' noenhanced"
+else
+    TERM_OPTS="png noenhanced"
+fi
+
+mkdir -p "$out/csv"
+csv="$out/csv"
+
+# Channels present (count > 0).
+declare -A have=()
+while read -r ch count _; do
+    [[ "$count" =~ ^[0-9]+$ && "$count" -gt 0 ]] && have["$ch"]=1
+done < <("$LOGEXPORT" "$log" --list 2>/dev/null | tail -n +2)
+
+export_ch() {  # export_ch CHANNEL -> csv/CHANNEL.csv (once)
+    local ch="$1"
+    [[ -n "${have[$ch]:-}" ]] || return 1
+    [[ -s "$csv/$ch.csv" ]] && return 0
+    "$LOGEXPORT" "$log" --channel "$ch" --out "$csv/$ch.csv" >/dev/null 2>"$csv/$ch.err" || {
+        echo "$prog: export of $ch failed: $(tail -n 1 "$csv/$ch.err")" >&2
+        return 1
+    }
+    rm -f "$csv/$ch.err"
+}
+
+# col FILE NAME -> 1-based column index of NAME in the CSV header (empty if absent).
+col() {
+    head -n 1 "$1" | tr ',' '\n' | awk -v n="$2" '$0 == n { print NR; exit }'
+}
+
+made=() skipped=()
+skip() { skipped+=("$1: $2"); echo "$prog: skipped $1 ($2)"; }
+
+# Time origin: the first utime of SIM_TRUTH (else EST_STATE, else GAIT_STATE): plots start at 0 s
+# in lockstep (simulated µs) and in real-time mode (wall µs) alike.
+t0=""
+for ch in SIM_TRUTH EST_STATE GAIT_STATE JOINT_STATE; do
+    if export_ch "$ch"; then
+        t0="$(awk -F, 'NR == 2 { print $2; exit }' "$csv/$ch.csv")"
+        [[ -n "$t0" ]] && break
+    fi
+done
+t0="${t0:-0}"
+
+# Large files are thinned for plotting (every n-th row, n so that at most ~20000 rows are drawn).
+every() {
+    local rows
+    rows=$(($(wc -l <"$1") - 1))
+    echo $(((rows + 19999) / 20000 > 0 ? (rows + 19999) / 20000 : 1))
+}
+
+run_gnuplot() {  # run_gnuplot NAME [W,H] (script on stdin)
+    local name="$1" size="${2:-1200,800}" png="$out/$1.png"
+    {
+        echo "set terminal $TERM_OPTS size $size"
+        echo "set output '$png'"
+        echo "set datafile separator ','"
+        echo "set grid"
+        echo "t0 = $t0.0"
+        cat
+    } >"$csv/$name.gp"
+    if gnuplot "$csv/$name.gp" 2>"$csv/$name.gp.err" && [[ -s "$png" ]]; then
+        made+=("$png")
+        rm -f "$csv/$name.gp.err"
+    else
+        rm -f "$png"
+        skip "$name" "gnuplot failed: $(grep -v '^$' "$csv/$name.gp.err" | tail -n 1)"
+    fi
+}
+
+# --- 1. fused pitch/roll: estimate vs truth ---------------------------------------------------
+if [[ -n "${have[EST_STATE]:-}" || -n "${have[SIM_TRUTH]:-}" ]]; then
+    plots_e=() plots_t=()
+    if export_ch EST_STATE; then
+        f="$csv/EST_STATE.csv"; u=$(col "$f" utime)
+        p=$(col "$f" fused_pitch_rad); r=$(col "$f" fused_roll_rad)
+        plots_e=("'$f' every $(every "$f")::1 using ((\$$u-t0)/1e6):(\$$p) with lines lw 1.5 title 'estimate (EST_STATE)'"
+                 "'$f' every $(every "$f")::1 using ((\$$u-t0)/1e6):(\$$r) with lines lw 1.5 title 'estimate (EST_STATE)'")
+    fi
+    if [[ -n "${have[SIM_TRUTH]:-}" ]] &&
+        "$TRUTHCSV" "$log" --out "$csv/truth_fused.csv" 2>"$csv/truth_fused.err"; then
+        rm -f "$csv/truth_fused.err"
+        f="$csv/truth_fused.csv"; u=$(col "$f" utime)
+        p=$(col "$f" base_fused_pitch_rad); r=$(col "$f" base_fused_roll_rad)
+        ip=$(col "$f" imu_fused_pitch_rad); ir=$(col "$f" imu_fused_roll_rad)
+        # The IMU frame (mounting offset included) too: tells a mounting error from a filter error.
+        plots_t=("'$f' every $(every "$f")::1 using ((\$$u-t0)/1e6):(\$$p) with lines lw 1.5 dt 2 title 'truth (SIM_TRUTH trunk)', '$f' every $(every "$f")::1 using ((\$$u-t0)/1e6):(\$$ip) with lines lw 1 dt 3 title 'truth (SIM_TRUTH IMU frame)'"
+                 "'$f' every $(every "$f")::1 using ((\$$u-t0)/1e6):(\$$r) with lines lw 1.5 dt 2 title 'truth (SIM_TRUTH trunk)', '$f' every $(every "$f")::1 using ((\$$u-t0)/1e6):(\$$ir) with lines lw 1 dt 3 title 'truth (SIM_TRUTH IMU frame)'")
+    fi
+    join_plot() { local IFS=','; echo "$*"; }
+    a=() b=()
+    [[ ${#plots_e[@]} -gt 0 ]] && a+=("${plots_e[0]}") && b+=("${plots_e[1]}")
+    [[ ${#plots_t[@]} -gt 0 ]] && a+=("${plots_t[0]}") && b+=("${plots_t[1]}")
+    if [[ ${#a[@]} -gt 0 ]]; then
+        note=""
+        [[ ${#plots_e[@]} -eq 0 ]] && note=" (no EST_STATE)"
+        [[ ${#plots_t[@]} -eq 0 ]] && note=" (no SIM_TRUTH)"
+        run_gnuplot fused_angles <<EOF
+set multiplot layout 2,1 title 'Fused angles: estimate vs truth$note'
+set ylabel 'fused pitch [rad]'
+plot $(join_plot "${a[@]}")
+set ylabel 'fused roll [rad]'
+set xlabel 't [s]'
+plot $(join_plot "${b[@]}")
+unset multiplot
+EOF
+    else
+        skip fused_angles "no usable EST_STATE or SIM_TRUTH"
+    fi
+else
+    skip fused_angles "channels EST_STATE and SIM_TRUTH absent"
+fi
+
+# --- 2. ZMP / CoP per foot (truth) ----------------------------------------------------------
+if export_ch SIM_TRUTH; then
+    f="$csv/SIM_TRUTH.csv"; u=$(col "$f" utime); n=$(every "$f")
+    for k in 0 1; do
+        declare "cx$k=$(col "$f" "cop_m[$k][0]")" "cy$k=$(col "$f" "cop_m[$k][1]")"
+        declare "fz$k=$(col "$f" "contact_force_n[$k][2]")" "ct$k=$(col "$f" "contact[$k]")"
+    done
+    # ZMP of both feet: CoPs weighted by the normal forces.
+    zmp() { echo "((\$$fz0+\$$fz1) > 1e-6 ? (\$$fz0*\$$1+\$$fz1*\$$2)/(\$$fz0+\$$fz1) : NaN)"; }
+    run_gnuplot zmp_cop <<EOF
+set multiplot layout 2,1 title 'ZMP and CoP per foot (SIM_TRUTH, world frame; CoP drawn while in contact)'
+set ylabel 'x [m]'
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):(\$$ct0 > 0 ? \$$cx0 : NaN) with lines title 'CoP left', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):(\$$ct1 > 0 ? \$$cx1 : NaN) with lines title 'CoP right', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(zmp "$cx0" "$cx1") with lines lw 2 title 'ZMP'
+set ylabel 'y [m]'
+set xlabel 't [s]'
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):(\$$ct0 > 0 ? \$$cy0 : NaN) with lines title 'CoP left', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):(\$$ct1 > 0 ? \$$cy1 : NaN) with lines title 'CoP right', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(zmp "$cy0" "$cy1") with lines lw 2 title 'ZMP'
+unset multiplot
+EOF
+else
+    skip zmp_cop "channel SIM_TRUTH absent"
+fi
+
+# --- 3. CoM and DCM --------------------------------------------------------------------------
+if [[ -n "${have[SIM_TRUTH]:-}" || -n "${have[EST_STATE]:-}" ]]; then
+    top="set title 'truth (SIM_TRUTH, world): DCM = c + cdot / omega0, omega0 = sqrt(g / c_z)'
+set ylabel '[m]'"
+    if export_ch SIM_TRUTH; then
+        f="$csv/SIM_TRUTH.csv"; u=$(col "$f" utime); n=$(every "$f")
+        c0=$(col "$f" "com_pos_m[0]"); c1=$(col "$f" "com_pos_m[1]"); c2=$(col "$f" "com_pos_m[2]")
+        v0=$(col "$f" "com_vel_m_s[0]"); v1=$(col "$f" "com_vel_m_s[1]")
+        w="(\$$c2 > 0.01 ? sqrt(9.81/\$$c2) : NaN)"
+        top="$top
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):$c0 with lines title 'CoM x', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):(\$$c0+\$$v0/$w) with lines title 'DCM x', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$c1 with lines title 'CoM y', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):(\$$c1+\$$v1/$w) with lines title 'DCM y'"
+    else
+        top="$top
+set label 1 'SIM_TRUTH absent' at graph 0.4,0.5
+plot NaN notitle
+unset label 1"
+    fi
+    bottom="set title 'estimate (EST_STATE, support-foot frame)'
+set xlabel 't [s]'
+set ylabel '[m]'"
+    if export_ch EST_STATE; then
+        f="$csv/EST_STATE.csv"; u=$(col "$f" utime); n=$(every "$f")
+        bottom="$bottom
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "com_pos_m[0]") with lines title 'CoM x', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "dcm_m[0]") with lines title 'DCM x', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "com_pos_m[1]") with lines title 'CoM y', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "dcm_m[1]") with lines title 'DCM y'"
+    else
+        bottom="$bottom
+set label 1 'EST_STATE absent' at graph 0.4,0.5
+plot NaN notitle"
+    fi
+    run_gnuplot com_dcm <<EOF
+set multiplot layout 2,1 title 'CoM and DCM'
+$top
+$bottom
+unset multiplot
+EOF
+else
+    skip com_dcm "channels SIM_TRUTH and EST_STATE absent"
+fi
+
+# --- 4. footsteps (top view) -------------------------------------------------------------------
+if export_ch SIM_TRUTH; then
+    f="$csv/SIM_TRUTH.csv"; n=$(every "$f")
+    run_gnuplot footsteps <<EOF
+set title 'Footsteps (SIM_TRUTH sole centres while in contact), CoM and ZMP path, top view'
+set xlabel 'x [m]'
+set ylabel 'y [m]'
+set size ratio -1
+plot '$f' every $n::1 using $(col "$f" "foot_pos_m[0][0]"):(\$$(col "$f" "contact[0]") > 0 ? \$$(col "$f" "foot_pos_m[0][1]") : NaN) with points pt 7 ps 0.6 title 'left foot', \
+     '$f' every $n::1 using $(col "$f" "foot_pos_m[1][0]"):(\$$(col "$f" "contact[1]") > 0 ? \$$(col "$f" "foot_pos_m[1][1]") : NaN) with points pt 7 ps 0.6 title 'right foot', \
+     '$f' every $n::1 using $(col "$f" "com_pos_m[0]"):$(col "$f" "com_pos_m[1]") with lines lw 2 title 'CoM', \
+     '$f' every $n::1 using $(zmp "$cx0" "$cx1"):$(zmp "$cy0" "$cy1") with lines lw 1 title 'ZMP'
+EOF
+else
+    skip footsteps "channel SIM_TRUTH absent"
+fi
+
+# --- 5. gait phase and frequency ---------------------------------------------------------------
+if export_ch GAIT_STATE; then
+    f="$csv/GAIT_STATE.csv"; u=$(col "$f" utime); n=$(every "$f")
+    run_gnuplot gait <<EOF
+set multiplot layout 3,1 title 'Gait (GAIT_STATE)'
+set ylabel 'phase mu [rad]'
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" phase_rad) with lines title 'gait phase'
+set ylabel 'frequency [Hz]'
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" gait_frequency_hz) with lines title 'gait frequency', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" timing_freq_delta_hz) with lines title 'timing feedback delta'
+set ylabel 'support'
+set xlabel 't [s]'
+set yrange [-0.1:1.1]
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" support_coeff_left) with lines title 'support coeff left', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" support_coeff_right) with lines title 'support coeff right', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" walking) with steps title 'walking'
+unset multiplot
+EOF
+else
+    skip gait "channel GAIT_STATE absent"
+fi
+
+# --- 6. leg joints: command vs position --------------------------------------------------------
+legs=(left_hip_yaw left_hip_roll left_hip_pitch left_knee_pitch left_ankle_pitch left_ankle_roll
+      right_hip_yaw right_hip_roll right_hip_pitch right_knee_pitch right_ankle_pitch right_ankle_roll)
+# joint_col FILE JOINT -> column of position_rad[k] where name[k] == JOINT in the first message.
+joint_col() {
+    local f="$1" j="$2" k
+    k=$(awk -F, -v j="$j" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i ~ /^name\[/) { idx[i] = substr($i, 6, length($i) - 6) } }
+        NR == 2 { for (i in idx) if ($i == j) { print idx[i]; exit } }' "$f")
+    [[ -n "$k" ]] && col "$f" "position_rad[$k]"
+}
+if export_ch JOINT_CMD && export_ch JOINT_STATE; then
+    fc="$csv/JOINT_CMD.csv"; fs="$csv/JOINT_STATE.csv"
+    uc=$(col "$fc" utime); us=$(col "$fs" utime); nc=$(every "$fc"); ns=$(every "$fs")
+    # (not a pipe: run_gnuplot must run in this shell to record its result)
+    run_gnuplot leg_joints 1600,1400 < <(
+        echo "set multiplot layout 6,2 columnsfirst title 'Leg joints: JOINT_CMD position (command) vs JOINT_STATE position [rad]'"
+        echo "set key top right font ',8'"
+        for j in "${legs[@]}"; do
+            a=$(joint_col "$fc" "$j" || true); b=$(joint_col "$fs" "$j" || true)
+            echo "set title '$j'"
+            if [[ -n "$a" && -n "$b" ]]; then
+                echo "plot '$fc' every $nc::1 using ((\$$uc-t0)/1e6):$a with lines title 'cmd', '$fs' every $ns::1 using ((\$$us-t0)/1e6):$b with lines title 'pos'"
+            else
+                echo "plot NaN title 'joint not in the messages'"
+            fi
+        done
+        echo "unset multiplot"
+    )
+else
+    skip leg_joints "channel JOINT_CMD or JOINT_STATE absent"
+fi
+
+# --- 7. process compute fractions --------------------------------------------------------------
+if export_ch PROC_STATUS; then
+    f="$csv/PROC_STATUS.csv"
+    u=$(col "$f" utime); pc=$(col "$f" process); fr=$(col "$f" compute_fraction)
+    # One file per process: t, compute fraction (the process's utime is on its own clock, so the
+    # time axis is relative to each process's first status).
+    procs=()
+    while read -r p; do
+        [[ -n "$p" ]] || continue
+        procs+=("$p")
+        awk -F, -v pc="$pc" -v u="$u" -v fr="$fr" -v p="$p" \
+            'NR > 1 && $pc == p { if (t0 == "") t0 = $u; print ($u - t0) / 1e6 "," $fr }' "$f" \
+            >"$csv/proc_$p.csv"
+    done < <(awk -F, -v pc="$pc" 'NR > 1 { print $pc }' "$f" | sort -u)
+    if [[ ${#procs[@]} -gt 0 ]]; then
+        cmd="plot "
+        for p in "${procs[@]}"; do
+            cmd+="'$csv/proc_$p.csv' using (\$1+1):2 with linespoints title '$p', "
+        done
+        run_gnuplot compute_fraction <<EOF
+set title 'Compute time p99 / period per process (PROC_STATUS, 1 s windows)'
+set xlabel 't since first status + 1 [s]'
+set ylabel 'compute fraction'
+set yrange [0:*]
+${cmd%, }
+EOF
+    else
+        skip compute_fraction "PROC_STATUS has no rows"
+    fi
+else
+    skip compute_fraction "channel PROC_STATUS absent"
+fi
+
+echo "$prog: ${#made[@]} plots in $out (CSV in $csv)"
+for p in "${made[@]}"; do echo "  $p"; done
+if [[ ${#skipped[@]} -gt 0 ]]; then
+    echo "$prog: skipped:"
+    for s in "${skipped[@]}"; do echo "  $s"; done
+fi
+[[ ${#made[@]} -gt 0 ]] || { echo "$prog: no plot could be made from $log" >&2; exit 1; }
