@@ -39,22 +39,48 @@ inline std::string readFile(const std::string& path) {
     return ss.str();
 }
 
-// Runs config/groups/<group>.yaml with the given scenario (a file under config/scenarios or a
-// path) into <build>/test-runs/<name>, in the foreground, until the scenario ends.
-inline GroupRun runGroup(const std::string& name, const std::string& scenario,
-                         const std::vector<std::string>& sets = {},
-                         const std::string& group = "sim") {
-    GroupRun run;
-    run.dir = std::string(STRIDE_BINARY_DIR) + "/test-runs/" + name;
-    std::filesystem::remove_all(run.dir);
-    std::filesystem::create_directories(run.dir);
+inline std::string launchCommand(const GroupRun& run, const std::string& scenario,
+                                 const std::vector<std::string>& sets, const std::string& group) {
     std::string scen = scenario;
     if (scen.find('/') == std::string::npos) scen = sourceDir() + "/config/scenarios/" + scen + ".yaml";
     std::string cmd = binDir() + "/stride-launch run " + sourceDir() + "/config/groups/" + group +
                       ".yaml --out " + run.dir + " --set SCENARIO=" + scen;
     for (const auto& s : sets) cmd += " --set '" + s + "'";
-    cmd += " > " + run.launcherLog() + " 2>&1";
-    run.exit_code = shell(cmd);
+    return cmd;
+}
+
+inline GroupRun prepareRun(const std::string& name) {
+    GroupRun run;
+    run.dir = std::string(STRIDE_BINARY_DIR) + "/test-runs/" + name;
+    std::filesystem::remove_all(run.dir);
+    std::filesystem::create_directories(run.dir);
+    return run;
+}
+
+// Starts the group in the background and runs `during` (a shell snippet; $RUN is the run folder,
+// $BIN the binaries) while it runs; returns when the group has ended.
+inline GroupRun runGroupWhile(const std::string& name, const std::string& scenario,
+                              const std::string& during, const std::vector<std::string>& sets = {},
+                              const std::string& group = "sim") {
+    GroupRun run = prepareRun(name);
+    const std::string script_path = run.dir + "/during.sh";
+    {
+        std::ofstream script(script_path);
+        script << "RUN=" << run.dir << "\nBIN=" << binDir() << "\n"
+               << launchCommand(run, scenario, sets, group) << " > " << run.launcherLog() << " 2>&1 &\n"
+               << "L=$!\n( " << during << " ) > " << run.dir << "/during.out 2>&1\nwait $L\n";
+    }
+    run.exit_code = shell("bash " + script_path);
+    return run;
+}
+
+// Runs config/groups/<group>.yaml with the given scenario (a file under config/scenarios or a
+// path) into <build>/test-runs/<name>, in the foreground, until the scenario ends.
+inline GroupRun runGroup(const std::string& name, const std::string& scenario,
+                         const std::vector<std::string>& sets = {},
+                         const std::string& group = "sim") {
+    GroupRun run = prepareRun(name);
+    run.exit_code = shell(launchCommand(run, scenario, sets, group) + " > " + run.launcherLog() + " 2>&1");
     return run;
 }
 
