@@ -1,0 +1,36 @@
+# The full process group in simulation, real time: every process (the simulator too) runs its loop
+# on the wall clock (absolute deadlines), as on the robot. For jitter and latency figures
+# (tools/bench/run-bench.sh); runs are not deterministic.
+# Built-in variables: ${BIN} (build/bin), ${ROOT} (source tree), ${RUNDIR} (run folder), ${SCENARIO}.
+group: sim-realtime
+env:
+  LCM_DEFAULT_URL: "udpm://239.255.76.67:7667?ttl=0"
+vars:
+  CONFIG: "${ROOT}/config/processes.yaml"
+  ROBOT: "${ROOT}/config/robots/kid"
+  CLOCK: wall
+  SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
+  COMMON: "--config ${CONFIG} --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
+logger: {enabled: true, channels: ".*"}
+processes:
+  - name: sim
+    exec: "${BIN}/stride-sim ${COMMON}"
+    respawn: false
+    stop_signal: SIGINT
+    stop_timeout_s: 3
+  - name: servo_driver
+    exec: "${BIN}/stride-servo-driver ${COMMON}"
+    respawn: true
+  - name: state_estimator
+    exec: "${BIN}/stride-state-estimator ${COMMON}"
+    respawn: true
+  - name: step_planner
+    exec: "${BIN}/stride-step-planner ${COMMON}"
+    respawn: true
+  - name: walking_control
+    exec: "${BIN}/stride-walking-control ${COMMON}"
+    respawn: true
+  - name: scenario
+    exec: "${BIN}/stride-scenario ${COMMON} --scenario ${SCENARIO}"
+    respawn: false
+    stop_group_on_exit: true      # the scenario's end is the run's end

@@ -1,0 +1,142 @@
+#!/usr/bin/env bash
+# run-bench.sh: the project's benchmarks.
+#  (a) kernels: every Google Benchmark executable bench_* of the build, with repetitions and
+#      aggregates (mean, median, stddev, cv);
+#  (b) system figures: the full group standing (config/scenarios/stand.yaml) in lockstep —
+#      real-time factor (simulated s / wall s, around the run and from SIM_CLOCK) and per-process
+#      compute time / period (PROC_STATUS); then config/groups/sim-realtime.yaml (every process on
+#      the wall clock) for ~15 s — period jitter p50/p99 and the sensor-to-servo-command latency
+#      (SERVO_CMD utime - source_utime). The figures come from stride-bench-report on each log.
+# Timing figures depend on the machine's load: the load average is printed with them.
+set -uo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+prog="run-bench"
+
+usage() {
+    cat >&2 <<'USAGE'
+usage: run-bench.sh [--kernels-only | --system-only] [--repetitions N] [--filter REGEX]
+                    [--rt-duration S] [--out DIR]
+  --repetitions N   Google Benchmark repetitions (default 5; aggregates only are printed)
+  --filter REGEX    --benchmark_filter for the kernels
+  --rt-duration S   length of the real-time run (default 15 s)
+  --out DIR         folder for the system runs (default runs/bench-<YYYYmmdd-HHMMSS>)
+Tools are taken from $STRIDE_BUILD_DIR/bin (default <root>/build/bin); $STRIDE_BIN is searched
+first for stride-bench-report.
+USAGE
+    exit 2
+}
+
+kernels=1 system=1 reps=5 filter="" rt_s=15 out=""
+while [[ $# -gt 0 ]]; do
+    case "$1" in
+        --kernels-only) system=0; shift ;;
+        --system-only) kernels=0; shift ;;
+        --repetitions) [[ $# -ge 2 && "$2" =~ ^[1-9][0-9]*$ ]] || usage; reps="$2"; shift 2 ;;
+        --filter) [[ $# -ge 2 ]] || usage; filter="$2"; shift 2 ;;
+        --rt-duration) [[ $# -ge 2 && "$2" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage; rt_s="$2"; shift 2 ;;
+        --out) [[ $# -ge 2 ]] || usage; out="$2"; shift 2 ;;
+        -h|--help) usage ;;
+        *) echo "$prog: unknown argument '$1'" >&2; usage ;;
+    esac
+done
+
+BUILD="${STRIDE_BUILD_DIR:-$ROOT/build}"
+BIN="$BUILD/bin"
+find_tool() {
+    local name="$1" d
+    for d in "${STRIDE_BIN:-}" "$BIN"; do
+        if [[ -n "$d" && -x "$d/$name" ]]; then echo "$d/$name"; return 0; fi
+    done
+    command -v "$name" 2>/dev/null && return 0
+    echo "$prog: '$name' not found in ${STRIDE_BIN:+$STRIDE_BIN, }$BIN or PATH (build it: cmake --build $BUILD --target $name)" >&2
+    return 1
+}
+
+machine() {
+    echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg) (1/5/15 min)," \
+        "$(date '+%Y-%m-%d %H:%M:%S')"
+}
+
+status=0
+
+# --- (a) kernels ---------------------------------------------------------------------------------
+if [[ $kernels -eq 1 ]]; then
+    echo "=================== kernel benchmarks (Google Benchmark, $reps repetitions) ==================="
+    machine
+    mapfile -t benches < <(find "$BIN" -maxdepth 1 -type f -name 'bench_*' -perm -u+x 2>/dev/null | sort)
+    if [[ ${#benches[@]} -eq 0 ]]; then
+        echo "$prog: no bench_* executable in $BIN (build them: cmake --build $BUILD)"
+    fi
+    for b in "${benches[@]}"; do
+        echo
+        echo "--- $(basename "$b")"
+        args=(--benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true)
+        [[ -n "$filter" ]] && args+=(--benchmark_filter="$filter")
+        if ! "$b" "${args[@]}"; then
+            echo "$prog: $(basename "$b") failed" >&2
+            status=1
+        fi
+    done
+    echo
+fi
+
+# --- (b) system figures ----------------------------------------------------------------------------
+if [[ $system -eq 1 ]]; then
+    LAUNCH="$BIN/stride-launch"
+    if [[ ! -x "$LAUNCH" || ! -x "$BIN/stride-sim" ]]; then
+        echo "$prog: the process group is not built in $BIN (need stride-launch, stride-sim, ...): run tools/stride build" >&2
+        exit 1
+    fi
+    REPORT="$(find_tool stride-bench-report)" || exit 1
+    [[ -n "$out" ]] || out="$ROOT/runs/bench-$(date +%Y%m%d-%H%M%S)"
+    mkdir -p "$out"
+    out="$(cd "$out" && pwd)"
+
+    # run_group NAME GROUP SCENARIO: runs the group into $out/NAME, sets $wall_s; 1 on failure.
+    run_group() {
+        local name="$1" group="$2" scenario="$3" t_start t_end rc
+        echo "running $group ($scenario) -> $out/$name ..."
+        t_start=$(date +%s.%N)
+        "$LAUNCH" run "$group" --out "$out/$name" --set "SCENARIO=$scenario" >"$out/$name.launch.log" 2>&1
+        rc=$?
+        t_end=$(date +%s.%N)
+        wall_s=$(awk -v a="$t_start" -v b="$t_end" 'BEGIN { printf "%.3f", b - a }')
+        if [[ $rc -ne 0 || ! -s "$out/$name/log.lcmlog" ]]; then
+            echo "$prog: the $name run failed (exit $rc); see $out/$name.launch.log and $out/$name/logs/" >&2
+            tail -n 5 "$out/$name.launch.log" >&2
+            return 1
+        fi
+        return 0
+    }
+
+    echo "=================== system figures ==================="
+    machine
+    echo "(the figures are wall-clock measurements: other load on the machine — e.g. parallel"
+    echo " compiles — lowers the real-time factor and raises jitter and latency)"
+    echo
+
+    if run_group lockstep "$ROOT/config/groups/sim.yaml" "$ROOT/config/scenarios/stand.yaml"; then
+        "$REPORT" "$out/lockstep/log.lcmlog" --wall-s "$wall_s" \
+            --title "lockstep: config/groups/sim.yaml, stand.yaml (10 s standing)" |
+            tee "$out/lockstep.report.txt"
+    else
+        status=1
+    fi
+    echo
+
+    # The real-time run: stand for rt_s seconds (a generated scenario, same as stand.yaml but longer).
+    scen="$out/stand-realtime.yaml"
+    printf '# generated by tools/bench/run-bench.sh: stand still for %s s\nname: stand-realtime\nduration_s: %s\nevents: []\n' \
+        "$rt_s" "$rt_s" >"$scen"
+    if run_group realtime "$ROOT/config/groups/sim-realtime.yaml" "$scen"; then
+        "$REPORT" "$out/realtime/log.lcmlog" --wall-s "$wall_s" \
+            --title "real time: config/groups/sim-realtime.yaml, standing $rt_s s (every process on the wall clock)" |
+            tee "$out/realtime.report.txt"
+    else
+        status=1
+    fi
+    echo
+    echo "runs and reports in $out"
+fi
+exit $status
