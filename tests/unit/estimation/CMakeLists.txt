@@ -1,4 +1,4 @@
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 if(_tests)
-  stride_add_gtest(NAME test_estimation SOURCES ${_tests} DEPS stride_estimation)
+  stride_add_gtest(NAME test_estimation SOURCES ${_tests} DEPS stride_estimation stride_model)
 endif()
