@@ -1,0 +1,148 @@
+// Central pattern generated gait, fused-angle paper §III-C.
+//
+// The pose is a deterministic function of the limited gait command v_g and the gait phase
+// mu in (-pi, pi], updated by eq. (7), mu += pi f_g dt. Phase convention (feedback_types.hpp): the
+// right leg touches down at mu = 0 and supports during (0, pi), the left leg touches down at pi.
+// Each leg has its own phase phi (right: mu, left: mu + pi): touchdown at phi = 0, double support
+// phi in (0, DS), single support (DS, pi), the other leg's double support (pi, pi + DS), swing
+// (-pi + DS, 0).
+//
+// Pipeline per tick: abstract halt pose + additive waveforms (leg lifting with foot-lift trim,
+// sagittal/lateral/rotational leg swing, hip swing, arm swing, leaning from v_g and from dv_g/dt,
+// feedback offsets) -> inverse space (+ foot position offsets of the feedback) -> joint space.
+// All waveforms are C1 in mu and v_g, and everything is scaled by a C1 blend factor that ramps in
+// over a configurable phase length when walking starts and out when it stops at a step boundary,
+// so commanded positions and velocities are continuous at every boundary.
+#pragma once
+
+#include <array>
+
+#include "stride/gait/feedback_actions.hpp"
+#include "stride/gait/gait_command.hpp"
+#include "stride/gait/halt_pose.hpp"
+#include "stride/gait/pose_spaces.hpp"
+
+namespace stride::gait {
+
+/// Wraps to (-pi, pi].
+double wrapPhase(double mu);
+/// eq. (7): mu + pi f dt, wrapped.
+double advancePhase(double mu, double frequency_steps_s, double dt_s);
+
+// ---- normalised waveforms of a leg's phase phi (touchdown at 0) ---------------------------------
+
+/// Leg swing S(phi) in [-1, 1]: +1 at touchdown (foot forward), decreasing linearly to -1 over
+/// the support (0, pi + DS), then a cubic Hermite swing forward over (-pi + DS, 0) whose end
+/// slopes match the support ramp (C1).
+double legSwing(double phi, double double_support_rad);
+/// Leg lift L(phi) in [0, 1]: (1 - cos) bump over the swing (-pi + DS, 0), 0 elsewhere (C1).
+double legLift(double phi, double double_support_rad);
+/// Support weight of a leg in [0, 1]: smoothstep 0 -> 1 over its double support (0, DS), 1 in
+/// single support, 1 -> 0 over the other leg's double support (pi, pi + DS), 0 in swing (C1).
+double supportWeight(double phi, double double_support_rad);
+
+struct CpgParams {
+    HaltPoseParams halt;
+    CompliancePerJoint compliance;
+
+    double frequency_steps_s = 2.0;   ///< f_g of eq. (7)
+    double double_support_rad = 0.6;  ///< DS phase length (xs0/xs1 0.6 rad)
+
+    // leg lifting (extension units: hip-ankle distance shrinks by 2 L eta)
+    double step_height = 0.05;         ///< at v_g = 0
+    double step_height_grad_x = 0.02;  ///< per |v_g.x|
+    double step_height_grad_y = 0.02;  ///< per |v_g.y|
+    double foot_lift_trim_rad = 0.0;   ///< foot angle y added while lifted (+ = toes down)
+
+    // leg swing magnitudes per unit v_g (rad of the abstract leg angle)
+    double sag_swing_grad_fwd_rad = 0.15;
+    double sag_swing_grad_bwd_rad = 0.12;
+    double lat_swing_grad_rad = 0.12;         ///< stepping leg swings outwards, the other follows
+    double rot_swing_grad_rad = 0.20;         ///< toes out, as lateral
+    double sag_swing_phase_offset_rad = 0.0;  ///< phase lead of the sagittal swing
+
+    // hip swing: lateral trunk sway over the support foot, A sin(mu - offset)
+    double hip_swing_rad = 0.035;
+    double hip_swing_grad_y_rad = 0.0;  ///< extra per |v_g.y|
+    double hip_swing_phase_offset_rad = 0.0;
+
+    // arm swing: opposite to the contralateral leg
+    double arm_swing_grad_rad = 0.2;
+
+    // leaning (hip motion: legs and feet rotate together, the trunk tilts)
+    double lean_grad_fwd_rad = 0.04;        ///< trunk pitch forward per v_g.x > 0
+    double lean_grad_bwd_rad = 0.01;        ///< per v_g.x < 0 (backwards lean)
+    double lean_acc_grad_x_rad_s = 0.1;     ///< pitch per unit dv_g.x/dt
+    double lean_acc_grad_y_rad_s = 0.0;     ///< roll per unit dv_g.y/dt
+    double lean_acc_time_constant_s = 0.1;  ///< low-pass of dv_g/dt (keeps leaning C1)
+
+    // start / stop
+    double start_blend_phase_rad = 3.14159265358979;  ///< blend-in length (one step)
+    double stop_blend_phase_rad = 3.14159265358979;   ///< blend-out length, from a step boundary
+    double stopping_gcv_norm = 0.02;                  ///< |v_g| below which stopping may begin
+
+    GaitCommandLimiterParams command;
+    /// Smoothing width of |x| (C1 near 0) for magnitudes that use |v_g|.
+    double abs_smoothing = 0.02;
+};
+
+/// Everything the feedback adds (zero: open loop).
+struct CpgFeedbackInput {
+    CorrectivePoseOffsets offsets;
+    double support_fade_left = 0.0, support_fade_right = 0.0;
+    double frequency_delta_steps_s = 0.0;  ///< timing feedback
+    /// Virtual slope (§V-E): height difference (m) between the front and rear swing extremes;
+    /// each foot is raised by 0.5 S h with S its sagittal swing in [-1, 1].
+    double virtual_slope_height_m = 0.0;
+};
+
+enum class CpgState { Standing, Starting, Walking, Stopping };
+
+struct CpgOutput {
+    JointPose joint;        ///< commanded joint pose
+    AbstractPose abstract;  ///< the abstract pose before conversion (for logs and tests)
+    InverseLegPose left_foot, right_foot;
+    double support_coeff_left = 0.5, support_coeff_right = 0.5;
+    double phase_rad = 0.0;
+    double frequency_steps_s = 0.0;
+    double blend = 0.0;  ///< 0 halt .. 1 walking
+    bool walking = false;
+    int support_foot = 0;  ///< 0 left, 1 right (the leg with the larger support weight)
+    GaitCommand gcv;       ///< limited gait command
+    CpgState state = CpgState::Standing;
+};
+
+class Cpg {
+  public:
+    /// `left` and `right` must outlive the Cpg (inverse <-> joint conversions).
+    Cpg(const CpgParams& p, const model::LegKinematics& left, const model::LegKinematics& right);
+
+    /// walk: whether the operator wants to walk (false: stop at the next step boundary once v_g
+    /// has decayed); target: unlimited gait command. Advances by dt_s.
+    const CpgOutput& update(bool walk, const GaitCommand& target, double dt_s,
+                            const CpgFeedbackInput& fb = {});
+    const CpgOutput& output() const { return out_; }
+    const CpgParams& params() const { return p_; }
+    /// Standing in the halt pose, phase 0.
+    void reset();
+
+    /// The pose for a given phase, command, blend factor and lean (the deterministic part).
+    AbstractPose abstractPose(double mu, const GaitCommand& g, double blend, double lean_x_rad,
+                              double lean_y_rad, const CpgFeedbackInput& fb) const;
+
+  private:
+    double sabs(double x) const;
+
+    CpgParams p_;
+    const model::LegKinematics* left_;
+    const model::LegKinematics* right_;
+    AbstractPose halt_;
+    GaitCommandLimiter limiter_;
+    CpgState state_ = CpgState::Standing;
+    double mu_ = 0.0;
+    double blend_progress_ = 0.0;                   ///< phase advanced since the blend started
+    double lean_rate_x_ = 0.0, lean_rate_y_ = 0.0;  ///< low-passed dv_g/dt
+    CpgOutput out_;
+};
+
+}  // namespace stride::gait

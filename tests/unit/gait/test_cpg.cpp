@@ -1,0 +1,259 @@
+// Central pattern generator (fused-angle paper §III-C): phase update (eq. 7), waveform continuity
+// of position and velocity at every phase boundary (including start and stop blending), gait
+// command limiting.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "stride/gait/cpg.hpp"
+#include "stride/model/kid_robot.hpp"
+#include "stride/model/robot_model.hpp"
+
+using namespace stride;
+using namespace stride::gait;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Left and right limits of f and of its slope at x.
+template <typename F>
+void expectC1At(F f, double x, const char* what, double tol_value = 1e-6, double tol_slope = 1e-3) {
+    const double h = 1e-7, d = 1e-5;
+    const double left = f(x - h), right = f(x + h);
+    EXPECT_NEAR(left, right, tol_value) << what << " value jumps at " << x;
+    const double sl = (f(x - h) - f(x - h - d)) / d;
+    const double sr = (f(x + h + d) - f(x + h)) / d;
+    EXPECT_NEAR(sl, sr, tol_slope) << what << " slope jumps at " << x;
+}
+
+struct KidLegs {
+    model::RobotModel m;
+    model::LegKinematics left, right;
+    static model::LegKinematics leg(const model::RobotModel& m, const std::string& side) {
+        model::LegKinematicsParams p;
+        p.foot_link = side + "_foot";
+        return model::LegKinematics::fromModel(m, model::LegJointNames::withPrefix(side + "_"), p);
+    }
+    KidLegs()
+        : m(model::RobotModel::fromUrdfFile(
+              std::string(STRIDE_SOURCE_DIR) + "/config/robots/kid/robot.urdf",
+              model::kidJointOrder())),
+          left(leg(m, "left")),
+          right(leg(m, "right")) {}
+};
+
+const KidLegs& legs() {
+    static const KidLegs k;
+    return k;
+}
+
+}  // namespace
+
+TEST(CpgPhase, AdvancesByEquation7AndWraps) {
+    EXPECT_NEAR(advancePhase(0.0, 2.0, 0.01), kPi * 2.0 * 0.01, 1e-12);
+    // One step = pi: at f = 2 steps/s, 0.5 s from touchdown of the right leg (0) is the left
+    // leg's touchdown (pi), 1 s is back to 0.
+    double mu = 0.0;
+    for (int i = 0; i < 50; ++i) mu = advancePhase(mu, 2.0, 0.005);
+    EXPECT_NEAR(std::fabs(mu), kPi, 1e-9);
+    for (int i = 0; i < 100; ++i) mu = advancePhase(mu, 2.0, 0.005);
+    EXPECT_NEAR(std::fabs(wrapPhase(mu - kPi)), kPi, 1e-9);
+    EXPECT_DOUBLE_EQ(wrapPhase(-kPi), kPi);  // (-pi, pi]
+    EXPECT_DOUBLE_EQ(wrapPhase(3 * kPi), kPi);
+    EXPECT_NEAR(wrapPhase(2 * kPi + 0.1), 0.1, 1e-12);
+}
+
+TEST(CpgWaveforms, ContinuousInValueAndSlopeAtEveryPhaseBoundary) {
+    for (double ds : {0.0, 0.3, 0.6, 1.0}) {
+        const std::vector<double> bounds = {0.0, ds, kPi, kPi + ds - 2 * kPi, -kPi, kPi / 2};
+        for (double b : bounds) {
+            expectC1At([&](double x) { return legSwing(x, ds); }, b, "legSwing");
+            expectC1At([&](double x) { return legLift(x, ds); }, b, "legLift");
+            if (ds > 0.0)
+                expectC1At([&](double x) { return supportWeight(x, ds); }, b, "supportWeight");
+        }
+        // Values at the key points: foot forward at touchdown, back at lift-off, lifted mid-swing.
+        EXPECT_NEAR(legSwing(0.0, ds), 1.0, 1e-12);
+        EXPECT_NEAR(legSwing(kPi + ds - 2 * kPi, ds), -1.0, 1e-9);
+        EXPECT_NEAR(legLift(0.5 * (-kPi + ds), ds), 1.0, 1e-9);
+        EXPECT_EQ(legLift(1.0, ds), 0.0);
+    }
+    // The two legs' support weights sum to one and switch during the double support.
+    for (double mu = -kPi; mu <= kPi; mu += 0.01) {
+        const double r = supportWeight(mu, 0.6), l = supportWeight(mu + kPi, 0.6);
+        EXPECT_NEAR(r + l, 1.0, 1e-12) << mu;
+        if (mu > 0.6 && mu < kPi) EXPECT_EQ(r, 1.0);
+        if (mu > -kPi + 0.6 && mu < 0) EXPECT_EQ(l, 1.0);
+    }
+}
+
+TEST(GaitCommand, MetricMappingRoundTrips) {
+    MetricCommandMapParams p;
+    const auto g = toGaitCommand(0.1, -0.05, 0.3, p);
+    EXPECT_NEAR(g.x, 0.1 / p.max_forward_m_s, 1e-12);
+    EXPECT_NEAR(toGaitCommand(-0.1, 0, 0, p).x, -0.1 / p.max_backward_m_s, 1e-12);
+    double vx, vy, wz;
+    toMetric(g, p, vx, vy, wz);
+    EXPECT_NEAR(vx, 0.1, 1e-12);
+    EXPECT_NEAR(vy, -0.05, 1e-12);
+    EXPECT_NEAR(wz, 0.3, 1e-12);
+}
+
+TEST(GaitCommand, NormAccelerationAndJerkLimited) {
+    GaitCommandLimiterParams p;
+    p.max_norm = 1.0;
+    p.max_acc_x_per_s = 0.5;
+    p.max_acc_y_per_s = 0.4;
+    p.max_acc_z_per_s = 0.8;
+    p.max_jerk_per_s2 = 2.0;
+    const auto n = GaitCommandLimiter::normLimited({3, 4, 0}, 1.0);
+    EXPECT_NEAR(n.x, 0.6, 1e-12);
+    EXPECT_NEAR(n.y, 0.8, 1e-12);
+    const auto m = GaitCommandLimiter::normLimited({0.3, 0.4, 0}, 1.0);
+    EXPECT_DOUBLE_EQ(m.x, 0.3);
+
+    GaitCommandLimiter lim(p);
+    const double dt = 0.005;
+    GaitCommand prev{}, prev_rate{};
+    for (int i = 0; i < 2000; ++i) {
+        const GaitCommand target = i < 1000 ? GaitCommand{2.0, 2.0, -2.0} : GaitCommand{-0.5, 0, 0};
+        const GaitCommand v = lim.update(target, dt);
+        const GaitCommand r = lim.rate();
+        EXPECT_LE(std::fabs(v.x - prev.x) / dt, p.max_acc_x_per_s + 1e-9);
+        EXPECT_LE(std::fabs(v.y - prev.y) / dt, p.max_acc_y_per_s + 1e-9);
+        EXPECT_LE(std::fabs(v.z - prev.z) / dt, p.max_acc_z_per_s + 1e-9);
+        EXPECT_LE(std::fabs(r.x - prev_rate.x) / dt, p.max_jerk_per_s2 + 1e-9);
+        EXPECT_LE(std::fabs(r.z - prev_rate.z) / dt, p.max_jerk_per_s2 + 1e-9);
+        EXPECT_LE(v.norm(), 1.0 + 1e-9);
+        prev = v;
+        prev_rate = r;
+        if (i == 999) {  // converged to the norm-limited target
+            const double s = 1.0 / std::sqrt(12.0);
+            EXPECT_NEAR(v.x, 2 * s, 1e-9);
+            EXPECT_NEAR(v.z, -2 * s, 1e-9);
+        }
+    }
+    EXPECT_NEAR(prev.x, -0.5, 1e-9);
+    EXPECT_NEAR(prev.y, 0.0, 1e-9);
+}
+
+namespace {
+
+struct Trace {
+    double max_speed = 0;  // max |dq/dt|
+    double max_accel = 0;  // max |d2q/dt2|, finite differences
+    double max_support_rate = 0;
+    bool ended_standing = false;
+    double final_phase = 0;
+    std::vector<double> stop_phases;  // phase at the tick that entered Stopping
+};
+
+// Start, walk omnidirectionally with command changes, stop, restart, stop; differentiating the
+// commanded joint pose numerically.
+Trace run(double dt) {
+    CpgParams p;
+    Cpg cpg(p, legs().left, legs().right);
+    Trace tr;
+    Eigen::VectorXd q_prev = cpg.output().joint.toVector(), qd_prev = Eigen::VectorXd::Zero(18);
+    double sc_prev = cpg.output().support_coeff_right;
+    CpgState st_prev = CpgState::Standing;
+    const double t_end = 14.0;
+    int n = 0;
+    for (double t = 0; t < t_end; t += dt, ++n) {
+        bool walk = true;
+        GaitCommand g;
+        if (t < 0.3)
+            walk = false;  // standing
+        else if (t < 2.5)
+            g = {0.8, 0.0, 0.0};  // start into forward walking
+        else if (t < 4.5)
+            g = {-0.6, 0.5, 0.4};
+        else if (t < 6.0)
+            g = {0.0, -0.8, -0.6};
+        else if (t < 8.5)
+            walk = false;  // stop at a step boundary
+        else if (t < 11.0)
+            g = {0.3, 0.3, 0.0};  // restart
+        else
+            walk = false;
+        const auto& o = cpg.update(walk, g, dt);
+        if (o.state == CpgState::Stopping && st_prev != CpgState::Stopping)
+            tr.stop_phases.push_back(o.phase_rad);
+        st_prev = o.state;
+        const Eigen::VectorXd q = o.joint.toVector();
+        const Eigen::VectorXd qd = (q - q_prev) / dt;
+        if (n > 0) tr.max_speed = std::max(tr.max_speed, qd.cwiseAbs().maxCoeff());
+        if (n > 1)
+            tr.max_accel = std::max(tr.max_accel, ((qd - qd_prev) / dt).cwiseAbs().maxCoeff());
+        tr.max_support_rate =
+            std::max(tr.max_support_rate, std::fabs(o.support_coeff_right - sc_prev) / dt);
+        EXPECT_NEAR(o.support_coeff_left + o.support_coeff_right, 1.0, 1e-12);
+        q_prev = q;
+        qd_prev = qd;
+        sc_prev = o.support_coeff_right;
+    }
+    tr.ended_standing = cpg.output().state == CpgState::Standing;
+    tr.final_phase = cpg.output().phase_rad;
+    // Standing again exactly in the halt pose.
+    const Eigen::VectorXd halt = toJoint(haltPose(p.halt)).toVector();
+    EXPECT_LT((cpg.output().joint.toVector() - halt).cwiseAbs().maxCoeff(), 1e-9);
+    return tr;
+}
+
+}  // namespace
+
+TEST(Cpg, PositionAndVelocityContinuousThroughStartWalkingAndStop) {
+    const Trace coarse = run(1e-3);
+    const Trace fine = run(2.5e-4);
+    // A position jump of size dq shows as dq / dt in the speed, a velocity jump dv as dv / dt in
+    // the acceleration: both would grow 4x from the coarse to the fine step. Bounded and
+    // step-independent values mean C0 positions and C1 (continuous velocity) everywhere,
+    // including the start/stop blends, phase boundaries and the command changes.
+    EXPECT_LT(coarse.max_speed, 10.0);
+    EXPECT_LT(fine.max_speed, 1.05 * coarse.max_speed + 0.05);
+    EXPECT_LT(coarse.max_accel, 600.0);
+    EXPECT_LT(fine.max_accel, 1.3 * coarse.max_accel + 5.0);
+    EXPECT_LT(fine.max_support_rate, 1.05 * coarse.max_support_rate + 0.05);
+    EXPECT_TRUE(coarse.ended_standing);
+    EXPECT_TRUE(fine.ended_standing);
+}
+
+TEST(Cpg, StopsAtAStepBoundaryAndRestarts) {
+    const Trace tr = run(1e-3);
+    ASSERT_EQ(tr.stop_phases.size(), 2u);  // both stops
+    for (double mu : tr.stop_phases) {
+        const double to_boundary = std::min(std::fabs(mu), std::fabs(std::fabs(mu) - kPi));
+        EXPECT_LT(to_boundary, kPi * 2.0 * 1e-3 + 1e-9) << "stop began at mu = " << mu;
+    }
+    EXPECT_TRUE(tr.final_phase == 0.0 || tr.final_phase == kPi) << tr.final_phase;
+}
+
+TEST(Cpg, WaveformsMoveTheFeetTheCommandedWay) {
+    CpgParams p;
+    Cpg cpg(p, legs().left, legs().right);
+    const auto halt = haltPose(p.halt);
+    // At right touchdown (mu = 0) walking forward, the right foot is ahead of the left.
+    auto a = cpg.abstractPose(0.0, {1.0, 0, 0}, 1.0, 0, 0, {});
+    const auto rf = toInverse(a.right_leg, legs().right), lf = toInverse(a.left_leg, legs().left);
+    EXPECT_GT(rf.foot_pos.x(), lf.foot_pos.x() + 0.05);
+    // Mid-swing of the left leg (mu = pi/2 + DS/2): lifted.
+    a = cpg.abstractPose(0.5 * (kPi + p.double_support_rad), {}, 1.0, 0, 0, {});
+    EXPECT_GT(toInverse(a.left_leg, legs().left).foot_pos.z(),
+              toInverse(halt.left_leg, legs().left).foot_pos.z() + 0.015);
+    // Sideways left: the left foot lands further left than in the halt pose, the right foot never
+    // crosses inwards of its halt position.
+    for (double mu = -kPi; mu < kPi; mu += 0.05) {
+        a = cpg.abstractPose(mu, {0, 1.0, 0}, 1.0, 0, 0, {});
+        EXPECT_GE(a.left_leg.angle_x - halt.left_leg.angle_x - p.hip_swing_rad * std::sin(mu),
+                  -1e-9);
+        EXPECT_LE(a.right_leg.angle_x - halt.right_leg.angle_x - p.hip_swing_rad * std::sin(mu),
+                  1e-9);
+    }
+    // Blend 0: exactly the halt pose whatever the phase and command.
+    a = cpg.abstractPose(1.0, {0.5, 0.5, 0.5}, 0.0, 0, 0, {});
+    EXPECT_DOUBLE_EQ(a.left_leg.angle_y, halt.left_leg.angle_y);
+    EXPECT_DOUBLE_EQ(a.right_arm.angle_y, halt.right_arm.angle_y);
+}
