@@ -32,6 +32,46 @@ state_estimator:
 
 step_planner:
   rate_hz: 200
+  # DCM step location + timing adaptation (step-timing paper) for the kid robot. STEP_PLAN is
+  # valid while WALK_CMD.walk is set; lengths m, times s.
+  command_timeout_s: 0.5         # no WALK_CMD for this long: plan invalid (as walking_control)
+  input_timeout_s: 0.1           # EST_STATE / GAIT_STATE older than this count as missing
+  support_switching: gait        # gait: switch when GAIT_STATE's phase enters the other foot's
+                                 # support (mu = 0 right, pi left); timer: at the planned touchdown.
+                                 # Without a fresh GAIT_STATE the timer is used.
+  swing_samples: 10              # swing foot samples from now to touchdown in STEP_PLAN
+  lipm:
+    com_height_m: 0.45           # z0: the kid's CoM height (paper 0.8 m), omega0 = 4.67 rad/s
+    gravity_m_s2: 9.81
+  nominal:                       # Table I (60 kg, 1.6 m class) scaled to the 0.9 m kid robot
+    pelvis_width_m: 0.15         # l_p, nominal foot separation: hips are 0.11 m apart but the
+                                 # 0.13 m wide feet (centre 12 mm outward) touch below 0.106 m
+    step_length_min_m: -0.15     # L_min (paper -0.5; ~1/3 of the 0.44 m leg)
+    step_length_max_m: 0.15      # L_max (paper 0.5)
+    step_width_min_m: 0.11       # W_min: minimal foot separation, feet 4 mm apart (paper 0.1)
+    step_width_max_m: 0.26       # W_max (paper 0.4, 2 l_p)
+    step_duration_min_s: 0.3     # T_min (paper 0.2 s; servo bandwidth of the kid's legs)
+    step_duration_max_s: 0.7     # T_max (paper 0.8 s ~ sqrt(0.45/0.8) scaled 0.6); with
+                                 # [0.3, 0.7] stage 1 gives T_nom = 0.5 s (the CPG's 2 steps/s)
+                                 # for forward walking up to L_max / 0.7 = 0.21 m/s
+    lateral_timing_bound: foot_separation   # |v_y| T <= min(W_max - l_p, l_p - W_min) (or paper_eq7)
+  adaptation:                    # stage 2 QP, eq. (14): weights on squared deviations from nominal
+    timing_adaptation_enabled: true
+    location_adaptation_enabled: true
+    weight_step_x: 1.0           # alpha1 (1/m^2)
+    weight_step_y: 1.0           # alpha2 (1/m^2)
+    weight_tau: 5.0              # alpha3 (tau = exp(omega0 T) is dimensionless)
+    weight_offset_x: 10000.0     # alpha4: "very high" on b (paper); S7 maxima settle from 1e4
+    weight_offset_y: 10000.0     # alpha5
+    min_time_to_touchdown_s: 0.005   # T >= t + one control period: never land in the past
+    offset_tolerance_m: 0.001    # |b - b_nom| above this: nominal offset reported as not met
+  swing:                         # swing foot trajectory, paper section III (eq. 15-17)
+    enabled: true
+    apex_height_m: 0.05          # Z_des at T/2 (the CPG's step_height 0.05)
+    max_height_m: 0.08           # Z_max of eq. (17)
+    height_samples: 16           # sampled 0 <= Z <= Z_max constraints
+    weight_apex: 1.0
+    weight_acceleration: 0.00001
 
 walking_control:
   rate_hz: 200

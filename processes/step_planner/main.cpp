@@ -1,6 +1,19 @@
-// step_planner: each control cycle, from EST_STATE (measured DCM, support foot), WALK_CMD,
-// NAV_GOAL and GAIT_STATE, publishes STEP_PLAN. While the robot is not walking the plan is
-// marked invalid and the gait keeps its own timing.
+// step_planner: a thin adapter over stride::planning::DcmStepPlanner (step-timing paper, stage 1
+// at every step start, stage 2 QP and swing trajectory every cycle).
+//
+// Each tick (200 Hz) it reads the newest EST_STATE (DCM relative to the support foot), WALK_CMD
+// (velocity, walk flag) and GAIT_STATE (gait phase) and publishes STEP_PLAN:
+//   - valid while WALK_CMD.walk is set (and fresh) and EST_STATE is fresh; otherwise valid=false
+//     and the gait keeps its own timing. Walking starts with reset() on the phase's support foot.
+//   - support switching: `support_switching: gait` switches when the gait's phase enters the other
+//     foot's support (touchdown at mu = 0 right, mu = π left, libs/gait feedback_types.hpp);
+//     without a fresh GAIT_STATE, and with `timer`, at the planned touchdown (the LIPM's rule).
+//   - the planner's world frame starts at the first stance foot; each new stance foot is placed at
+//     the planned landing point (no foot odometry), heading 0: turning (wz) is not planned yet.
+//   - the measured DCM is relative to EST_STATE's support foot: the planner's stance foot, or,
+//     when the estimator already switched (or has not yet), the swing foot's desired position.
+//   - swing samples: `swing_samples` points from now to touchdown, swing_time_s measured from now,
+//     positions in the stance frame (the same frame as landing_pos_m), z above the stance sole.
 
 #include <stride/est_state_t.hpp>
 #include <stride/gait_state_t.hpp>
@@ -8,11 +21,136 @@
 #include <stride/step_plan_t.hpp>
 #include <stride/walk_cmd_t.hpp>
 
+#include <cmath>
+#include <string>
+
 #include "stride/node/options.hpp"
+#include "stride/planning/gait_coupling.hpp"
+#include "stride/planning/step_planner.hpp"
 
 namespace {
 using namespace stride;
+using planning::Foot;
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct ProcessParams {
+    planning::StepPlannerParams planner;
+    bool switch_on_gait_phase = true;
+    double command_timeout_s = 0.5;
+    double input_timeout_s = 0.1;
+    int swing_samples = 10;
+};
+
+// Reads the `step_planner` section. Bounds of the kid robot (0.9 m, CoM ~0.45 m): the step-timing
+// paper's Table I scaled by leg length (L, W) and by sqrt(z0) (T); see config/processes.yaml.
+ProcessParams loadParams(const common::Config& c) {
+    ProcessParams p;
+    p.command_timeout_s = c.getInRange("command_timeout_s", p.command_timeout_s, 0.01, 10.0);
+    p.input_timeout_s = c.getInRange("input_timeout_s", p.input_timeout_s, 0.005, 10.0);
+    p.swing_samples = static_cast<int>(c.getInRange("swing_samples", p.swing_samples, 0, 100));
+    const auto sw = c.get<std::string>("support_switching", "gait");
+    if (sw != "gait" && sw != "timer")
+        c.fail("support_switching", "must be gait or timer, got '" + sw + "'");
+    p.switch_on_gait_phase = sw == "gait";
+
+    auto& pl = p.planner;
+    pl.lipm.com_height_m = 0.45;
+    const auto lipm = c.optionalSection("lipm");
+    pl.lipm.com_height_m = lipm.getInRange("com_height_m", pl.lipm.com_height_m, 0.1, 2.0);
+    pl.lipm.gravity_m_s2 = lipm.getInRange("gravity_m_s2", pl.lipm.gravity_m_s2, 1.0, 20.0);
+
+    auto& nom = pl.nominal;
+    auto& lim = nom.limits;
+    lim = {-0.15, 0.15, 0.11, 0.26, 0.3, 0.7};
+    nom.pelvis_width_m = 0.15;
+    const auto n = c.optionalSection("nominal");
+    nom.pelvis_width_m = n.getInRange("pelvis_width_m", nom.pelvis_width_m, 0.0, 1.0);
+    lim.step_length_min_m = n.getInRange("step_length_min_m", lim.step_length_min_m, -2.0, 0.0);
+    lim.step_length_max_m = n.getInRange("step_length_max_m", lim.step_length_max_m, 0.0, 2.0);
+    lim.step_width_min_m = n.getInRange("step_width_min_m", lim.step_width_min_m, 0.0, 2.0);
+    lim.step_width_max_m = n.getInRange("step_width_max_m", lim.step_width_max_m, 0.0, 2.0);
+    lim.step_duration_min_s =
+        n.getInRange("step_duration_min_s", lim.step_duration_min_s, 0.01, 5.0);
+    lim.step_duration_max_s =
+        n.getInRange("step_duration_max_s", lim.step_duration_max_s, 0.01, 5.0);
+    if (lim.step_length_min_m >= lim.step_length_max_m)
+        n.fail("step_length_max_m", "must exceed step_length_min_m");
+    if (lim.step_width_min_m >= lim.step_width_max_m)
+        n.fail("step_width_max_m", "must exceed step_width_min_m");
+    if (lim.step_duration_min_s >= lim.step_duration_max_s)
+        n.fail("step_duration_max_s", "must exceed step_duration_min_s");
+    if (nom.pelvis_width_m < lim.step_width_min_m || nom.pelvis_width_m > lim.step_width_max_m)
+        n.fail("pelvis_width_m", "must lie in [step_width_min_m, step_width_max_m]");
+    const auto ltb = n.get<std::string>("lateral_timing_bound", "foot_separation");
+    if (ltb == "foot_separation")
+        nom.lateral_timing_bound = planning::LateralTimingBound::kFootSeparation;
+    else if (ltb == "paper_eq7")
+        nom.lateral_timing_bound = planning::LateralTimingBound::kPaperEq7;
+    else
+        n.fail("lateral_timing_bound", "must be foot_separation or paper_eq7, got '" + ltb + "'");
+
+    auto& ad = pl.adaptation;
+    const auto a = c.optionalSection("adaptation");
+    ad.timing_adaptation_enabled =
+        a.get<bool>("timing_adaptation_enabled", ad.timing_adaptation_enabled);
+    ad.location_adaptation_enabled =
+        a.get<bool>("location_adaptation_enabled", ad.location_adaptation_enabled);
+    ad.weight_step_x = a.getInRange("weight_step_x", ad.weight_step_x, 1e-6, 1e9);
+    ad.weight_step_y = a.getInRange("weight_step_y", ad.weight_step_y, 1e-6, 1e9);
+    ad.weight_tau = a.getInRange("weight_tau", ad.weight_tau, 1e-6, 1e9);
+    ad.weight_offset_x = a.getInRange("weight_offset_x", ad.weight_offset_x, 1e-6, 1e9);
+    ad.weight_offset_y = a.getInRange("weight_offset_y", ad.weight_offset_y, 1e-6, 1e9);
+    ad.min_time_to_touchdown_s =
+        a.getInRange("min_time_to_touchdown_s", ad.min_time_to_touchdown_s, 0.0, 1.0);
+    ad.offset_tolerance_m = a.getInRange("offset_tolerance_m", ad.offset_tolerance_m, 0.0, 1.0);
+
+    auto& s = pl.swing;
+    s.apex_height_m = 0.05;
+    s.max_height_m = 0.08;
+    const auto sc = c.optionalSection("swing");
+    s.enabled = sc.get<bool>("enabled", s.enabled);
+    s.apex_height_m = sc.getInRange("apex_height_m", s.apex_height_m, 0.0, 1.0);
+    s.max_height_m = sc.getInRange("max_height_m", s.max_height_m, 0.0, 1.0);
+    s.height_samples = static_cast<int>(sc.getInRange("height_samples", s.height_samples, 1, 64));
+    s.weight_apex = sc.getInRange("weight_apex", s.weight_apex, 0.0, 1e9);
+    s.weight_acceleration = sc.getInRange("weight_acceleration", s.weight_acceleration, 0.0, 1e9);
+    if (s.apex_height_m > s.max_height_m) sc.fail("apex_height_m", "must not exceed max_height_m");
+    return p;
 }
+
+std::string checkEst(const est_state_t& m) {
+    if (!node::allFinite(m.dcm_m, 3) || !node::allFinite(m.com_pos_m, 3) ||
+        !std::isfinite(m.omega0_rad_s))
+        return "nan";
+    if (m.support_foot != 0 && m.support_foot != 1) return "range";
+    // The DCM of a robot that can still be planned for lies within a few step lengths.
+    if (std::abs(m.dcm_m[0]) > 2.0 || std::abs(m.dcm_m[1]) > 2.0 || m.omega0_rad_s < 0.0 ||
+        m.omega0_rad_s > 100.0)
+        return "range";
+    return "";
+}
+
+std::string checkGait(const gait_state_t& m) {
+    if (!std::isfinite(m.phase_rad) || !std::isfinite(m.gait_frequency_hz)) return "nan";
+    if (std::abs(m.phase_rad) > kPi + 1e-6 || (m.support_foot != 0 && m.support_foot != 1))
+        return "range";
+    return "";
+}
+
+std::string checkWalk(const walk_cmd_t& m) {
+    if (!std::isfinite(m.vx_m_s) || !std::isfinite(m.vy_m_s) || !std::isfinite(m.wz_rad_s))
+        return "nan";
+    if (std::abs(m.vx_m_s) > 2.0 || std::abs(m.vy_m_s) > 2.0 || std::abs(m.wz_rad_s) > 10.0)
+        return "range";
+    return "";
+}
+
+Foot footOf(int8_t f) {
+    return f == 0 ? Foot::kLeft : Foot::kRight;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     const std::string name = "step_planner";
@@ -23,43 +161,142 @@ int main(int argc, char** argv) {
         CLI11_PARSE(app, argc, argv);
         auto cfg = node::loadProcessSection(args, name);
         auto opts = node::nodeOptions(name, args, cfg);
+        const ProcessParams params = loadParams(cfg);
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
 
         node::Node n(opts);
+        planning::DcmStepPlanner planner(params.planner);
+        const double lp = params.planner.nominal.pelvis_width_m;
+
         est_state_t est{};
         gait_state_t gait{};
         walk_cmd_t walk{};
-        n.subscribe<est_state_t>("EST_STATE", [&](const est_state_t& m) { est = m; },
-                                 [](const est_state_t& m) -> std::string {
-                                     return node::allFinite(m.dcm_m, 3) && node::allFinite(m.com_pos_m, 3) ? "" : "nan";
-                                 });
-        n.subscribe<gait_state_t>("GAIT_STATE", [&](const gait_state_t& m) { gait = m; },
-                                  [](const gait_state_t& m) -> std::string {
-                                      return std::isfinite(m.phase_rad) ? "" : "nan";
-                                  });
-        n.subscribe<walk_cmd_t>("WALK_CMD", [&](const walk_cmd_t& m) { walk = m; },
-                                [](const walk_cmd_t& m) -> std::string {
-                                    return std::isfinite(m.vx_m_s) && std::isfinite(m.vy_m_s) &&
-                                                   std::isfinite(m.wz_rad_s)
-                                               ? ""
-                                               : "nan";
-                                });
-        n.subscribe<nav_goal_t>("NAV_GOAL", [&](const nav_goal_t&) {},
-                                [](const nav_goal_t& m) -> std::string {
-                                    return std::isfinite(m.heading_rad) && std::isfinite(m.target_x_m) &&
-                                                   std::isfinite(m.target_y_m)
-                                               ? ""
-                                               : "nan";
-                                });
+        int64_t est_rx = -1, gait_rx = -1, walk_rx = -1;  // loop time of the last accepted message
+        n.subscribe<est_state_t>(
+            "EST_STATE",
+            [&](const est_state_t& m) {
+                est = m;
+                est_rx = n.nowUs();
+            },
+            checkEst);
+        n.subscribe<gait_state_t>(
+            "GAIT_STATE",
+            [&](const gait_state_t& m) {
+                gait = m;
+                gait_rx = n.nowUs();
+            },
+            checkGait);
+        n.subscribe<walk_cmd_t>(
+            "WALK_CMD",
+            [&](const walk_cmd_t& m) {
+                walk = m;
+                walk_rx = n.nowUs();
+            },
+            checkWalk);
+        n.subscribe<nav_goal_t>(
+            "NAV_GOAL", [&](const nav_goal_t&) {},
+            [](const nav_goal_t& m) -> std::string {
+                return std::isfinite(m.heading_rad) && std::isfinite(m.target_x_m) &&
+                               std::isfinite(m.target_y_m)
+                           ? ""
+                           : "nan";
+            });
+
         step_plan_t plan{};
         plan.num_swing_samples = 0;
+        // Capacity once, so the per-cycle resizes do not allocate.
+        plan.swing_time_s.reserve(static_cast<std::size_t>(params.swing_samples));
+        plan.swing_pos_m.reserve(static_cast<std::size_t>(params.swing_samples));
+        bool active = false;
+        int64_t t0_us = -1;
+        auto fresh = [&](int64_t rx, int64_t now, double timeout_s) {
+            return rx >= 0 && static_cast<double>(now - rx) * 1e-6 <= timeout_s;
+        };
+
         n.run([&](int64_t now) {
+            if (t0_us < 0) t0_us = now;
+            const double t = static_cast<double>(now - t0_us) * 1e-6;
             plan.utime = now;
-            plan.valid = false;
-            plan.support_foot = est.support_foot;
-            plan.measured_dcm_m[0] = est.dcm_m[0];
-            plan.measured_dcm_m[1] = est.dcm_m[1];
+            const bool walking = walk.walk && fresh(walk_rx, now, params.command_timeout_s);
+            const bool have_est = fresh(est_rx, now, params.input_timeout_s);
+            const bool have_gait = fresh(gait_rx, now, params.input_timeout_s);
+            if (!walking || !have_est) {
+                if (walking) n.counters().increment("EST_STATE/stale");
+                active = false;
+                plan.valid = false;
+                plan.num_swing_samples = 0;
+                plan.swing_time_s.clear();
+                plan.swing_pos_m.clear();
+                plan.support_foot = est.support_foot;
+                plan.measured_dcm_m[0] = est.dcm_m[0];
+                plan.measured_dcm_m[1] = est.dcm_m[1];
+                n.setState(walking ? "no EST_STATE: plan invalid" : "standing");
+                n.publish("STEP_PLAN", plan);
+                return;
+            }
+            const Eigen::Vector2d velocity(walk.vx_m_s, walk.vy_m_s);
+            const Foot phase_support = have_gait ? planning::supportFootFromPhase(gait.phase_rad)
+                                                 : footOf(est.support_foot);
+            if (!active) {
+                // Stance foot at the origin, the swing foot beside it at the pelvis width.
+                const Eigen::Vector2d swing(0.0, phase_support == Foot::kLeft ? -lp : lp);
+                planner.reset(t, phase_support, Eigen::Vector2d::Zero(), swing, 0.0, velocity);
+                active = true;
+            } else if (params.switch_on_gait_phase && have_gait) {
+                if (phase_support != planner.plan().stance_foot)
+                    planner.switchSupport(t, planner.plan().landing_world_m);
+            } else if (planner.touchdownDue(t)) {
+                planner.switchSupport(t, planner.plan().landing_world_m);
+            }
+            n.setState(params.switch_on_gait_phase && !have_gait ? "walking (no GAIT_STATE: timer)"
+                                                                 : "walking");
+
+            const planning::StepPlan& before = planner.plan();
+            const Eigen::Vector2d ref = footOf(est.support_foot) == before.stance_foot
+                                            ? before.stance.origin_m
+                                            : Eigen::Vector2d(before.swing.position_m.head<2>());
+            const Eigen::Vector2d dcm_world =
+                ref + before.stance.vectorToWorld({est.dcm_m[0], est.dcm_m[1]});
+            const planning::StepPlan& p = planner.update(t, dcm_world, velocity);
+            const auto& a = p.adaptation;
+
+            plan.valid = true;
+            plan.support_foot = p.stance_foot == Foot::kLeft ? 0 : 1;
+            plan.step_index = p.step_index;
+            plan.qp_status = static_cast<int8_t>(a.status);
+            plan.time_in_step_s = p.time_in_step_s;
+            plan.step_duration_s = a.step_duration_s;
+            plan.time_to_touchdown_s = a.time_to_touchdown_s;
+            plan.landing_pos_m[0] = a.landing_local_m.x();
+            plan.landing_pos_m[1] = a.landing_local_m.y();
+            plan.landing_yaw_rad = 0.0;
+            plan.dcm_offset_m[0] = a.dcm_offset_m.x();
+            plan.dcm_offset_m[1] = a.dcm_offset_m.y();
+            plan.nominal_step_duration_s = p.nominal.duration_s;
+            plan.nominal_landing_pos_m[0] = p.nominal.landing_m.x();
+            plan.nominal_landing_pos_m[1] = p.nominal.landing_m.y();
+            plan.nominal_dcm_offset_m[0] = p.nominal.dcm_offset_m.x();
+            plan.nominal_dcm_offset_m[1] = p.nominal.dcm_offset_m.y();
+            const Eigen::Vector2d dcm_local = p.stance.toLocal(dcm_world);
+            plan.measured_dcm_m[0] = dcm_local.x();
+            plan.measured_dcm_m[1] = dcm_local.y();
+
+            // Swing samples from now to touchdown (stance frame), from this cycle's polynomials.
+            const auto& sw = planner.swingTrajectory();
+            const int ns = params.planner.swing.enabled ? params.swing_samples : 0;
+            plan.num_swing_samples = ns;
+            plan.swing_time_s.resize(static_cast<std::size_t>(ns));
+            plan.swing_pos_m.resize(static_cast<std::size_t>(ns), std::vector<double>(3, 0.0));
+            for (int k = 0; k < ns; ++k) {
+                const double dt = ns > 1 ? a.time_to_touchdown_s * k / (ns - 1) : 0.0;
+                const double ts = p.time_in_step_s + dt;
+                const Eigen::Vector2d xy =
+                    p.stance.toLocal({sw.segmentX().position(ts), sw.segmentY().position(ts)});
+                plan.swing_time_s[static_cast<std::size_t>(k)] = dt;
+                plan.swing_pos_m[static_cast<std::size_t>(k)] = {xy.x(), xy.y(),
+                                                                 sw.vertical().position(ts)};
+            }
             n.publish("STEP_PLAN", plan);
         });
         return 0;

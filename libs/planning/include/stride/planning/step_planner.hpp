@@ -74,6 +74,9 @@ class DcmStepPlanner {
     void setHeading(double heading_rad) { next_heading_rad_ = heading_rad; }
 
     const StepPlan& plan() const { return plan_; }
+    /// The swing trajectory of the last update() (world frame, step time): evaluate it ahead of
+    /// the current cycle, e.g. for samples from now to touchdown.
+    const SwingTrajectory& swingTrajectory() const { return swing_; }
     const StepPlannerParams& params() const { return params_; }
     double omega() const { return omega_; }
 
