@@ -119,11 +119,11 @@ if [[ -d "$out/config" ]]; then
 fi
 printf '  %-22s %s\n' "logs/" "per-process output: $(cd "$out/logs" && ls | tr '\n' ' ')"
 if [[ -d "$out/plots" ]]; then
-    printf '  %-22s %s\n' "plots/" "$(cd "$out/plots" && ls *.png 2>/dev/null | tr '\n' ' ')(CSV in plots/csv/)"
+    printf '  %-22s %s\n' "plots/" "$(cd "$out/plots" && ls *.png 2>/dev/null | tr '\n' ' ')"
 fi
 printf '  %-22s %s\n' "launch.out, plot.out" "launcher and plotting output"
 echo "  robot fell: $fallen"
-echo "Look at it: tools/stride plot $out; tools/stride replay $out/log.lcmlog; tools/stride export $out/log.lcmlog --list"
+echo "Look at it: tools/stride plot $out --keep-csv (CSV too); tools/stride replay $out/log.lcmlog; tools/stride export $out/log.lcmlog --list"
 
 if [[ $plot_rc -ne 0 ]]; then
     echo "$prog: plotting failed (exit $plot_rc): see $out/plot.out" >&2

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# stride-plot.sh RUN_DIR|LOG [--out DIR]: PNG plots of a run (fused angles estimate vs truth,
+# stride-plot.sh RUN_DIR|LOG [--out DIR] [--keep-csv]: PNG plots of a run (fused angles estimate vs truth,
 # ZMP/CoP, CoM/DCM, footsteps, gait phase/frequency, leg joint commands vs positions, process
-# compute fractions). Channels are exported to CSV with stride-logexport (kept in OUT/csv/), true
-# fused angles come from stride-truth-csv; gnuplot draws. A plot whose channels are not in the
+# compute fractions). Channels are exported to CSV with stride-logexport, true
+# fused angles come from stride-truth-csv; gnuplot draws. The CSVs and gnuplot scripts are kept in
+# OUT/csv/ with --keep-csv (they are large: ~100 MB for a 40 s run), else removed. A plot whose channels are not in the
 # log is skipped with a note. Default OUT: RUN_DIR/plots (or the log's folder/plots).
 #
 # Tools are looked up in $STRIDE_BIN, $STRIDE_BUILD_DIR/bin, <root>/build/bin, then PATH.
@@ -12,14 +13,15 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 prog="stride-plot"
 
 usage() {
-    echo "usage: stride-plot.sh RUN_DIR|LOG [--out DIR]" >&2
+    echo "usage: stride-plot.sh RUN_DIR|LOG [--out DIR] [--keep-csv]" >&2
     exit 2
 }
 
-src="" out=""
+src="" out="" keep_csv=0
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --out) [[ $# -ge 2 ]] || usage; out="$2"; shift 2 ;;
+        --keep-csv) keep_csv=1; shift ;;
         -h|--help) usage ;;
         -*) echo "$prog: unknown option '$1'" >&2; usage ;;
         *) [[ -z "$src" ]] || usage; src="$1"; shift ;;
@@ -63,6 +65,9 @@ fi
 
 mkdir -p "$out/csv"
 csv="$out/csv"
+# Fresh exports every time (a log of the same name may have changed).
+rm -f "$csv"/*.csv "$csv"/*.gp "$csv"/*.err
+[[ $keep_csv -eq 1 ]] || trap 'rm -rf "$csv"' EXIT
 
 # Channels present (count > 0).
 declare -A have=()
@@ -114,6 +119,8 @@ run_gnuplot() {  # run_gnuplot NAME [W,H] (script on stdin)
         echo "set output '$png'"
         echo "set datafile separator ','"
         echo "set grid"
+        # Constant signals (standing) would hide on the border of an autoscaled axis.
+        echo "set offsets graph 0, graph 0, graph 0.05, graph 0.05"
         echo "t0 = $t0.0"
         cat
     } >"$csv/$name.gp"
@@ -124,6 +131,12 @@ run_gnuplot() {  # run_gnuplot NAME [W,H] (script on stdin)
         rm -f "$png"
         skip "$name" "gnuplot failed: $(grep -v '^$' "$csv/$name.gp.err" | tail -n 1)"
     fi
+}
+
+# An empty panel of a multiplot saying why (gnuplot refuses to plot only undefined points).
+placeholder() {
+    printf '%s\n' "set label 1 '$1' at graph 0.4,0.5" "set xrange [0:1]" "set yrange [0:1]" \
+        "plot 2 notitle" "unset label 1" "set autoscale"
 }
 
 # --- 1. fused pitch/roll: estimate vs truth ---------------------------------------------------
@@ -211,9 +224,7 @@ plot '$f' every $n::1 using ((\$$u-t0)/1e6):$c0 with lines title 'CoM x', \
      '$f' every $n::1 using ((\$$u-t0)/1e6):(\$$c1+\$$v1/$w) with lines title 'DCM y'"
     else
         top="$top
-set label 1 'SIM_TRUTH absent' at graph 0.4,0.5
-plot NaN notitle
-unset label 1"
+$(placeholder 'SIM_TRUTH absent')"
     fi
     bottom="set title 'estimate (EST_STATE, support-foot frame)'
 set xlabel 't [s]'
@@ -227,8 +238,7 @@ plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "com_pos_m[0]") with line
      '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "dcm_m[1]") with lines title 'DCM y'"
     else
         bottom="$bottom
-set label 1 'EST_STATE absent' at graph 0.4,0.5
-plot NaN notitle"
+$(placeholder 'EST_STATE absent')"
     fi
     run_gnuplot com_dcm <<EOF
 set multiplot layout 2,1 title 'CoM and DCM'
@@ -244,14 +254,13 @@ fi
 if export_ch SIM_TRUTH; then
     f="$csv/SIM_TRUTH.csv"; n=$(every "$f")
     run_gnuplot footsteps <<EOF
-set title 'Footsteps (SIM_TRUTH sole centres while in contact), CoM and ZMP path, top view'
+set title 'Footsteps (SIM_TRUTH sole centres while in contact), and CoM path, top view'
 set xlabel 'x [m]'
 set ylabel 'y [m]'
 set size ratio -1
 plot '$f' every $n::1 using $(col "$f" "foot_pos_m[0][0]"):(\$$(col "$f" "contact[0]") > 0 ? \$$(col "$f" "foot_pos_m[0][1]") : NaN) with points pt 7 ps 0.6 title 'left foot', \
      '$f' every $n::1 using $(col "$f" "foot_pos_m[1][0]"):(\$$(col "$f" "contact[1]") > 0 ? \$$(col "$f" "foot_pos_m[1][1]") : NaN) with points pt 7 ps 0.6 title 'right foot', \
-     '$f' every $n::1 using $(col "$f" "com_pos_m[0]"):$(col "$f" "com_pos_m[1]") with lines lw 2 title 'CoM', \
-     '$f' every $n::1 using $(zmp "$cx0" "$cx1"):$(zmp "$cy0" "$cy1") with lines lw 1 title 'ZMP'
+     '$f' every $n::1 using $(col "$f" "com_pos_m[0]"):$(col "$f" "com_pos_m[1]") with lines lw 2 title 'CoM'
 EOF
 else
     skip footsteps "channel SIM_TRUTH absent"
@@ -344,7 +353,7 @@ else
     skip compute_fraction "channel PROC_STATUS absent"
 fi
 
-echo "$prog: ${#made[@]} plots in $out (CSV in $csv)"
+echo "$prog: ${#made[@]} plots in $out$([[ $keep_csv -eq 1 ]] && echo " (CSV and gnuplot scripts in $csv)")"
 for p in "${made[@]}"; do echo "  $p"; done
 if [[ ${#skipped[@]} -gt 0 ]]; then
     echo "$prog: skipped:"
