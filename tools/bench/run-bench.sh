@@ -107,6 +107,23 @@ if [[ $system -eq 1 ]]; then
             tail -n 5 "$out/$name.launch.log" >&2
             return 1
         fi
+        # A process that crashed (e.g. crash-looping on a configuration error) makes the figures
+        # meaningless: say so and fail the bench.
+        local crashes
+        crashes=$(grep -c 'CRASHED' "$out/$name/launcher.log" 2>/dev/null)
+        if [[ "${crashes:-0}" -gt 0 ]]; then
+            echo "$prog: WARNING: $crashes process crash(es) in the $name run; figures are not valid:" >&2
+            grep 'CRASHED' "$out/$name/launcher.log" | sed -E 's/.*\[([^]]+)\] CRASHED: ([^;(]*) after .*/\1: \2/' |
+                sort | uniq -c | sed 's/^/    /' >&2
+            local f
+            for f in "$out/$name"/logs/*.log; do
+                if grep -q 'CRASHED\|exited with code [1-9]\|killed by signal' "$f" 2>/dev/null; then
+                    echo "  last lines of $f:" >&2
+                    grep -v '^=== stride-launch' "$f" | tail -n 2 | sed 's/^/    /' >&2
+                fi
+            done
+            return 1
+        fi
         return 0
     }
 
@@ -122,6 +139,8 @@ if [[ $system -eq 1 ]]; then
             tee "$out/lockstep.report.txt"
     else
         status=1
+        [[ -s "$out/lockstep/log.lcmlog" ]] && "$REPORT" "$out/lockstep/log.lcmlog" --wall-s "$wall_s" \
+            --title "lockstep run WITH CRASHES (not valid)" >"$out/lockstep.report.txt"
     fi
     echo
 
@@ -135,6 +154,8 @@ if [[ $system -eq 1 ]]; then
             tee "$out/realtime.report.txt"
     else
         status=1
+        [[ -s "$out/realtime/log.lcmlog" ]] && "$REPORT" "$out/realtime/log.lcmlog" --wall-s "$wall_s" \
+            --title "real-time run WITH CRASHES (not valid)" >"$out/realtime.report.txt"
     fi
     echo
     echo "runs and reports in $out"

@@ -100,6 +100,20 @@ if [[ ! -s "$out/log.lcmlog" ]]; then
     echo "$prog: THE RUN FAILED: no log was written ($out/log.lcmlog); see $out/logs/lcm-logger.log" >&2
     exit 1
 fi
+crashes=$(grep -c 'CRASHED' "$out/launcher.log" 2>/dev/null)
+if [[ "${crashes:-0}" -gt 0 ]]; then
+    echo "$prog: THE RUN FAILED: $crashes process crash(es) during the run:" >&2
+    grep 'CRASHED' "$out/launcher.log" | sed -E 's/.*\[([^]]+)\] CRASHED: ([^;(]*) after .*/\1: \2/' |
+        sort | uniq -c | sed 's/^/    /' >&2
+    for f in "$out"/logs/*.log; do
+        if grep -q 'CRASHED\|exited with code [1-9]\|killed by signal' "$f" 2>/dev/null; then
+            echo "  last lines of $f:" >&2
+            grep -v '^=== stride-launch' "$f" | tail -n 2 | sed 's/^/    /' >&2
+        fi
+    done
+    echo "  run folder: $out" >&2
+    exit 1
+fi
 echo "$prog: run finished in $wall_s s wall"
 
 plot_rc=0
@@ -123,6 +137,7 @@ if [[ -d "$out/plots" ]]; then
 fi
 printf '  %-22s %s\n' "launch.out, plot.out" "launcher and plotting output"
 echo "  robot fell: $fallen"
+[[ "$fallen" == "yes" ]] && echo "$prog: WARNING: the robot fell during the run (SIM_TRUTH fallen); see plots/" >&2
 echo "Look at it: tools/stride plot $out --keep-csv (CSV too); tools/stride replay $out/log.lcmlog; tools/stride export $out/log.lcmlog --list"
 
 if [[ $plot_rc -ne 0 ]]; then
