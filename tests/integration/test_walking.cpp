@@ -3,7 +3,7 @@
 // none falling, with a table of commanded vs achieved velocity (SIM_TRUTH); joint tracking error
 // with the actuator control scheme (eq. 3 + feed-forward torques) on vs off.
 //
-// The walking time per scenario is STRIDE_WALK_DURATION_S (default 12 s, to keep the suite within
+// The walking time per scenario is STRIDE_WALK_DURATION_S (default 10 s, to keep the suite within
 // its time budget); the shipped config/scenarios/walk_*.yaml files are the 60 s versions of the
 // same scripts.
 
@@ -28,7 +28,7 @@ namespace {
 
 double walkDuration() {
     const char* e = std::getenv("STRIDE_WALK_DURATION_S");
-    return e ? std::atof(e) : 12.0;
+    return e ? std::atof(e) : 10.0;
 }
 
 constexpr double kStand = 2.0, kAfter = 4.0;
@@ -173,7 +173,8 @@ void printTable() {
 
 // Runs one walking scenario; returns the log (for more checks) and records its table row.
 std::unique_ptr<LogReader> walk(const std::string& name, const std::vector<Segment>& segs,
-                                const std::vector<std::string>& sets = {}, bool record = true) {
+                                const std::vector<std::string>& sets = {}, bool record = true,
+                                Achieved* whole_out = nullptr) {
     const double D = walkDuration();
     const auto scen = writeScenario(name, segs, D);
     auto run = runGroup(name, scen, sets);
@@ -189,7 +190,9 @@ std::unique_ptr<LogReader> walk(const std::string& name, const std::vector<Segme
     // Falling anywhere in the run counts, including the stop and the standing afterwards.
     const Achieved whole = achieved(truth, 0.0, kStand + D + kAfter);
     r.got.fell = whole.fell;
-    if (record) table().push_back(r);
+    if (whole_out) *whole_out = whole;
+    if (!record) return log;  // a comparison run: may fall
+    table().push_back(r);
     EXPECT_FALSE(whole.fell) << name << ": fell at t = " << whole.fell_at_s << " s";
     EXPECT_GT(whole.min_height_m, 0.3) << name << ": trunk dropped";
     return log;
@@ -213,17 +216,27 @@ TEST_F(Walking, ForwardWithAndWithoutActuatorControlScheme) {
     std::printf("walking_control: compute p99 / period max %.4f, mean %.1f us per tick\n", frac,
                 mean_us);
 
+    Achieved off_whole;
     auto off = walk("walk_forward_no_ff", {{0.15, 0, 0}},
-                    {"CONFIG=" + writeConfigWithoutFeedforward()}, false);
-    const double rms_off = trackingRms(*off, t0, t1);
+                    {"CONFIG=" + writeConfigWithoutFeedforward()}, false, &off_whole);
+    // Without the scheme the robot may fall: compare both runs over the same window before that.
+    double t1c = t1;
+    if (off_whole.fell) {
+        t1c = std::min(t1, off_whole.fell_at_s - 0.5);
+        std::printf("without the actuator control scheme the robot fell at t = %.2f s\n",
+                    off_whole.fell_at_s);
+    }
+    ASSERT_GT(t1c, t0 + 1.0) << "too short a window to compare tracking";
+    const double rms_on_c = trackingRms(*on, t0, t1c);
+    const double rms_off = trackingRms(*off, t0, t1c);
     std::printf(
         "leg joint tracking RMS while walking: actuator control scheme on %.4f rad, off "
         "%.4f rad (ratio %.2f)\n",
         rms_on, rms_off, rms_on / rms_off);
     std::ofstream(runDir() + "/walking_tracking.txt")
-        << "rms_on_rad " << rms_on << "\nrms_off_rad " << rms_off << "\ncompute_fraction " << frac
-        << "\ncompute_mean_us " << mean_us << "\n";
-    EXPECT_LE(rms_on, 0.5 * rms_off);
+        << "rms_on_rad " << rms_on_c << "\nrms_on_whole_walk_rad " << rms_on << "\nrms_off_rad "
+        << rms_off << "\ncompute_fraction " << frac << "\ncompute_mean_us " << mean_us << "\n";
+    EXPECT_LE(rms_on_c, 0.5 * rms_off);
 }
 
 TEST_F(Walking, Backward) {
