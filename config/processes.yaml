@@ -28,7 +28,28 @@ servo_driver:
     min_p_gain: 2.0
 
 state_estimator:
-  rate_hz: 500
+  rate_hz: 500                   # EST_STATE; the attitude filter runs on every IMU sample
+  calibration_file: ""           # "": <robot>/calibration.yaml (read at start-up, CALIB_CMD writes it)
+  publish_baseline: true         # EST_STATE_BASELINE: plain complementary filter (accuracy baseline)
+  attitude:                      # nonlinear passive complementary filter (fused-angle paper [14])
+    kp_per_s: 2.2
+    ti_s: 2.65
+    kp_quick_per_s: 10.0
+    ti_quick_s: 1.25
+    quick_learning_time_s: 3.0
+  baseline:
+    time_constant_s: 0.5
+  bias_calibration:              # rest detection -> gyro bias (§IV)
+    enabled: true
+    nominal_rate_hz: 1000        # IMU rate
+    window_s: 0.5
+    min_rest_duration_s: 1.0
+    apply_after_averaged_s: 1.0  # rest averaged before the estimator takes the bias
+  kinematics:
+    com_height_m: 0.0            # z0 of omega0 = sqrt(g / z0); 0: CoM height of the halt pose
+    support_hysteresis_m: 0.005
+    contact_height_m: 0.01
+    velocity_time_constant_s: 0.02
 
 step_planner:
   rate_hz: 200
