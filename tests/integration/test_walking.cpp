@@ -272,3 +272,27 @@ TEST_F(Walking, OmnidirectionalMix) {
                        {0, 0.04, -0.3},
                        {0.12, 0, -0.2}});
 }
+
+// Maximum stable forward speed, open loop (run by hand, skipped in ctest):
+//   STRIDE_WALK_PROBE_GRADS=0.15,0.2,0.25 STRIDE_WALK_DURATION_S=20 tools/netns/stride-netns
+//     build-gait/bin/integration_test_walking --gtest_filter=Walking.ForwardSpeedProbe
+// walks at v_g.x = 1 with each sagittal swing gradient (rad per unit v_g.x) and tabulates the
+// achieved speed and whether it fell.
+TEST_F(Walking, ForwardSpeedProbe) {
+    const char* env = std::getenv("STRIDE_WALK_PROBE_GRADS");
+    if (!env) GTEST_SKIP() << "set STRIDE_WALK_PROBE_GRADS";
+    std::stringstream ss(env);
+    std::string item;
+    const std::string base = readFile(sourceDir() + "/config/processes.yaml");
+    const std::string key = "sag_swing_grad_fwd_rad: ";
+    while (std::getline(ss, item, ',')) {
+        std::string s = base;
+        const auto at = s.find(key);
+        ASSERT_NE(at, std::string::npos);
+        s.replace(at, s.find('\n', at) - at, key + item);
+        const std::string cfg = runDir() + "/processes-probe-" + item + ".yaml";
+        std::ofstream(cfg) << s;
+        // 1 m/s saturates v_g.x at the norm limit 1.
+        walk("walk_probe_" + item, {{1.0, 0, 0}}, {"CONFIG=" + cfg});
+    }
+}
