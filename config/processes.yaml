@@ -106,7 +106,7 @@ walking_control:
     max_forward_m_s: 0.20
     max_backward_m_s: 0.15
     max_sideways_m_s: 0.10
-    max_turn_rad_s: 0.6
+    max_turn_rad_s: 0.45
   feedback:
     enabled: false               # fused angle feedback (§V), issue 5
   cpg:
@@ -118,8 +118,8 @@ walking_control:
     foot_lift_trim_rad: 0.0
     sag_swing_grad_fwd_rad: 0.15
     sag_swing_grad_bwd_rad: 0.12
-    lat_swing_grad_rad: 0.12
-    rot_swing_grad_rad: 0.20
+    lat_swing_grad_rad: 0.065
+    rot_swing_grad_rad: 0.15
     sag_swing_phase_offset_rad: 0.0
     hip_swing_rad: 0.035
     hip_swing_grad_y_rad: 0.0
