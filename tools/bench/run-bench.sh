@@ -119,7 +119,7 @@ if [[ $system -eq 1 ]]; then
             for f in "$out/$name"/logs/*.log; do
                 if grep -q 'CRASHED\|exited with code [1-9]\|killed by signal' "$f" 2>/dev/null; then
                     echo "  last lines of $f:" >&2
-                    grep -v '^=== stride-launch' "$f" | tail -n 2 | sed 's/^/    /' >&2
+                    grep -v '^=== stride-launch' "$f" | uniq | tail -n 2 | sed 's/^/    /' >&2
                 fi
             done
             return 1

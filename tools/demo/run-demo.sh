@@ -82,7 +82,10 @@ echo "$prog: group config/groups/sim.yaml, scenario ${scenario#"$ROOT"/}, run fo
 args=(run "$ROOT/config/groups/sim.yaml" --out "$out" --set "SCENARIO=$scenario")
 [[ -n "$duration" ]] && args+=(--duration "$duration")
 t_start=$(date +%s.%N)
-"$LAUNCH" "${args[@]}" 2>&1 | tee "$out/launch.out" | grep -E 'CRASHED|failed|error|stopping the group' || true
+# Live: crashes (the first two of each process), failures and the end of the run.
+"$LAUNCH" "${args[@]}" 2>&1 | tee "$out/launch.out" |
+    awk '/CRASHED/ { if (++n[$3] == 3) print "  (further crashes of " $3 " in launch.out)"; if (n[$3] > 2) next }
+         /CRASHED|failed|error|stopping the group/ { print; fflush() }' || true
 rc=${PIPESTATUS[0]}
 t_end=$(date +%s.%N)
 wall_s=$(awk -v a="$t_start" -v b="$t_end" 'BEGIN { printf "%.1f", b - a }')
@@ -108,7 +111,7 @@ if [[ "${crashes:-0}" -gt 0 ]]; then
     for f in "$out"/logs/*.log; do
         if grep -q 'CRASHED\|exited with code [1-9]\|killed by signal' "$f" 2>/dev/null; then
             echo "  last lines of $f:" >&2
-            grep -v '^=== stride-launch' "$f" | tail -n 2 | sed 's/^/    /' >&2
+            grep -v '^=== stride-launch' "$f" | uniq | tail -n 2 | sed 's/^/    /' >&2
         fi
     done
     echo "  run folder: $out" >&2

@@ -396,3 +396,22 @@ TEST(StridePush, BuildsCommandsAndRejectsBadArguments) {
         EXPECT_NE(r.code, 0) << "'" << bad << "' accepted: " << r.out;
     }
 }
+
+TEST(DemoAndBenchScripts, FailClearlyWithoutABuildOrOnBadArguments) {
+    TmpDir tmp;
+    const std::string root = STRIDE_SOURCE_DIR;
+    const std::string nobuild = "STRIDE_BUILD_DIR=" + tmp.path().string() + " ";
+    auto r = run(nobuild + root + "/tools/demo/run-demo.sh --out " + (tmp.path() / "run").string());
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_NE(r.out.find("is missing: build first"), std::string::npos) << r.out;
+    EXPECT_EQ(run(root + "/tools/demo/run-demo.sh --bogus").code, 2);
+    EXPECT_EQ(run(root + "/tools/demo/run-demo.sh --duration x").code, 2);
+
+    r = run(nobuild + root + "/tools/bench/run-bench.sh --system-only");
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_NE(r.out.find("the process group is not built"), std::string::npos) << r.out;
+    r = run(nobuild + root + "/tools/bench/run-bench.sh --kernels-only");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("no bench_* executable"), std::string::npos) << r.out;
+    EXPECT_EQ(run(root + "/tools/bench/run-bench.sh --repetitions 0").code, 2);
+}
