@@ -105,8 +105,8 @@ walking_control:
   command_map:                   # WALK_CMD (m/s, rad/s) = v_g * these (calibrated, test_walking)
     max_forward_m_s: 0.20
     max_backward_m_s: 0.15
-    max_sideways_m_s: 0.10
-    max_turn_rad_s: 0.45
+    max_sideways_m_s: 0.075
+    max_turn_rad_s: 0.32
   feedback:
     enabled: false               # fused angle feedback (§V), issue 5
   cpg:

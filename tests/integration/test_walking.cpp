@@ -245,22 +245,22 @@ TEST_F(Walking, Backward) {
 }
 
 TEST_F(Walking, SidewaysLeft) {
-    walk("walk_left", {{0, 0.06, 0}});
+    walk("walk_left", {{0, 0.05, 0}});
     EXPECT_GT(table().back().got.vy, 0.02);
 }
 
 TEST_F(Walking, SidewaysRight) {
-    walk("walk_right", {{0, -0.06, 0}});
+    walk("walk_right", {{0, -0.05, 0}});
     EXPECT_LT(table().back().got.vy, -0.02);
 }
 
 TEST_F(Walking, TurnLeft) {
-    walk("walk_turn_left", {{0, 0, 0.4}});
+    walk("walk_turn_left", {{0, 0, 0.3}});
     EXPECT_GT(table().back().got.wz, 0.15);
 }
 
 TEST_F(Walking, TurnRight) {
-    walk("walk_turn_right", {{0, 0, -0.4}});
+    walk("walk_turn_right", {{0, 0, -0.3}});
     EXPECT_LT(table().back().got.wz, -0.15);
 }
 
