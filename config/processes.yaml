@@ -59,7 +59,7 @@ step_planner:
   input_timeout_s: 0.1           # EST_STATE / GAIT_STATE older than this count as missing
   support_switching: gait        # gait: switch when GAIT_STATE's phase enters the other foot's
                                  # support (mu = 0 right, pi left); timer: at the planned touchdown.
-                                 # Without a fresh GAIT_STATE the timer is used.
+                                 # Timer also while GAIT_STATE is stale or not walking.
   swing_samples: 10              # swing foot samples from now to touchdown in STEP_PLAN
   lipm:
     com_height_m: 0.45           # z0: the kid's CoM height (paper 0.8 m), omega0 = 4.67 rad/s

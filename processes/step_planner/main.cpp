@@ -7,7 +7,8 @@
 //     and the gait keeps its own timing. Walking starts with reset() on the phase's support foot.
 //   - support switching: `support_switching: gait` switches when the gait's phase enters the other
 //     foot's support (touchdown at mu = 0 right, mu = π left, libs/gait feedback_types.hpp);
-//     without a fresh GAIT_STATE, and with `timer`, at the planned touchdown (the LIPM's rule).
+//     without a fresh GAIT_STATE reporting walking, and with `timer`, at the planned touchdown
+//     (the LIPM's rule).
 //   - the planner's world frame starts at the first stance foot; each new stance foot is placed at
 //     the planned landing point (no foot odometry), heading 0: turning (wz) is not planned yet.
 //   - the measured DCM is relative to EST_STATE's support foot: the planner's stance foot, or,
@@ -220,7 +221,8 @@ int main(int argc, char** argv) {
             plan.utime = now;
             const bool walking = walk.walk && fresh(walk_rx, now, params.command_timeout_s);
             const bool have_est = fresh(est_rx, now, params.input_timeout_s);
-            const bool have_gait = fresh(gait_rx, now, params.input_timeout_s);
+            // The phase only tells touchdowns while the gait walks (standing, it rests at 0).
+            const bool have_gait = fresh(gait_rx, now, params.input_timeout_s) && gait.walking;
             if (!walking || !have_est) {
                 if (walking) n.counters().increment("EST_STATE/stale");
                 active = false;
@@ -249,8 +251,9 @@ int main(int argc, char** argv) {
             } else if (planner.touchdownDue(t)) {
                 planner.switchSupport(t, planner.plan().landing_world_m);
             }
-            n.setState(params.switch_on_gait_phase && !have_gait ? "walking (no GAIT_STATE: timer)"
-                                                                 : "walking");
+            n.setState(params.switch_on_gait_phase && !have_gait
+                           ? "walking (gait not walking: timer)"
+                           : "walking");
 
             const planning::StepPlan& before = planner.plan();
             const Eigen::Vector2d ref = footOf(est.support_foot) == before.stance_foot
