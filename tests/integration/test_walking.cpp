@@ -220,15 +220,17 @@ TEST_F(Walking, ForwardWithAndWithoutActuatorControlScheme) {
     auto off = walk("walk_forward_no_ff", {{0.15, 0, 0}},
                     {"CONFIG=" + writeConfigWithoutFeedforward()}, false, &off_whole);
     // Without the scheme the robot may fall: compare both runs over the same window before that.
-    double t1c = t1;
+    double t0c = t0, t1c = t1;
     if (off_whole.fell) {
+        t0c = kStand + 0.5;
         t1c = std::min(t1, off_whole.fell_at_s - 0.5);
         std::printf("without the actuator control scheme the robot fell at t = %.2f s\n",
                     off_whole.fell_at_s);
     }
-    ASSERT_GT(t1c, t0 + 1.0) << "too short a window to compare tracking";
-    const double rms_on_c = trackingRms(*on, t0, t1c);
-    const double rms_off = trackingRms(*off, t0, t1c);
+    ASSERT_GT(t1c, t0c + 1.5) << "too short a window to compare tracking";
+    const double rms_on_c = trackingRms(*on, t0c, t1c);
+    const double rms_off = trackingRms(*off, t0c, t1c);
+    std::printf("tracking compared over t = [%.2f, %.2f] s\n", t0c, t1c);
     std::printf(
         "leg joint tracking RMS while walking: actuator control scheme on %.4f rad, off "
         "%.4f rad (ratio %.2f)\n",
