@@ -26,7 +26,9 @@ struct Event {
     nav_goal_t nav{};
 };
 
-void copy3(const std::vector<double>& v, double* out) { std::copy(v.begin(), v.end(), out); }
+void copy3(const std::vector<double>& v, double* out) {
+    std::copy(v.begin(), v.end(), out);
+}
 
 Event parseEvent(const common::Config& c) {
     Event e;
@@ -84,17 +86,35 @@ Event parseEvent(const common::Config& c) {
         copy3(p.getVector("pos_m", 3, {0, 0, 0.5}), e.sim.hold_pos_m);
         copy3(p.getVector("rpy_rad", 3, {0, 0, 0}), e.sim.hold_rpy_rad);
     }
+    if (c.has("trunk_move")) {
+        // Moves the held trunk to a pose at constant rate over duration_s (the IMU sees the
+        // motion); an arrival TRUNK_HOLD is added at t + duration_s (see main).
+        ++kinds;
+        auto p = c.section("trunk_move");
+        e.kind = "sim";
+        e.sim.command = sim_control_t::TRUNK_HOLD;
+        e.sim.enable = true;
+        copy3(p.getVector("pos_m", 3, {0, 0, 0.6}), e.sim.hold_pos_m);
+        copy3(p.getVector("rpy_rad", 3, {0, 0, 0}), e.sim.hold_rpy_rad);
+        e.sim.duration_s = p.getInRange("duration_s", 1.0, 0.01, 600.0);
+    }
     if (c.has("calibrate")) {
         ++kinds;
         auto p = c.section("calibrate");
         e.kind = "calib";
         const auto k = p.get<std::string>("kind");
-        if (k == "gyro_scale_low") e.calib.kind = calib_cmd_t::GYRO_SCALE_LOW;
-        else if (k == "gyro_scale_high") e.calib.kind = calib_cmd_t::GYRO_SCALE_HIGH;
-        else if (k == "orientation_offset") e.calib.kind = calib_cmd_t::ORIENTATION_OFFSET;
-        else if (k == "gyro_bias") e.calib.kind = calib_cmd_t::GYRO_BIAS;
-        else p.fail("kind", "unknown calibration '" + k +
-                    "' (gyro_scale_low, gyro_scale_high, orientation_offset, gyro_bias)");
+        if (k == "gyro_scale_low")
+            e.calib.kind = calib_cmd_t::GYRO_SCALE_LOW;
+        else if (k == "gyro_scale_high")
+            e.calib.kind = calib_cmd_t::GYRO_SCALE_HIGH;
+        else if (k == "orientation_offset")
+            e.calib.kind = calib_cmd_t::ORIENTATION_OFFSET;
+        else if (k == "gyro_bias")
+            e.calib.kind = calib_cmd_t::GYRO_BIAS;
+        else
+            p.fail("kind",
+                   "unknown calibration '" + k +
+                       "' (gyro_scale_low, gyro_scale_high, orientation_offset, gyro_bias)");
         e.calib.duration_s = p.getInRange("duration_s", 5.0, 0.1, 600.0);
         e.calib.reference_angle_rad = p.getInRange("reference_angle_rad", 0.0, -100.0, 100.0);
     }
@@ -103,11 +123,16 @@ Event parseEvent(const common::Config& c) {
         auto p = c.section("nav");
         e.kind = "nav";
         const auto m = p.get<std::string>("mode");
-        if (m == "none") e.nav.mode = nav_goal_t::MODE_NONE;
-        else if (m == "direction") e.nav.mode = nav_goal_t::MODE_DIRECTION;
-        else if (m == "door") e.nav.mode = nav_goal_t::MODE_DOOR;
-        else if (m == "destination") e.nav.mode = nav_goal_t::MODE_DESTINATION;
-        else p.fail("mode", "unknown mode '" + m + "' (none, direction, door, destination)");
+        if (m == "none")
+            e.nav.mode = nav_goal_t::MODE_NONE;
+        else if (m == "direction")
+            e.nav.mode = nav_goal_t::MODE_DIRECTION;
+        else if (m == "door")
+            e.nav.mode = nav_goal_t::MODE_DOOR;
+        else if (m == "destination")
+            e.nav.mode = nav_goal_t::MODE_DESTINATION;
+        else
+            p.fail("mode", "unknown mode '" + m + "' (none, direction, door, destination)");
         e.nav.heading_rad = p.getInRange("heading_rad", 0.0, -7.0, 7.0);
         e.nav.door_y_m = p.getInRange("door_y_m", 0.0, -100.0, 100.0);
         e.nav.door_gain = p.getInRange("door_gain", 0.8, 0.0, 10.0);
@@ -116,8 +141,9 @@ Event parseEvent(const common::Config& c) {
         e.nav.speed_m_s = p.getInRange("speed_m_s", 0.1, 0.0, 2.0);
     }
     if (kinds != 1) {
-        c.fail("t", "each event needs exactly one of walk, stop, push, terrain, imu_errors, "
-                    "trunk_hold, calibrate, nav");
+        c.fail("t",
+               "each event needs exactly one of walk, stop, push, terrain, imu_errors, "
+               "trunk_hold, trunk_move, calibrate, nav");
     }
     return e;
 }
@@ -131,7 +157,8 @@ int main(int argc, char** argv) {
         node::ProcessArgs args;
         std::string scenario_path;
         node::addProcessOptions(app, args);
-        app.add_option("--scenario", scenario_path, "scenario YAML (config/scenarios/)")->required();
+        app.add_option("--scenario", scenario_path, "scenario YAML (config/scenarios/)")
+            ->required();
         CLI11_PARSE(app, argc, argv);
         auto cfg = node::loadProcessSection(args, name);
         auto opts = node::nodeOptions(name, args, cfg);
@@ -141,7 +168,17 @@ int main(int argc, char** argv) {
         const auto scenario_name = sc.get<std::string>("name");
         const double duration_s = sc.getInRange("duration_s", 0.001, 1e6);
         std::vector<Event> events;
-        for (const auto& item : sc.sectionList("events")) events.push_back(parseEvent(item));
+        for (const auto& item : sc.sectionList("events")) {
+            events.push_back(parseEvent(item));
+            const Event& e = events.back();
+            if (e.kind == "sim" && e.sim.command == sim_control_t::TRUNK_HOLD &&
+                e.sim.duration_s > 0) {
+                Event arrive = e;  // trunk_move: hold still at the target on arrival
+                arrive.t_us = e.t_us + static_cast<int64_t>(std::llround(e.sim.duration_s * 1e6));
+                arrive.sim.duration_s = 0.0;
+                events.push_back(arrive);
+            }
+        }
         sc.finish();
         std::stable_sort(events.begin(), events.end(),
                          [](const Event& a, const Event& b) { return a.t_us < b.t_us; });
@@ -179,7 +216,8 @@ int main(int argc, char** argv) {
             walk.utime = now;
             n.publish("WALK_CMD", walk);
             if (t >= static_cast<int64_t>(duration_s * 1e6)) {
-                std::fprintf(stderr, "scenario %s: done at t=%.3f s\n", scenario_name.c_str(), t * 1e-6);
+                std::fprintf(stderr, "scenario %s: done at t=%.3f s\n", scenario_name.c_str(),
+                             t * 1e-6);
                 n.stop();
             }
         });

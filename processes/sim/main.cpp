@@ -16,6 +16,8 @@
 
 #include <time.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "stride/common/lockstep_barrier.hpp"
@@ -277,7 +279,11 @@ private:
                     world_.imuModel().setTemperature(m.temperature_c);
                     break;
                 case sim_control_t::TRUNK_HOLD:
-                    world_.holdTrunk(m.enable, v3(m.hold_pos_m), v3(m.hold_rpy_rad));
+                    if (m.enable && m.duration_s > 0 && world_.trunkHeld()) {
+                        holdMove(v3(m.hold_pos_m), v3(m.hold_rpy_rad), m.duration_s);
+                    } else {
+                        world_.holdTrunk(m.enable, v3(m.hold_pos_m), v3(m.hold_rpy_rad));
+                    }
                     break;
                 default: return node_.reject("SIM_CONTROL", "unknown_command");
             }
@@ -285,6 +291,26 @@ private:
             std::fprintf(stderr, "sim: SIM_CONTROL command %d refused: %s\n", m.command, e.what());
             node_.reject("SIM_CONTROL", "refused");
         }
+    }
+
+    // TRUNK_HOLD with duration_s > 0 while held: move from the held pose towards the requested one
+    // at constant linear and angular velocity, so the IMU sees the motion (a plain TRUNK_HOLD is a
+    // teleport). The hold keeps moving until the next TRUNK_HOLD (sent at the arrival time).
+    void holdMove(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& rpy_rad, double duration_s) {
+        const auto t = world_.truth();
+        const Eigen::Matrix3d r0 = t.base_quat.toRotationMatrix();
+        const Eigen::Matrix3d r1 = (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
+        const Eigen::AngleAxisd d(r1 * r0.transpose());  // world frame
+        const Eigen::Vector3d w = d.axis() * (d.angle() / duration_s);
+        const Eigen::Vector3d v = (pos_m - t.base_pos_m) / duration_s;
+        // rpy of r0 (R = Rz * Ry * Rx)
+        const Eigen::Vector3d rpy0(std::atan2(r0(2, 1), r0(2, 2)),
+                                   std::asin(std::clamp(-r0(2, 0), -1.0, 1.0)),
+                                   std::atan2(r0(1, 0), r0(0, 0)));
+        world_.holdTrunk(true, t.base_pos_m, rpy0, v, w);
     }
 
     node::Node& node_;
