@@ -131,7 +131,7 @@ walking_control:
     lean_acc_grad_y_rad_s: 0.0
     lean_acc_time_constant_s: 0.1
     start_blend_phase_rad: 3.14159
-    stop_blend_phase_rad: 3.14159
+    stop_blend_phase_rad: 6.28318   # two steps: a gentler halt after fast or turning walking
     stopping_gcv_norm: 0.02
     halt_pose:                   # left limbs, abstract space (right mirrored)
       leg_extension: 0.0311

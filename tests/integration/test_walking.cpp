@@ -175,7 +175,8 @@ void printTable() {
 std::unique_ptr<LogReader> walk(const std::string& name, const std::vector<Segment>& segs,
                                 const std::vector<std::string>& sets = {}, bool record = true,
                                 Achieved* whole_out = nullptr) {
-    const double D = walkDuration();
+    // At least 3 s per command segment, so that the limited gait command settles.
+    const double D = std::max(walkDuration(), 3.0 * segs.size());
     const auto scen = writeScenario(name, segs, D);
     auto run = runGroup(name, scen, sets);
     EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
