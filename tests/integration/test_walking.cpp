@@ -177,8 +177,11 @@ std::unique_ptr<LogReader> walk(const std::string& name, const std::vector<Segme
                                 Achieved* whole_out = nullptr) {
     // At least 3 s per command segment, so that the limited gait command settles.
     const double D = std::max(walkDuration(), 3.0 * segs.size());
-    const auto scen = writeScenario(name, segs, D);
-    auto run = runGroup(name, scen, sets);
+    // STRIDE_WALK_RUN_TAG keeps the run folders of concurrent invocations apart.
+    const char* tag = std::getenv("STRIDE_WALK_RUN_TAG");
+    const std::string dir = tag ? name + "-" + tag : name;
+    const auto scen = writeScenario(dir, segs, D);
+    auto run = runGroup(dir, scen, sets);
     EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     auto log = std::make_unique<LogReader>(run.logPath());
     const auto truth = log->decode<stride::sim_truth_t>("SIM_TRUTH");
