@@ -106,7 +106,7 @@ walking_control:
     max_forward_m_s: 0.20
     max_backward_m_s: 0.15
     max_sideways_m_s: 0.075
-    max_turn_rad_s: 0.32
+    max_turn_rad_s: 0.21
   feedback:
     enabled: false               # fused angle feedback (§V), issue 5
   cpg:
@@ -119,7 +119,7 @@ walking_control:
     sag_swing_grad_fwd_rad: 0.15
     sag_swing_grad_bwd_rad: 0.12
     lat_swing_grad_rad: 0.065
-    rot_swing_grad_rad: 0.15
+    rot_swing_grad_rad: 0.10
     sag_swing_phase_offset_rad: 0.0
     hip_swing_rad: 0.035
     hip_swing_grad_y_rad: 0.0

@@ -4,8 +4,8 @@ duration_s: 66
 events:
   - {t: 2.0, walk: {vx_m_s: 0.10, vy_m_s: 0.0, wz_rad_s: 0.0}}
   - {t: 12.0, walk: {vx_m_s: 0.08, vy_m_s: 0.04, wz_rad_s: 0.0}}
-  - {t: 22.0, walk: {vx_m_s: 0.05, vy_m_s: 0.0, wz_rad_s: 0.3}}
+  - {t: 22.0, walk: {vx_m_s: 0.05, vy_m_s: 0.0, wz_rad_s: 0.15}}
   - {t: 32.0, walk: {vx_m_s: -0.06, vy_m_s: -0.04, wz_rad_s: 0.0}}
-  - {t: 42.0, walk: {vx_m_s: 0.0, vy_m_s: 0.04, wz_rad_s: -0.3}}
-  - {t: 52.0, walk: {vx_m_s: 0.12, vy_m_s: 0.0, wz_rad_s: -0.2}}
+  - {t: 42.0, walk: {vx_m_s: 0.0, vy_m_s: 0.04, wz_rad_s: -0.15}}
+  - {t: 52.0, walk: {vx_m_s: 0.12, vy_m_s: 0.0, wz_rad_s: -0.1}}
   - {t: 62.0, stop: {}}

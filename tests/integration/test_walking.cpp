@@ -261,22 +261,22 @@ TEST_F(Walking, SidewaysRight) {
 }
 
 TEST_F(Walking, TurnLeft) {
-    walk("walk_turn_left", {{0, 0, 0.3}});
-    EXPECT_GT(table().back().got.wz, 0.15);
+    walk("walk_turn_left", {{0, 0, 0.2}});
+    EXPECT_GT(table().back().got.wz, 0.1);
 }
 
 TEST_F(Walking, TurnRight) {
-    walk("walk_turn_right", {{0, 0, -0.3}});
-    EXPECT_LT(table().back().got.wz, -0.15);
+    walk("walk_turn_right", {{0, 0, -0.2}});
+    EXPECT_LT(table().back().got.wz, -0.1);
 }
 
 TEST_F(Walking, OmnidirectionalMix) {
     walk("walk_omni", {{0.10, 0, 0},
                        {0.08, 0.04, 0},
-                       {0.05, 0, 0.3},
+                       {0.05, 0, 0.15},
                        {-0.06, -0.04, 0},
-                       {0, 0.04, -0.3},
-                       {0.12, 0, -0.2}});
+                       {0, 0.04, -0.15},
+                       {0.12, 0, -0.1}});
 }
 
 // Maximum stable forward speed, open loop (run by hand, skipped in ctest):
