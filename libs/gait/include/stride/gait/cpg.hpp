@@ -58,7 +58,7 @@ struct CpgParams {
     double sag_swing_grad_fwd_rad = 0.15;
     double sag_swing_grad_bwd_rad = 0.12;
     double lat_swing_grad_rad = 0.065;        ///< stepping leg swings outwards, the other follows
-    double rot_swing_grad_rad = 0.15;         ///< toes out, as lateral
+    double rot_swing_grad_rad = 0.10;         ///< toes out, as lateral
     double sag_swing_phase_offset_rad = 0.0;  ///< phase lead of the sagittal swing
 
     // hip swing: lateral trunk sway over the support foot, A sin(mu - offset)
