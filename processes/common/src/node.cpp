@@ -29,6 +29,13 @@ int64_t monoUs() {
     return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
 }
 
+// CPU time of the calling thread: the work a tick costs, without time lost to preemption.
+int64_t threadCpuUs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
+}
+
 int64_t realUs() {
     timespec ts{};
     clock_gettime(CLOCK_REALTIME, &ts);
@@ -131,11 +138,11 @@ bool Node::stopRequested() const { return shouldStop(stop_requested_); }
 
 void Node::doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us) {
     if (window_start_us_ < 0) window_start_us_ = now_us;
-    const int64_t start = monoUs();
+    const int64_t start = threadCpuUs();
     tick(now_us);
-    const int64_t end = monoUs();
-    // Jitter is measured against the deadline in the loop's clock; compute time always in
-    // wall microseconds (what the CPU actually spent).
+    const int64_t end = threadCpuUs();
+    // Jitter is measured against the deadline in the loop's clock; compute time is the thread's
+    // CPU time, so a loaded machine does not inflate it with preemption.
     const int64_t lateness = now_us - deadline_us;
     stats_.recordTick(0, lateness, lateness + (end - start));
     if (last_status_us_ < 0) last_status_us_ = now_us;
