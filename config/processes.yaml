@@ -106,7 +106,7 @@ walking_control:
     max_forward_m_s: 0.20
     max_backward_m_s: 0.15
     max_sideways_m_s: 0.075
-    max_turn_rad_s: 0.21
+    max_turn_rad_s: 0.28
   feedback:
     enabled: false               # fused angle feedback (§V), issue 5
   cpg:
