@@ -104,8 +104,8 @@ walking_control:
   acceleration_filter_s: 0.02    # low-pass of the differentiated joint accelerations
   command_map:                   # WALK_CMD (m/s, rad/s) = v_g * these (calibrated, test_walking)
     max_forward_m_s: 0.20
-    max_backward_m_s: 0.15
-    max_sideways_m_s: 0.075
+    max_backward_m_s: 0.17
+    max_sideways_m_s: 0.09
     max_turn_rad_s: 0.28
   feedback:
     enabled: false               # fused angle feedback (§V), issue 5

@@ -21,10 +21,10 @@ struct GaitCommand {
 };
 
 struct MetricCommandMapParams {
-    double max_forward_m_s = 0.20;    ///< achieved vx at v_g.x = +1
-    double max_backward_m_s = 0.15;   ///< achieved |vx| at v_g.x = -1
-    double max_sideways_m_s = 0.075;  ///< achieved |vy| at |v_g.y| = 1
-    double max_turn_rad_s = 0.28;     ///< achieved |wz| at |v_g.z| = 1
+    double max_forward_m_s = 0.20;   ///< achieved vx at v_g.x = +1
+    double max_backward_m_s = 0.17;  ///< achieved |vx| at v_g.x = -1
+    double max_sideways_m_s = 0.09;  ///< achieved |vy| at |v_g.y| = 1
+    double max_turn_rad_s = 0.28;    ///< achieved |wz| at |v_g.z| = 1
 };
 
 /// WALK_CMD (m/s, m/s, rad/s) -> v_g (unlimited; the limiter applies the norm bound).
