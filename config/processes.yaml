@@ -43,6 +43,8 @@ state_estimator:
     enabled: true
     nominal_rate_hz: 1000        # IMU rate
     window_s: 0.5
+    max_gyro_std_rad_s: 0.25     # per axis; sensor noise at 1 kHz is ~0.005
+    max_acc_std_m_s2: 0.3        # per axis; MEMS accelerometer noise at 1 kHz is ~0.13
     min_rest_duration_s: 1.0
     apply_after_averaged_s: 1.0  # rest averaged before the estimator takes the bias
   kinematics:

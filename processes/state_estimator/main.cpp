@@ -194,6 +194,10 @@ int main(int argc, char** argv) {
         estimation::GyroBiasAutoCalibrationParams bias_params;
         bias_params.nominal_rate_hz = bc.getInRange("nominal_rate_hz", 1000.0, 1.0, 1e5);
         bias_params.window_s = bc.getInRange("window_s", bias_params.window_s, 0.01, 60.0);
+        bias_params.max_gyro_std_rad_s =
+            bc.getInRange("max_gyro_std_rad_s", bias_params.max_gyro_std_rad_s, 0.0, 10.0);
+        bias_params.max_acc_std_m_s2 =
+            bc.getInRange("max_acc_std_m_s2", bias_params.max_acc_std_m_s2, 0.0, 10.0);
         bias_params.min_rest_duration_s =
             bc.getInRange("min_rest_duration_s", bias_params.min_rest_duration_s, 0.0, 60.0);
         const auto kc = cfg.optionalSection("kinematics");

@@ -148,8 +148,9 @@ TEST(Estimation, CalibrationsAndTiltAccuracy) {
     std::printf("calibration file:\n%s", readFile(calib).c_str());
 
     // Gyro bias calibration (at rest, 0.5 .. 8.5 s) vs the true bias at its end.
-    const auto b = numbers(readCalibValue(calib, "gyro_bias_rad_s"));
-    ASSERT_EQ(b.size(), 3u);
+    auto b = numbers(readCalibValue(calib, "gyro_bias_rad_s"));
+    EXPECT_EQ(b.size(), 3u) << "no gyro bias calibration result";
+    b.resize(3, 0.0);
     const auto& tb = truth.lower_bound(8'500'000)->second;
     for (int i = 0; i < 3; ++i) {
         const double err = std::abs(b[i] - tb.gyro_bias_rad_s[i]);
