@@ -92,7 +92,9 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
     double t_lo = 1e9, t_hi = -1e9, ux_lo = 1e9, ux_hi = -1e9, uy_abs_lo = 1e9, uy_abs_hi = -1e9;
     for (std::size_t i = 0; i < plans.size(); ++i) {
         const auto& p = plans[i];
-        if (i > 0) EXPECT_EQ(p.utime - plans[i - 1].utime, 5000) << "STEP_PLAN gap at " << p.utime;
+        if (i > 0) {
+            EXPECT_EQ(p.utime - plans[i - 1].utime, 5000) << "STEP_PLAN gap at " << p.utime;
+        }
         // WALK_CMD reaches the planner within a tick or two of the scenario's event.
         if (p.utime < kWalkStart_us || p.utime > kWalkStop_us + 20'000) {
             EXPECT_FALSE(p.valid) << "valid plan while standing at t = " << p.utime * 1e-6;
@@ -129,8 +131,9 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
         EXPECT_LE(side * p.landing_pos_m[1], w_max + 1e-9);
         // Eq. (13) holds: u + b = (ξ_mea − u0) e^{−ω0 t} τ.
         const double growth = std::exp(omega * (p.step_duration_s - p.time_in_step_s));
-        for (int k = 0; k < 2; ++k)
+        for (int k = 0; k < 2; ++k) {
             EXPECT_NEAR(p.landing_pos_m[k] + p.dcm_offset_m[k], p.measured_dcm_m[k] * growth, 1e-6);
+        }
 
         // Swing samples: from now to touchdown, ending at the landing point, 0 ≤ z ≤ Z_max.
         ASSERT_EQ(p.num_swing_samples, samples);
