@@ -23,6 +23,9 @@ add_library(stride_lcmtypes INTERFACE)
 add_dependencies(stride_lcmtypes stride_lcmtypes_gen)
 target_include_directories(stride_lcmtypes SYSTEM INTERFACE ${_cpp_dir})
 target_link_libraries(stride_lcmtypes INTERFACE PkgConfig::LCM)
+# LCM 1.3.1's lcm_coretypes.h decodes doubles through an int64_t pointer (type punning): at -O2
+# GCC may then return the field's old value. Every user of the generated code needs this flag.
+target_compile_options(stride_lcmtypes INTERFACE -fno-strict-aliasing)
 
 set(STRIDE_LCM_JAR ${CMAKE_BINARY_DIR}/stride-lcmtypes.jar CACHE INTERNAL "")
 if(Java_FOUND)
