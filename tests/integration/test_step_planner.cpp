@@ -92,7 +92,9 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
     double t_lo = 1e9, t_hi = -1e9, ux_lo = 1e9, ux_hi = -1e9, uy_abs_lo = 1e9, uy_abs_hi = -1e9;
     for (std::size_t i = 0; i < plans.size(); ++i) {
         const auto& p = plans[i];
-        if (i > 0) {
+        // Every tick while walking (a datagram lost by lcm-logger at start-up is not the
+        // planner's).
+        if (i > 0 && p.utime > kWalkStart_us && p.utime <= kWalkStop_us) {
             EXPECT_EQ(p.utime - plans[i - 1].utime, 5000) << "STEP_PLAN gap at " << p.utime;
         }
         // WALK_CMD reaches the planner within a tick or two of the scenario's event.
