@@ -30,8 +30,14 @@ function(stride_add_gtest)
   if(NOT A_LABELS)
     set(A_LABELS unit)
   endif()
+  # Simulator-in-the-loop tests run one at a time: each drives a whole process group in lockstep,
+  # and two of them sharing 2 cores with unit tests slows every group to a crawl.
+  set(_serial FALSE)
+  if("integration" IN_LIST A_LABELS)
+    set(_serial TRUE)
+  endif()
   gtest_discover_tests(${A_NAME} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
+                       PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}" RUN_SERIAL ${_serial})
 endfunction()
 
 # stride_add_benchmark(NAME bench_name SOURCES ... DEPS ...): a Google Benchmark executable
