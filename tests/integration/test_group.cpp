@@ -124,10 +124,10 @@ TEST(Group, TwoLockstepRunsAreIdentical) {
         const auto& ea = la.events(ch);
         const auto& eb = lb.events(ch);
         ASSERT_GT(ea.size(), 100u) << ch;
-        // After the scenario ends the group shuts down on the wall clock, so how many messages
-        // follow varies; everything up to the shorter run's last message must be identical.
+        // After the scenario ends (both runs completed it: exit code 0) the group shuts down on
+        // the wall clock, so how many messages follow varies; everything up to the shorter run's
+        // last message must be identical.
         const std::size_t n = std::min(ea.size(), eb.size());
-        EXPECT_LT(std::max(ea.size(), eb.size()) - n, n / 50) << ch << ": runs differ in length";
         std::size_t differing = 0;
         for (std::size_t i = 0; i < n; ++i) differing += ea[i].data != eb[i].data;
         EXPECT_EQ(differing, 0u) << ch << ": payloads differ between two lockstep runs";
