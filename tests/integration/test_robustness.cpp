@@ -41,7 +41,7 @@ TEST(Robustness, BadInputOnEveryChannelIsCountedAndRobotKeepsStanding) {
     // stride-fuzz publishes random bytes, truncated messages and NaN/Inf-filled messages on every
     // input channel from 1 s after start until the group has ended (10 s standing, simulated).
     auto run = runGroupWhile("bad-input", "stand",
-                             "sleep 1; $BIN/stride-fuzz --duration 600 --rate 40 & F=$!; "
+                             "sleep 1; $BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --duration 600 --rate 40 & F=$!; "
                              "while kill -0 $L 2>/dev/null; do sleep 0.2; done; kill $F");
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     LogReader log(run.logPath());
