@@ -37,6 +37,14 @@ state_estimator:
     kp_quick_per_s: 10.0
     ti_quick_s: 1.25
     quick_learning_time_s: 3.0
+    acc_trust_band_m_s2: 2.0     # accelerometer weight 1 - ||a| - g| / band: foot impacts ignored
+  acceleration_compensation:     # IMU linear acceleration from the leg kinematics, removed from the
+    enabled: true                # accelerometer before the attitude filter (walking sway)
+    cutoff_hz: 20.0              # two second-order state-variable filters: gait 1-2 Hz passes
+    damping: 0.7071
+    max_accel_m_s2: 6.0
+    only_while_walking: true     # GAIT_STATE.walking: a robot held in the air has no fixed foot
+    gait_state_timeout_s: 0.2
   baseline:
     time_constant_s: 0.5
   bias_calibration:              # rest detection -> gyro bias (§IV)

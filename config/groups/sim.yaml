@@ -9,7 +9,9 @@ vars:
   CLOCK: sim
   SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
   COMMON: "--config ${CONFIG} --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
-logger: {enabled: true, channels: ".*"}
+# Lockstep waits for every process but not for lcm-logger, which drops datagrams when it falls 30
+# messages behind: as root it runs at niceness -10 so that busy processes do not starve it.
+logger: {enabled: true, channels: ".*", nice: -10}
 processes:
   - name: sim
     exec: "${BIN}/stride-sim ${COMMON}"

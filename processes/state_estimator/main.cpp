@@ -4,7 +4,10 @@
 //   raw gyro -> gyro scale s(T) (saturated linear interpolation, calibrated) -> IMU -> trunk
 //   mounting offset (robot.yaml nominal, or the calibration) -> gyro bias auto-calibration (rest
 //   detection; its bias is handed to the estimator once enough rest was averaged) -> attitude
-//   estimator. The plain complementary filter runs on the same samples as the baseline.
+//   estimator, whose accelerometer reading has the IMU's kinematic linear acceleration (leg
+//   kinematics, support foot fixed; KinematicAcceleration) removed while GAIT_STATE reports
+//   walking (a robot held in the air has no fixed foot). The plain complementary filter runs on
+//   the same, uncompensated samples as the baseline.
 // Each tick (loop rate): the kinematic state (CoM, DCM, support foot) from the newest joint state
 // and the estimated orientation, then EST_STATE. IMU samples are queued by the handler and
 // processed in the tick so the compute time in PROC_STATUS covers the whole pipeline, and so a
@@ -14,6 +17,7 @@
 
 #include <stride/calib_cmd_t.hpp>
 #include <stride/est_state_t.hpp>
+#include <stride/gait_state_t.hpp>
 #include <stride/imu_t.hpp>
 #include <stride/joint_state_t.hpp>
 
@@ -30,6 +34,7 @@
 #include "stride/estimation/gyro_bias_calibration.hpp"
 #include "stride/estimation/gyro_scale_calibration.hpp"
 #include "stride/estimation/imu_offset_calibration.hpp"
+#include "stride/estimation/kinematic_acceleration.hpp"
 #include "stride/estimation/kinematic_state.hpp"
 #include "stride/math/fused_angles.hpp"
 #include "stride/model/robot_model.hpp"
@@ -72,6 +77,7 @@ estimation::AttitudeEstimatorParams attitudeParams(const common::Config& c) {
     p.ti_quick_s = c.getInRange("ti_quick_s", p.ti_quick_s, 1e-3, 1e12);
     p.quick_learning_time_s =
         c.getInRange("quick_learning_time_s", p.quick_learning_time_s, 0.0, 60.0);
+    p.acc_trust_band_m_s2 = c.getInRange("acc_trust_band_m_s2", p.acc_trust_band_m_s2, 0.0, 100.0);
     return p;
 }
 
@@ -209,6 +215,16 @@ int main(int argc, char** argv) {
             kc.getInRange("contact_height_m", kin_params.contact_height_m, 0.0, 0.2);
         kin_params.velocity_time_constant_s = kc.getInRange(
             "velocity_time_constant_s", kin_params.velocity_time_constant_s, 0.0, 10.0);
+        const auto ac = cfg.optionalSection("acceleration_compensation");
+        estimation::KinematicAccelerationParams acc_params;
+        acc_params.enabled = ac.get<bool>("enabled", acc_params.enabled);
+        acc_params.cutoff_hz = ac.getInRange("cutoff_hz", acc_params.cutoff_hz, 0.1, 100.0);
+        acc_params.damping = ac.getInRange("damping", acc_params.damping, 0.1, 5.0);
+        acc_params.max_accel_m_s2 =
+            ac.getInRange("max_accel_m_s2", acc_params.max_accel_m_s2, 0.0, 50.0);
+        const bool compensate_only_walking = ac.get<bool>("only_while_walking", true);
+        const int64_t gait_state_timeout_us = static_cast<int64_t>(
+            1e6 * ac.getInRange("gait_state_timeout_s", 0.2, 0.001, 10.0));
         std::string calib_path = cfg.get<std::string>("calibration_file", "");
         auto robot = node::loadRobotInfo(args.robot_dir);
         if (calib_path.empty()) calib_path = robot.dir + "/calibration.yaml";
@@ -220,6 +236,11 @@ int main(int argc, char** argv) {
         const auto robot_yaml = common::Config::loadFile(robot.dir + "/robot.yaml");
         const Quaterniond nominal_offset =
             rpyQuat(robot_yaml.optionalSection("imu").getVector("rpy_rad", 3, {0, 0, 0}));
+        {
+            const auto p = robot_yaml.optionalSection("imu").getVector("position_m", 3, {0, 0, 0});
+            acc_params.imu_position_m = Vector3d(p[0], p[1], p[2]);
+        }
+        estimation::KinematicAcceleration kinematic_acc(acc_params);
         kin_params.sole_below_ankle_m =
             robot_yaml.section("robot").getInRange("sole_below_ankle_m", 0.039, 0.0, 1.0);
         const auto model = model::RobotModel::fromUrdfFile(robot.urdf_path, robot.joint_names);
@@ -264,6 +285,15 @@ int main(int argc, char** argv) {
                 have_joints = true;
             },
             checkJoints);
+        int64_t walking_seen_utime = -1;  // newest GAIT_STATE reporting walking
+        n.subscribe<gait_state_t>("GAIT_STATE", [&](const gait_state_t& m) {
+            if (m.walking) walking_seen_utime = m.utime;
+        });
+        auto compensating = [&](int64_t now) {
+            if (!acc_params.enabled) return false;
+            if (!compensate_only_walking) return true;
+            return walking_seen_utime >= 0 && now - walking_seen_utime <= gait_state_timeout_us;
+        };
         n.subscribe<calib_cmd_t>(
             "CALIB_CMD",
             [&](const calib_cmd_t& m) {
@@ -322,7 +352,8 @@ int main(int argc, char** argv) {
                 if (b.resting && b.averaged_time_s >= bias_apply_after_s)
                     attitude.setGyroBias(b.bias_rad_s);
             }
-            attitude.update(dt, gyro, acc);
+            kinematic_acc.propagate(dt, gyro - attitude.gyroBias());
+            attitude.update(dt, gyro, compensating(m.utime) ? kinematic_acc.compensate(acc) : acc);
             baseline.update(dt, gyro, acc);
             if (scale_cal.active()) {
                 if (auto r = scale_cal.addSample(dt, attitude.orientation(), s, m.temperature_c)) {
@@ -418,6 +449,11 @@ int main(int argc, char** argv) {
                  est.gyro_bias_rad_s);
             if (have_joints) {
                 const auto& k = kinematics.update(dt, q, qt);
+                // For the next tick's IMU samples (the joint state lags the IMU by a tick anyway).
+                // Reference: the lower sole now, without the support hysteresis: a foot that has
+                // begun to lift is no fixed point (in double support either foot is).
+                kinematic_acc.update(dt, k.sole_in_trunk_m,
+                                     k.sole_left_m.z() <= k.sole_right_m.z() ? 0 : 1);
                 put3(k.com_pos_m, est.com_pos_m);
                 put3(k.com_vel_m_s, est.com_vel_m_s);
                 put3(k.dcm_m, est.dcm_m);

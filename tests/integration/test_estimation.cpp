@@ -24,6 +24,7 @@
 #include <regex>
 
 #include "harness.hpp"
+#include "truth_compare.hpp"
 
 using namespace stride::testing;
 
@@ -93,12 +94,6 @@ void printAccuracy(const char* what, const Accuracy& a) {
     std::printf(
         "  %-34s pitch RMS %.3f deg max %.3f deg | roll RMS %.3f deg max %.3f deg (%zu samples)\n",
         what, a.rms_pitch, a.max_pitch, a.rms_roll, a.max_roll, a.n);
-}
-
-std::map<int64_t, stride::sim_truth_t> truthByTime(const LogReader& log) {
-    std::map<int64_t, stride::sim_truth_t> m;
-    for (auto& t : log.decode<stride::sim_truth_t>("SIM_TRUTH")) m[t.utime] = t;
-    return m;
 }
 
 void printCompute(const LogReader& log) {
@@ -275,47 +270,25 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     }
 
     // CoM relative to the support sole vs the truth, in the frame yawed with the trunk.
-    double max_err = 0, sum2 = 0;
-    std::size_t n = 0;
-    for (const auto& e : est) {
-        if (e.utime < 2'000'000) continue;
-        auto it = truth.find(e.utime);
-        if (it == truth.end()) continue;
-        const auto& t = it->second;
-        const int s = e.support_foot;
-        double d[3];
-        for (int i = 0; i < 3; ++i) d[i] = t.com_pos_m[i] - t.foot_pos_m[s][i];
-        // Rotate the world vector by minus the trunk's fused yaw (psi = 2 atan2(qz, qw)).
-        const double psi = 2 * std::atan2(t.base_quat_wxyz[3], t.base_quat_wxyz[0]);
-        const double c = std::cos(psi), sn = std::sin(psi);
-        const double x = c * d[0] + sn * d[1], y = -sn * d[0] + c * d[1];
-        const double err =
-            std::hypot(x - e.com_pos_m[0], y - e.com_pos_m[1], d[2] - e.com_pos_m[2]);
-        max_err = std::max(max_err, err);
-        sum2 += err * err;
-        ++n;
-    }
-    ASSERT_GT(n, 100u);
+    const auto com = comErrorVsTruth(est, truth, 2.0, 1e9);
+    ASSERT_GT(com.n, 100u);
     std::printf("  CoM vs truth (relative to the support sole): RMS %.2f mm, max %.2f mm\n",
-                1e3 * std::sqrt(sum2 / n), 1e3 * max_err);
-    EXPECT_LE(max_err, 0.005);
+                1e3 * com.rms_m, 1e3 * com.max_m);
+    EXPECT_LE(com.max_m, 0.005);
     printCompute(log);
 
-    // Replay: IMU, JOINT_STATE and SIM_CLOCK of the live log into a fresh estimator (--clock sim)
-    // in another network namespace; its EST_STATE must equal the live stream.
-    // KNOWN GAP (issue 3, open): the replayed stream differs by up to ~5e-3 in one field; the
-    // cause is not found yet, so this part runs only with STRIDE_TEST_ESTIMATOR_REPLAY=1.
-    if (std::getenv("STRIDE_TEST_ESTIMATOR_REPLAY") == nullptr) {
-        std::printf("  replay check not run (known gap; set STRIDE_TEST_ESTIMATOR_REPLAY=1)\n");
-        return;
-    }
+    // Replay: IMU, JOINT_STATE, GAIT_STATE and SIM_CLOCK of the live log into a fresh estimator (--clock sim)
+    // in another network namespace; its EST_STATE must equal the live stream. The estimator's
+    // inputs must all be in the live log (a datagram the logger dropped cannot be replayed).
+    EXPECT_EQ(log.count("IMU"), log.count("SIM_CLOCK")) << "live log lacks IMU messages";
+    EXPECT_EQ(log.count("JOINT_STATE"), log.count("SIM_CLOCK")) << "live log lacks JOINT_STATE";
     const std::string replay = run.dir + "/replay.lcmlog";
     const std::string cmd =
         sourceDir() + "/tools/netns/stride-netns bash -c '" + "lcm-logger -q -f " + replay +
         " & L=$!; " + binDir() + "/stride-state-estimator --config " + cfg + " --robot " +
         sourceDir() + "/config/robots/kid --clock sim > " + run.dir +
         "/replay-estimator.out 2>&1 & E=$!; sleep 1.5; " +
-        "lcm-logplayer -s 1 -e \"^(IMU|JOINT_STATE|SIM_CLOCK)$\" " + run.logPath() +
+        "lcm-logplayer -s 1 -e \"^(IMU|JOINT_STATE|GAIT_STATE|SIM_CLOCK)$\" " + run.logPath() +
         "; sleep 1; kill -INT $E; wait $E; kill -INT $L; wait $L'";
     ASSERT_EQ(shell(cmd), 0) << readFile(run.dir + "/replay-estimator.out");
     LogReader rlog(replay);
@@ -323,29 +296,41 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     std::map<int64_t, const stride::est_state_t*> live;
     for (const auto& e : est) live[e.utime] = &e;
     double max_diff = 0;
+    std::string max_field;
+    int64_t max_utime = 0;
     std::size_t matched = 0;
     for (const auto& r : rest) {
         auto it = live.find(r.utime);
         if (it == live.end()) continue;
         const auto& l = *it->second;
         ++matched;
-        auto diff = [&](const double* x, const double* y, int k) {
-            for (int i = 0; i < k; ++i) max_diff = std::max(max_diff, std::abs(x[i] - y[i]));
+        auto diff = [&](const char* field, const double* x, const double* y, int k) {
+            for (int i = 0; i < k; ++i) {
+                const double d = std::abs(x[i] - y[i]);
+                if (d > max_diff) {
+                    max_diff = d;
+                    max_field = std::string(field) + "[" + std::to_string(i) + "]";
+                    max_utime = r.utime;
+                }
+            }
         };
-        diff(r.quat_wxyz, l.quat_wxyz, 4);
-        diff(&r.fused_pitch_rad, &l.fused_pitch_rad, 1);
-        diff(&r.fused_roll_rad, &l.fused_roll_rad, 1);
-        diff(&r.fused_yaw_rad, &l.fused_yaw_rad, 1);
-        diff(r.angular_velocity_rad_s, l.angular_velocity_rad_s, 3);
-        diff(r.gyro_bias_rad_s, l.gyro_bias_rad_s, 3);
-        diff(r.com_pos_m, l.com_pos_m, 3);
-        diff(r.com_vel_m_s, l.com_vel_m_s, 3);
-        diff(r.dcm_m, l.dcm_m, 3);
+        diff("quat_wxyz", r.quat_wxyz, l.quat_wxyz, 4);
+        diff("fused_pitch_rad", &r.fused_pitch_rad, &l.fused_pitch_rad, 1);
+        diff("fused_roll_rad", &r.fused_roll_rad, &l.fused_roll_rad, 1);
+        diff("fused_yaw_rad", &r.fused_yaw_rad, &l.fused_yaw_rad, 1);
+        diff("angular_velocity_rad_s", r.angular_velocity_rad_s, l.angular_velocity_rad_s, 3);
+        diff("gyro_bias_rad_s", r.gyro_bias_rad_s, l.gyro_bias_rad_s, 3);
+        diff("com_pos_m", r.com_pos_m, l.com_pos_m, 3);
+        diff("com_vel_m_s", r.com_vel_m_s, l.com_vel_m_s, 3);
+        diff("dcm_m", r.dcm_m, l.dcm_m, 3);
         EXPECT_EQ(r.source_utime, l.source_utime);
         EXPECT_EQ(r.support_foot, l.support_foot);
     }
     std::printf("  replay: %zu of %zu live EST_STATE messages reproduced, max difference %.3g\n",
                 matched, est.size(), max_diff);
+    if (max_diff > 0)
+        std::printf("  largest difference in %s at utime %lld\n", max_field.c_str(),
+                    static_cast<long long>(max_utime));
     // The live stream runs on while the group shuts down (ticks after the logged clock ends).
     EXPECT_GE(matched, est.size() * 98 / 100);
     EXPECT_LE(max_diff, 1e-9);

@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "harness.hpp"
+#include "truth_compare.hpp"
 
 using namespace stride::testing;
 
@@ -131,6 +132,20 @@ double trackingRms(const LogReader& log, double t0, double t1) {
     return n ? std::sqrt(sum / n) : NAN;
 }
 
+// The estimator's kinematic CoM while walking vs SIM_TRUTH (issue 3: <= 15 mm walking), over the
+// walk and the stop.
+void checkComWhileWalking(const LogReader& log, const std::string& name, double t0, double t1) {
+    const auto com = comErrorVsTruth(log.decode<stride::est_state_t>("EST_STATE"),
+                                     truthByTime(log), t0, t1);
+    std::printf("%s: estimated CoM vs truth while walking (t = [%.1f, %.1f] s): RMS %.2f mm, max "
+                "%.2f mm (%zu samples)\n",
+                name.c_str(), t0, t1, 1e3 * com.rms_m, 1e3 * com.max_m, com.n);
+    std::ofstream(runDir() + "/" + name + "_com.txt")
+        << "com_rms_m " << com.rms_m << "\ncom_max_m " << com.max_m << "\n";
+    EXPECT_GT(com.n, 1000u) << name;
+    EXPECT_LE(com.max_m, 0.015) << name << ": CoM estimate off while walking";
+}
+
 double computeFraction(const LogReader& log, const std::string& process, double* mean_us) {
     double f = 0, m = 0;
     int n = 0;
@@ -215,6 +230,7 @@ TEST_F(Walking, ForwardWithAndWithoutActuatorControlScheme) {
     const double t0 = kStand + std::min(3.0, 0.4 * D), t1 = kStand + D;
     const double rms_on = trackingRms(*on, t0, t1);
     EXPECT_GT(table().back().got.vx, 0.07);
+    checkComWhileWalking(*on, "walk_forward", kStand, kStand + D + 1.0);
     double mean_us = 0;
     const double frac = computeFraction(*on, "walking_control", &mean_us);
     std::printf("walking_control: compute p99 / period max %.4f, mean %.1f us per tick\n", frac,
@@ -271,12 +287,14 @@ TEST_F(Walking, TurnRight) {
 }
 
 TEST_F(Walking, OmnidirectionalMix) {
-    walk("walk_omni", {{0.10, 0, 0},
+    auto log = walk("walk_omni", {{0.10, 0, 0},
                        {0.08, 0.04, 0},
                        {0.05, 0, 0.15},
                        {-0.06, -0.04, 0},
                        {0, 0.04, -0.15},
                        {0.12, 0, -0.1}});
+    const double D = std::max(walkDuration(), 3.0 * 6);
+    checkComWhileWalking(*log, "walk_omni", kStand, kStand + D + 1.0);
 }
 
 // Maximum stable forward speed, open loop (run by hand, skipped in ctest):

@@ -29,6 +29,10 @@ void validate(const AttitudeEstimatorParams& p) {
             "quick_learning_time_s", p.quick_learning_time_s, "must be finite and >= 0");
     require(std::isfinite(p.min_acc_norm_m_s2) && p.min_acc_norm_m_s2 >= 0.0, "min_acc_norm_m_s2",
             p.min_acc_norm_m_s2, "must be finite and >= 0");
+    require(std::isfinite(p.acc_trust_band_m_s2) && p.acc_trust_band_m_s2 >= 0.0,
+            "acc_trust_band_m_s2", p.acc_trust_band_m_s2, "must be finite and >= 0 (0: off)");
+    require(std::isfinite(p.gravity_m_s2) && p.gravity_m_s2 > 0.0, "gravity_m_s2",
+            p.gravity_m_s2, "must be finite and > 0");
     require(std::isfinite(p.max_dt_s) && p.max_dt_s > 0.0, "max_dt_s", p.max_dt_s,
             "must be finite and > 0");
 }
@@ -99,7 +103,11 @@ AttitudeUpdate AttitudeEstimator::update(double dt_s, const Eigen::Vector3d& gyr
             math::quatFromYaw(math::fusedYawOfQuat(q_hat_)) * math::tiltQuatFromUpVector(acc_m_s2);
         const Eigen::Quaterniond q_err = q_hat_.conjugate() * q_y;
         // 2 w v = sin(error angle) * axis: same sign for q_err and -q_err.
-        w = (2.0 * kp_ * q_err.w()) * q_err.vec();
+        double trust = 1.0;
+        if (params_.acc_trust_band_m_s2 > 0.0)
+            trust = std::max(
+                0.0, 1.0 - std::abs(acc_norm - params_.gravity_m_s2) / params_.acc_trust_band_m_s2);
+        w = (2.0 * kp_ * trust * q_err.w()) * q_err.vec();
     } else {
         ++counters_.no_acc_correction;
     }

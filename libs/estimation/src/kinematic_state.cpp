@@ -116,6 +116,8 @@ const KinematicStateOutput& KinematicState::update(double dt_s, const Eigen::Vec
     out_.trunk_height_m = -sole[s].z();
     out_.sole_left_m = sole[0];
     out_.sole_right_m = sole[1];
+    out_.sole_in_trunk_m[0] = fk[static_cast<std::size_t>(left_)] * sole_pt;
+    out_.sole_in_trunk_m[1] = fk[static_cast<std::size_t>(right_)] * sole_pt;
     out_.valid = true;
     prev_com_ = com;
     prev_sole_[0] = sole[0];

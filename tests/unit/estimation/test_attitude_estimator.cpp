@@ -401,3 +401,41 @@ TEST(ComplementaryFilter, BadInputs) {
     p.time_constant_s = -1.0;
     EXPECT_THROW(se::ComplementaryFilter{p}, std::invalid_argument);
 }
+
+TEST(AttitudeEstimator, TrustBandIgnoresImpactsButNotGravity) {
+    // Upright, at rest, with short "impacts": |a| = g + 4 m/s^2 and 2 m/s^2 backwards for 30 ms of
+    // every 500 ms (a heel strike). Without the band the impacts pull the pitch estimate off
+    // (their tilt never averages out: the rest of the stride is at |a| = g); with a 2 m/s^2 band
+    // they get no weight at all.
+    auto run = [](double band) {
+        se::AttitudeEstimatorParams p;
+        p.acc_trust_band_m_s2 = band;
+        se::AttitudeEstimator est(p);
+        est.reset(Quaterniond::Identity(), Vector3d::Zero(), false);
+        double worst = 0.0;
+        for (int i = 0; i < 20 * 500; ++i) {
+            const bool impact = (i % 250) < 15;
+            const Vector3d acc = impact ? Vector3d(-2.0, 0, 9.81 + 4.0) : Vector3d(0, 0, 9.81);
+            est.update(kDt, Vector3d::Zero(), acc);
+            worst = std::max(worst, std::abs(est.fusedAngles().fused_pitch));
+        }
+        return worst;
+    };
+    const double without = run(0.0), with = run(2.0);
+    std::printf("impacts: worst pitch error without trust band %.3f deg, with %.3f deg\n",
+                without / kDeg, with / kDeg);
+    EXPECT_GT(without, 0.3 * kDeg);
+    EXPECT_LT(with, 1e-9);
+
+    // Inside the band the accelerometer still corrects a wrong start (|a| = g exactly).
+    se::AttitudeEstimatorParams p;
+    p.acc_trust_band_m_s2 = 2.0;
+    se::AttitudeEstimator est(p);
+    est.reset(sm::quatFromFused({0.0, 0.2, -0.1, true}), Vector3d::Zero(), false);
+    for (int i = 0; i < 60 * 500; ++i) est.update(kDt, Vector3d::Zero(), Vector3d(0, 0, 9.80665));
+    EXPECT_NEAR(est.fusedAngles().fused_pitch, 0.0, 1e-6);
+    EXPECT_NEAR(est.fusedAngles().fused_roll, 0.0, 1e-6);
+
+    p.acc_trust_band_m_s2 = -1.0;
+    EXPECT_THROW(se::AttitudeEstimator{p}, std::invalid_argument);
+}

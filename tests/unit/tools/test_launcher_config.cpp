@@ -32,9 +32,10 @@ std::string error(const std::string& y, const std::vector<std::string>& sets = {
 const char* kGroup = R"(group: sim
 vars: {CONFIG: "${ROBOT:-kid}.yaml", ROBOT_DIR: "/robots/${ROBOT:-kid}"}
 env: {LCM_DEFAULT_URL: "udpm://239.255.76.67:7667?ttl=0", X: "${BIN}/x"}
-logger: {enabled: true, channels: "^(IMU|EST_STATE)$"}
+logger: {enabled: true, channels: "^(IMU|EST_STATE)$", nice: -5}
 processes:
   - name: walking_control
+    nice: 3
     exec: "${BIN}/walking_control --config ${CONFIG} --cost $$5"
     respawn: true
     depends_on: [estimator, sim]
@@ -73,6 +74,9 @@ TEST(LauncherConfig, ParsesExpandsAndOrders) {
     EXPECT_EQ(g.env.at("X"), "/opt/stride/bin/x");
     EXPECT_TRUE(g.logger.enabled);
     EXPECT_EQ(g.logger.channels, "^(IMU|EST_STATE)$");
+    EXPECT_EQ(g.logger.nice, -5);
+    EXPECT_EQ(wc->nice, 3);
+    EXPECT_EQ(g.find("sim")->nice, 0);
     EXPECT_EQ(g.vars.at("CONFIG"), "kid.yaml");
 }
 
@@ -105,7 +109,9 @@ TEST(LauncherConfig, ResolvedDumpLoadsToTheSameGroup) {
         EXPECT_EQ(h.processes[i].stop_signal, g.processes[i].stop_signal);
         EXPECT_EQ(h.processes[i].depends_on, g.processes[i].depends_on);
         EXPECT_EQ(h.processes[i].env, g.processes[i].env);
+        EXPECT_EQ(h.processes[i].nice, g.processes[i].nice);
     }
+    EXPECT_EQ(h.logger.nice, g.logger.nice);
     EXPECT_EQ(h.env, g.env);
     EXPECT_EQ(h.logger.channels, g.logger.channels);
     EXPECT_EQ(dump.find("${"), std::string::npos) << dump;
@@ -145,6 +151,10 @@ TEST(LauncherConfig, ErrorsNameFileLineKeyAndReason) {
          "refers to itself"},
         {"group: 'bad name'\nprocesses:\n  - {name: a, exec: x}\n",
          "group: 'bad name' is not a valid name"},
+        {"group: g\nprocesses:\n  - {name: a, exec: x, nice: 20}\n",
+         "g.yaml:3: processes[0] (a).nice: value 20 out of range [-20, 19]"},
+        {"group: g\nlogger: {nice: 1.5}\nprocesses:\n  - {name: a, exec: x}\n",
+         "g.yaml:2: logger.nice: niceness must be a whole number"},
         {"group: g\nprocesses:\n  - {name: a, exec: x}\nextra: 1\n",
          "g.yaml:4: extra: unknown key"},
     };

@@ -575,6 +575,37 @@ processes:
     EXPECT_TRUE(leftovers(l.child().pid()).empty());
 }
 
+TEST(Launcher, SetsTheNicenessOfProcessesAndTheLogger) {
+    const tt::TempDir tmp("launch_nice");
+    const std::string& dir = tmp.str();
+    // Raising the niceness needs no privilege; lowering it (the logger's -5) needs root.
+    const bool root = geteuid() == 0;
+    const std::string logger_nice = root ? "-5" : "0";
+    Launcher l(dir, "group: n\nlogger: {enabled: true, nice: " + logger_nice +
+                        "}\nprocesses:\n  - name: a\n    nice: 7\n    exec: \"bash -c 'nice > " +
+                        dir + "/a.nice; sleep 0.5'\"\n    stop_group_on_exit: true\n");
+    ASSERT_TRUE(tt::waitFor([&] { return !tt::readFile(dir + "/a.nice").empty(); }, 10.0))
+        << l.output();
+    EXPECT_EQ(tt::readFile(dir + "/a.nice"), "7\n");
+    bool seen = false;
+    for (const auto& p : sl::scanProcesses()) {
+        if (tt::readFile("/proc/" + std::to_string(p.pid) + "/cmdline").rfind("lcm-logger", 0) != 0)
+            continue;
+        if (tt::readFile("/proc/" + std::to_string(p.pid) + "/environ").find(
+                "STRIDE_LAUNCH_ID=" + std::to_string(l.child().pid()) + ":") == std::string::npos)
+            continue;
+        // Field 19 of /proc/PID/stat is the niceness (fields 3.. follow the ") " of the name).
+        const std::string stat = tt::readFile("/proc/" + std::to_string(p.pid) + "/stat");
+        std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+        std::string f;
+        for (int i = 3; i <= 19; ++i) fields >> f;
+        EXPECT_EQ(f, logger_nice);
+        seen = true;
+    }
+    EXPECT_TRUE(seen) << "no lcm-logger of this launcher found";
+    EXPECT_EQ(l.child().wait(15.0), 0) << l.output();
+}
+
 TEST(Launcher, LcmUrlWithTtlIsRefusedOnTheHostNetwork) {
     const tt::TempDir tmp("launch_ttl");
     const std::string& dir = tmp.str();

@@ -202,6 +202,12 @@ double number(const Ctx& ctx, Expander& ex, const YAML::Node& n, const std::stri
     return v;
 }
 
+int niceness(const Ctx& ctx, Expander& ex, const YAML::Node& n, const std::string& key) {
+    const double v = number(ctx, ex, n, key, -20, 19);
+    if (v != std::floor(v)) ctx.fail(n, key, "niceness must be a whole number (-20 .. 19)");
+    return static_cast<int>(v);
+}
+
 std::map<std::string, std::string> stringMap(const Ctx& ctx, Expander& ex, const YAML::Node& n,
                                              const std::string& key) {
     std::map<std::string, std::string> out;
@@ -350,7 +356,7 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
     if (const YAML::Node l = root["logger"]; l && !l.IsNull()) {
         if (!l.IsMap()) ctx.fail(l, "logger", "must be a mapping (enabled:, channels:, ...)");
         checkKeys(ctx, l, "logger.",
-                  {"enabled", "channels", "file", "quiet_period_s", "stop_timeout_s"});
+                  {"enabled", "channels", "file", "quiet_period_s", "stop_timeout_s", "nice"});
         if (l["enabled"]) cfg.logger.enabled = boolean(ctx, ex, l["enabled"], "logger.enabled");
         if (l["channels"]) {
             cfg.logger.channels = scalar(ctx, ex, l["channels"], "logger.channels");
@@ -371,6 +377,7 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
         if (l["stop_timeout_s"])
             cfg.logger.stop_timeout_s =
                 number(ctx, ex, l["stop_timeout_s"], "logger.stop_timeout_s", 0.01, 600.0);
+        if (l["nice"]) cfg.logger.nice = niceness(ctx, ex, l["nice"], "logger.nice");
     }
 
     const YAML::Node procs = root["processes"];
@@ -386,7 +393,7 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
         if (p["name"] && p["name"].IsScalar()) key += " (" + p["name"].Scalar() + ")";
         checkKeys(ctx, p, key + ".",
                   {"name", "exec", "respawn", "stop_signal", "stop_timeout_s", "depends_on",
-                   "start_delay_s", "env", "cwd", "autostart", "stop_group_on_exit"});
+                   "start_delay_s", "env", "cwd", "autostart", "stop_group_on_exit", "nice"});
         ProcessConfig pc;
         if (!p["name"]) ctx.fail(p, key + ".name", "missing required key");
         pc.name = scalar(ctx, ex, p["name"], key + ".name");
@@ -435,6 +442,7 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
         if (p["stop_group_on_exit"])
             pc.stop_group_on_exit =
                 boolean(ctx, ex, p["stop_group_on_exit"], key + ".stop_group_on_exit");
+        if (p["nice"]) pc.nice = niceness(ctx, ex, p["nice"], key + ".nice");
         nodes[pc.name] = p;
         list.push_back(pc);
     }
@@ -528,6 +536,7 @@ std::string dumpGroupConfig(const GroupConfig& cfg) {
     e << YAML::Key << "file" << YAML::Value << esc(cfg.logger.file);
     e << YAML::Key << "quiet_period_s" << YAML::Value << cfg.logger.quiet_period_s;
     e << YAML::Key << "stop_timeout_s" << YAML::Value << cfg.logger.stop_timeout_s;
+    e << YAML::Key << "nice" << YAML::Value << cfg.logger.nice;
     e << YAML::EndMap;
     e << YAML::Key << "processes" << YAML::Value << YAML::BeginSeq;
     for (const auto& p : cfg.processes) {
@@ -544,6 +553,7 @@ std::string dumpGroupConfig(const GroupConfig& cfg) {
         if (!p.cwd.empty()) e << YAML::Key << "cwd" << YAML::Value << esc(p.cwd);
         e << YAML::Key << "autostart" << YAML::Value << p.autostart;
         e << YAML::Key << "stop_group_on_exit" << YAML::Value << p.stop_group_on_exit;
+        e << YAML::Key << "nice" << YAML::Value << p.nice;
         e << YAML::EndMap;
     }
     e << YAML::EndSeq << YAML::EndMap;

@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/signalfd.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -172,6 +173,7 @@ struct Supervisor::Impl {
             l.cfg.respawn = true;
             l.cfg.stop_signal = SIGINT;
             l.cfg.stop_timeout_s = cfg.logger.stop_timeout_s;
+            l.cfg.nice = cfg.logger.nice;
             procs.push_back(l);
             logger_ready = false;
         }
@@ -257,6 +259,7 @@ struct Supervisor::Impl {
             return;
         }
         const std::string cwd = p.cfg.cwd;
+        const int nice = p.cfg.nice;
         procLog(p, "start #" + std::to_string(p.starts + 1) + ": " + cmd);
         sigset_t none;
         sigemptyset(&none);
@@ -274,6 +277,11 @@ struct Supervisor::Impl {
             dfl.sa_handler = SIG_DFL;
             for (int s : {SIGPIPE, SIGINT, SIGTERM, SIGHUP, SIGCHLD}) sigaction(s, &dfl, nullptr);
             sigprocmask(SIG_SETMASK, &none, nullptr);
+            if (nice != 0 && setpriority(PRIO_PROCESS, 0, nice) != 0) {
+                // Not fatal: without root a process cannot raise its priority; it runs at 0.
+                const char m[] = "stride-launch: cannot set the niceness (needs root); running at 0\n";
+                (void)!write(2, m, sizeof m - 1);
+            }
             if (!cwd.empty() && chdir(cwd.c_str()) != 0) {
                 const char m[] = "stride-launch: cannot change to the process's cwd\n";
                 (void)!write(2, m, sizeof m - 1);

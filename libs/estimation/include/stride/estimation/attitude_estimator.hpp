@@ -36,6 +36,11 @@ struct AttitudeEstimatorParams {
     double quick_learning_time_s =
         3.0;                         ///< T_QL: time to blend from quick to nominal gains; 0: off
     double min_acc_norm_m_s2 = 1.0;  ///< |a| below this (free fall, dead sensor): no correction
+    /// Accelerometer trust band: the correction is weighted by max(0, 1 - ||a| - g| / band), so
+    /// foot impacts (|a| well off g for tens of ms, with a consistent horizontal component) do not
+    /// bias the tilt while walking. 0: off (full trust at any |a| >= min_acc_norm_m_s2).
+    double acc_trust_band_m_s2 = 0.0;
+    double gravity_m_s2 = 9.80665;  ///< g of the trust band
     double max_dt_s = 0.1;           ///< longer steps (stalls, dropped samples) are clamped
 };
 

@@ -49,6 +49,7 @@ struct ProcessConfig {
     std::string cwd;
     bool autostart = true;
     bool stop_group_on_exit = false;
+    int nice = 0;  // scheduling niceness of the process (-20 .. 19; < 0 needs root)
 };
 
 struct LoggerConfig {
@@ -57,6 +58,10 @@ struct LoggerConfig {
     std::string file = "log.lcmlog";
     double quiet_period_s = 0.75;
     double stop_timeout_s = 3.0;
+    // Niceness of lcm-logger. The logger is the one reader that lockstep does not wait for, and
+    // lcm-logger 1.3.1 keeps LCM's default of 30 queued messages per subscription: starved for a
+    // few milliseconds behind busy processes it drops datagrams. < 0 (root) keeps it ahead.
+    int nice = 0;
 };
 
 struct GroupConfig {
