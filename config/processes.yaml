@@ -26,6 +26,14 @@ servo_driver:
     stribeck_velocity_rad_s: 0.1
     full_p_gain: 32.0
     min_p_gain: 2.0
+  actuator_groups:               # joints whose servos differ from the above (keys not given: as above)
+    - name: arm                  # MX-64 / MX-28 class
+      joints: [left_shoulder_pitch, left_shoulder_roll, left_elbow_pitch, right_shoulder_pitch,
+               right_shoulder_roll, right_elbow_pitch]
+      a0_rad_per_nm_v: 13.6      # 1 / K, K = 0.0735 N m / (rad V)
+      a1_rad_s_per_rad_v: 6.5    # (viscous 0.05 + back-EMF 3.0 / 7.0 N m s/rad) / K
+      a2_rad_v: 0.27             # Coulomb 0.02 N m / K
+      a3_rad_v: 0.54             # static 0.04 N m / K
 
 state_estimator:
   rate_hz: 500                   # EST_STATE; the attitude filter runs on every IMU sample

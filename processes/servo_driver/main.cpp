@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "stride/actuation/actuator_control.hpp"
+#include "stride/actuation/actuator_groups.hpp"
 #include "stride/actuation/command_guard.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/robot_info.hpp"
@@ -19,8 +20,10 @@ namespace {
 
 using namespace stride;
 
-actuation::ActuatorParams actuatorParams(const common::Config& c) {
-    actuation::ActuatorParams p;
+// eq. (3) parameters of a config section; keys not given keep `base`'s values.
+actuation::ActuatorParams actuatorParams(const common::Config& c,
+                                         const actuation::ActuatorParams& base = {}) {
+    actuation::ActuatorParams p = base;
     p.a0_rad_per_nm_v = c.get("a0_rad_per_nm_v", p.a0_rad_per_nm_v);
     p.a1_rad_s_per_rad_v = c.get("a1_rad_s_per_rad_v", p.a1_rad_s_per_rad_v);
     p.a2_rad_v = c.get("a2_rad_v", p.a2_rad_v);
@@ -32,11 +35,34 @@ actuation::ActuatorParams actuatorParams(const common::Config& c) {
     return p;
 }
 
+// servo_driver.actuator (every joint) and servo_driver.actuator_groups (a list of {name, joints,
+// parameters that differ}) -> parameters per joint of the robot.
+std::vector<actuation::ActuatorParams> actuatorParamsPerJoint(const common::Config& cfg,
+                                                               const node::RobotInfo& robot) {
+    const auto defaults = actuatorParams(cfg.optionalSection("actuator"));
+    std::vector<actuation::ActuatorGroup> groups;
+    for (const auto& g : cfg.sectionList("actuator_groups")) {
+        actuation::ActuatorGroup group;
+        group.name = g.get<std::string>("name");
+        group.joints = g.get<std::vector<std::string>>("joints");
+        group.params = actuatorParams(g, defaults);
+        groups.push_back(std::move(group));
+    }
+    try {
+        return actuation::paramsPerJoint(robot.joint_names, defaults, groups);
+    } catch (const std::invalid_argument& e) {
+        cfg.fail("actuator_groups", e.what());
+    }
+}
+
 class ServoDriver {
 public:
     ServoDriver(node::Node& n, node::RobotInfo robot, actuation::CommandGuardParams guard_params,
-                actuation::ActuatorParams actuator)
-        : node_(n), robot_(std::move(robot)), guard_(robot_.limits, guard_params), actuator_(actuator) {
+                std::vector<actuation::ActuatorParams> actuator)
+        : node_(n),
+          robot_(std::move(robot)),
+          guard_(robot_.limits, guard_params),
+          actuator_(std::move(actuator)) {
         n.subscribe<joint_cmd_t>("JOINT_CMD", [this](const joint_cmd_t& m) { onJointCmd(m); },
                                  [](const joint_cmd_t& m) -> std::string {
                                      if (!node::allFinite(m.position_rad) ||
@@ -72,7 +98,7 @@ public:
         out.p_gain.resize(out.num_joints);
         for (int i = 0; i < out.num_joints; ++i) {
             const auto sp = actuation::servoSetpoint(cmd.joints[i], joint_state_.battery_voltage_v,
-                                                     actuator_, cmd.use_feedforward);
+                                                     actuator_[i], cmd.use_feedforward);
             out.position_rad[i] = sp.position_rad;
             out.p_gain[i] = sp.p_gain;
         }
@@ -132,7 +158,7 @@ private:
     node::Node& node_;
     node::RobotInfo robot_;
     actuation::CommandGuard guard_;
-    actuation::ActuatorParams actuator_;
+    std::vector<actuation::ActuatorParams> actuator_;  // per joint, robot order
     joint_state_t joint_state_{};
     bool servo_state_ = false;
     int64_t source_utime_ = 0;
@@ -153,8 +179,8 @@ int main(int argc, char** argv) {
         gp.command_timeout_s = cfg.getInRange("command_timeout_s", gp.command_timeout_s, 0.005, 10.0);
         gp.safe_compliance = cfg.getInRange("safe_compliance", gp.safe_compliance, 0.0, 1.0);
         gp.max_step_rad = cfg.getInRange("max_step_rad", gp.max_step_rad, 0.0, 6.3);
-        auto actuator = actuatorParams(cfg.optionalSection("actuator"));
         auto robot = node::loadRobotInfo(args.robot_dir);
+        auto actuator = actuatorParamsPerJoint(cfg, robot);
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
         node::Node n(opts);

@@ -42,6 +42,12 @@ std::string runDir() {
     return std::string(STRIDE_BINARY_DIR) + "/test-runs";
 }
 
+// Run folder name of a scenario; STRIDE_WALK_RUN_TAG keeps those of concurrent invocations apart.
+std::string runName(const std::string& name) {
+    const char* tag = std::getenv("STRIDE_WALK_RUN_TAG");
+    return tag ? name + "-" + tag : name;
+}
+
 // Writes a scenario: stand kStand s, the segments in equal parts of `walk_s`, stop, stand.
 std::string writeScenario(const std::string& name, const std::vector<Segment>& segs,
                           double walk_s) {
@@ -192,9 +198,7 @@ std::unique_ptr<LogReader> walk(const std::string& name, const std::vector<Segme
                                 Achieved* whole_out = nullptr) {
     // At least 3 s per command segment, so that the limited gait command settles.
     const double D = std::max(walkDuration(), 3.0 * segs.size());
-    // STRIDE_WALK_RUN_TAG keeps the run folders of concurrent invocations apart.
-    const char* tag = std::getenv("STRIDE_WALK_RUN_TAG");
-    const std::string dir = tag ? name + "-" + tag : name;
+    const std::string dir = runName(name);
     const auto scen = writeScenario(dir, segs, D);
     auto run = runGroup(dir, scen, sets);
     EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
@@ -295,6 +299,22 @@ TEST_F(Walking, OmnidirectionalMix) {
                        {0.12, 0, -0.1}});
     const double D = std::max(walkDuration(), 3.0 * 6);
     checkComWhileWalking(*log, "walk_omni", kStand, kStand + D + 1.0);
+
+    // The plots of issue 4 from this walking run: gait phase, joint commands vs positions,
+    // footprints (and the rest of stride-plot's set).
+    if (shell("command -v gnuplot > /dev/null") != 0) GTEST_SKIP() << "gnuplot is not installed";
+    const std::string dir = runDir() + "/" + runName("walk_omni");
+    ASSERT_EQ(shell("STRIDE_BIN=" + binDir() + " " + sourceDir() + "/tools/plot/stride-plot.sh " +
+                    dir + " > " + dir + "/plot.out 2>&1"),
+              0)
+        << readFile(dir + "/plot.out");
+    for (const std::string plot : {"gait", "leg_joints", "footsteps", "fused_angles", "com_dcm"}) {
+        const std::string png = dir + "/plots/" + plot + ".png";
+        ASSERT_TRUE(std::filesystem::exists(png)) << png << "\n" << readFile(dir + "/plot.out");
+        EXPECT_GT(std::filesystem::file_size(png), 10000u) << png << " looks empty";
+        std::printf("plot: %s (%ju bytes)\n", png.c_str(),
+                    static_cast<std::uintmax_t>(std::filesystem::file_size(png)));
+    }
 }
 
 // Maximum stable forward speed, open loop (run by hand, skipped in ctest):

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "stride/actuation/actuator_control.hpp"
+#include "stride/actuation/actuator_groups.hpp"
 #include "stride/actuation/command_guard.hpp"
 
 using namespace stride::actuation;
@@ -109,4 +110,31 @@ TEST(CommandGuard, WaitsHoldingMeasuredPose) {
     EXPECT_EQ(g.mode(), GuardMode::WaitingForCommand);
     EXPECT_DOUBLE_EQ(h.joints[0].position_rad, 0.4);
     EXPECT_DOUBLE_EQ(h.joints[1].position_rad, 2.0);
+}
+
+TEST(ActuatorGroups, GroupsOverrideTheDefaultsPerJoint) {
+    ActuatorParams leg;
+    leg.a0_rad_per_nm_v = 5.1;
+    ActuatorParams arm = leg;
+    arm.a0_rad_per_nm_v = 13.6;
+    const std::vector<std::string> joints = {"hip", "knee", "shoulder", "elbow"};
+    const auto p = paramsPerJoint(joints, leg, {{"arm", {"elbow", "shoulder"}, arm}});
+    ASSERT_EQ(p.size(), 4u);
+    EXPECT_EQ(p[0].a0_rad_per_nm_v, 5.1);
+    EXPECT_EQ(p[1].a0_rad_per_nm_v, 5.1);
+    EXPECT_EQ(p[2].a0_rad_per_nm_v, 13.6);
+    EXPECT_EQ(p[3].a0_rad_per_nm_v, 13.6);
+    EXPECT_EQ(paramsPerJoint(joints, leg, {}).size(), 4u);
+    try {
+        paramsPerJoint(joints, leg, {{"arm", {"elbow", "wrist"}, arm}});
+        FAIL() << "no throw";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown joint 'wrist'"), std::string::npos);
+    }
+    try {
+        paramsPerJoint(joints, leg, {{"arm", {"elbow"}, arm}, {"other", {"elbow"}, arm}});
+        FAIL() << "no throw";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("already in group 'arm'"), std::string::npos);
+    }
 }
