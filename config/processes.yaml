@@ -127,6 +127,15 @@ walking_control:
     max_turn_rad_s: 0.28
   feedback:
     enabled: false               # fused angle feedback (§V), issue 5
+  step_plan:                     # walk on step_planner's adapted steps (STEP_PLAN, issue 6)
+    enabled: false
+    timing: true                 # planned touchdown time -> gait phase rate
+    location: true               # planned landing - nominal landing -> step size offset
+    max_step_offset: 0.6         # gait-command units per axis
+    max_step_offset_rate_per_s: 4.0
+    max_plan_age_s: 0.05
+    min_frequency_steps_s: 1.0
+    max_frequency_steps_s: 4.0
   cpg:
     frequency_steps_s: 2.0
     double_support_rad: 0.6

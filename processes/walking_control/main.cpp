@@ -3,7 +3,10 @@
 // WALK_CMD (m/s, rad/s) -> dimensionless gait command -> CPG joint pose; joint velocities and
 // accelerations by differentiating the commanded pose; feed-forward torques from the single
 // support models weighted by the CPG's support coefficients (§III-A). The fused angle feedback
-// pipeline (§V) is wired but off unless walking_control.feedback.enabled.
+// pipeline (§V) is wired but off unless walking_control.feedback.enabled. With
+// walking_control.step_plan.enabled the gait walks on the step planner's adapted steps
+// (stride::planning::StepPlanFollower: planned touchdown time -> phase rate, planned landing ->
+// step size offset), as the fused-angle paper did with its capture steps.
 
 #include <stride/est_state_t.hpp>
 #include <stride/gait_state_t.hpp>
@@ -19,6 +22,7 @@
 #include "stride/model/kid_robot.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/robot_info.hpp"
+#include "stride/planning/step_plan_follower.hpp"
 
 namespace {
 
@@ -109,6 +113,26 @@ gait::CpgParams cpgParams(const common::Config& c) {
     return p;
 }
 
+planning::StepPlanFollowerParams stepPlanParams(const common::Config& c,
+                                                const gait::CpgParams& cpg,
+                                                const gait::MetricCommandMapParams& map) {
+    planning::StepPlanFollowerParams p;
+    p.timing_enabled = c.get<bool>("timing", p.timing_enabled);
+    p.location_enabled = c.get<bool>("location", p.location_enabled);
+    p.nominal_frequency_steps_s = cpg.frequency_steps_s;
+    p.max_offset = rd(c, "max_step_offset", p.max_offset, 0.0, 2.0);
+    p.max_offset_rate_per_s = rd(c, "max_step_offset_rate_per_s", p.max_offset_rate_per_s, 0.01, 100.0);
+    p.max_plan_age_s = rd(c, "max_plan_age_s", p.max_plan_age_s, 0.001, 1.0);
+    auto& k = p.coupling;
+    k.min_frequency_steps_s = rd(c, "min_frequency_steps_s", k.min_frequency_steps_s, 0.1, 10.0);
+    k.max_frequency_steps_s = rd(c, "max_frequency_steps_s", k.max_frequency_steps_s, 0.1, 10.0);
+    // The step a unit gait command makes at the nominal rate (the calibrated command map).
+    k.forward_step_per_unit_m = map.max_forward_m_s / cpg.frequency_steps_s;
+    k.backward_step_per_unit_m = map.max_backward_m_s / cpg.frequency_steps_s;
+    k.sideways_step_per_unit_m = map.max_sideways_m_s / cpg.frequency_steps_s;
+    return p;
+}
+
 gait::MetricCommandMapParams mapParams(const common::Config& c) {
     gait::MetricCommandMapParams m;
     m.max_forward_m_s = rd(c, "max_forward_m_s", m.max_forward_m_s, 0.01, 2.0);
@@ -143,6 +167,9 @@ int main(int argc, char** argv) {
         const gait::MetricCommandMapParams map = mapParams(cfg.optionalSection("command_map"));
         auto fbc = cfg.optionalSection("feedback");
         const bool feedback_enabled = fbc.get<bool>("enabled", false);
+        const auto spc = cfg.optionalSection("step_plan");
+        const bool step_plan_enabled = spc.get<bool>("enabled", false);
+        planning::StepPlanFollower step_follower(stepPlanParams(spc, cpg_params, map));
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
 
@@ -188,8 +215,15 @@ int main(int argc, char** argv) {
                 walk_rx_us = n.nowUs();
             },
             checkWalk);
+        step_plan_t plan{};
+        bool have_plan = false;
         n.subscribe<step_plan_t>(
-            "STEP_PLAN", [&](const step_plan_t&) {}, checkPlan);
+            "STEP_PLAN",
+            [&](const step_plan_t& m) {
+                plan = m;
+                have_plan = true;
+            },
+            checkPlan);
 
         joint_cmd_t cmd{};
         cmd.num_joints = nj;
@@ -244,6 +278,21 @@ int main(int argc, char** argv) {
                 fb.support_fade_right = o.support_fade_right;
                 fb.frequency_delta_steps_s = o.timing.frequency_delta_steps_s;
                 fb.virtual_slope_height_m = o.virtual_slope.height_gradient_m;
+            }
+            if (step_plan_enabled) {
+                planning::StepPlanInput in;
+                in.step.valid = have_plan && plan.valid;
+                in.step.stance = plan.support_foot == 0 ? planning::Foot::kLeft
+                                                        : planning::Foot::kRight;
+                in.step.time_to_touchdown_s = plan.time_to_touchdown_s;
+                in.step.plan_age_s = (now - plan.utime) * 1e-6;
+                in.step.landing_m = {plan.landing_pos_m[0], plan.landing_pos_m[1]};
+                in.nominal_landing_m = {plan.nominal_landing_pos_m[0], plan.nominal_landing_pos_m[1]};
+                const auto& so = step_follower.update(step_dt, in, cpg.output().phase_rad,
+                                                      cpg.output().state == gait::CpgState::Walking);
+                fb.frequency_delta_steps_s += so.frequency_delta_steps_s;
+                fb.step_gcv_offset.x = so.step_offset.x();
+                fb.step_gcv_offset.y = so.step_offset.y();
             }
             const auto& out = cpg.update(want, target, step_dt, fb);
             // Power-on pose (robot.yaml) -> the gait's halt pose over startup_blend_s.
@@ -305,6 +354,12 @@ int main(int argc, char** argv) {
             } else {
                 gs.num_actions = 0;
             }
+            const auto& so = step_follower.output();
+            gs.following_step_plan = step_plan_enabled && so.following;
+            gs.step_plan_status = static_cast<int8_t>(so.status);
+            gs.step_freq_delta_hz = step_plan_enabled ? so.frequency_delta_steps_s : 0.0;
+            gs.step_gcv_offset[0] = step_plan_enabled ? so.step_offset.x() : 0.0;
+            gs.step_gcv_offset[1] = step_plan_enabled ? so.step_offset.y() : 0.0;
             n.publish("GAIT_STATE", gs);
         });
         return 0;

@@ -208,7 +208,9 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
     const double lean_y = b * (lean_v + p_.lean_acc_grad_x_rad_s * lean_rate_x_);
     const double lean_x = -b * p_.lean_acc_grad_y_rad_s * lean_rate_y_;
 
-    out_.abstract = abstractPose(mu_, gcv, b, lean_x, lean_y, fb);
+    const GaitCommand swing_gcv{gcv.x + fb.step_gcv_offset.x, gcv.y + fb.step_gcv_offset.y,
+                                gcv.z + fb.step_gcv_offset.z};
+    out_.abstract = abstractPose(mu_, swing_gcv, b, lean_x, lean_y, fb);
     out_.joint.left_arm = toJoint(out_.abstract.left_arm);
     out_.joint.right_arm = toJoint(out_.abstract.right_arm);
     auto inverse = [&](const AbstractLegPose& al, const model::LegKinematics& kin, double phi,

@@ -261,3 +261,32 @@ TEST(Cpg, WaveformsMoveTheFeetTheCommandedWay) {
     EXPECT_DOUBLE_EQ(a.left_leg.angle_y, halt.left_leg.angle_y);
     EXPECT_DOUBLE_EQ(a.right_arm.angle_y, halt.right_arm.angle_y);
 }
+
+TEST(Cpg, StepOffsetChangesTheStepNotTheCommandLimiter) {
+    // Walking on the spot: a sagittal step offset of +0.5 moves the feet apart like a command of
+    // 0.5 would, while the limited command (and so the leaning) stays zero.
+    CpgParams p;
+    Cpg plain(p, legs().left, legs().right), adjusted(p, legs().left, legs().right);
+    CpgFeedbackInput fb;
+    fb.step_gcv_offset = {0.5, 0.0, 0.0};
+    const double dt = 0.005;
+    for (int i = 0; i < 400; ++i) {  // 2 s: past the start blend
+        plain.update(true, {}, dt);
+        adjusted.update(true, {}, dt, fb);
+    }
+    // Same phase; find the next right touchdown (mu crossing 0) and compare the feet there.
+    for (int i = 0; i < 200 && !(adjusted.output().phase_rad >= 0.0 &&
+                                 adjusted.output().phase_rad < kPi * 2.0 * dt * 1.01);
+         ++i) {
+        plain.update(true, {}, dt);
+        adjusted.update(true, {}, dt, fb);
+    }
+    const auto& a = adjusted.output();
+    const auto& o = plain.output();
+    EXPECT_EQ(a.gcv.x, 0.0);
+    EXPECT_EQ(a.phase_rad, o.phase_rad);
+    const double spread_plain = o.right_foot.foot_pos.x() - o.left_foot.foot_pos.x();
+    const double spread_adj = a.right_foot.foot_pos.x() - a.left_foot.foot_pos.x();
+    EXPECT_NEAR(spread_plain, 0.0, 0.005);
+    EXPECT_GT(spread_adj, 0.02) << "the right foot should land ahead of the left";
+}

@@ -94,6 +94,10 @@ struct CpgFeedbackInput {
     /// Virtual slope (§V-E): height difference (m) between the front and rear swing extremes;
     /// each foot is raised by 0.5 S h with S its sagittal swing in [-1, 1].
     double virtual_slope_height_m = 0.0;
+    /// Step adjustment (capture steps, or the step planner's adapted location): added to the
+    /// limited gait command for the swing waveforms only (not the limiter, not the leaning), so
+    /// the step size follows it from this tick on. Blended in with the walking blend.
+    GaitCommand step_gcv_offset;
 };
 
 enum class CpgState { Standing, Starting, Walking, Stopping };

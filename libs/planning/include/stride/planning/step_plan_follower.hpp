@@ -1,0 +1,60 @@
+// StepPlanFollower: lets a phase-driven gait walk on the step planner's adapted steps (issue 6,
+// step-timing paper stage 2 -> fused-angle paper's capture-step interface). Each control cycle it
+// turns the newest STEP_PLAN into
+//  - a phase-rate change: the rate that lands on the planned touchdown (coupleGait) minus the
+//    gait's nominal rate, and
+//  - a step offset in gait-command units: (landing - nominal landing) / step per unit command
+//    (stepOffsetCommand), rate-limited so that the re-planned step after each touchdown (the plan
+//    is relative to the new stance foot) does not jerk the legs.
+// Undisturbed the plan is nominal: no offset, and the rate change only corrects the small drift
+// between the planner's and the gait's step clocks. An invalid, stale or out-of-step plan (support
+// mismatch) fades the offset out and leaves the gait's own timing.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "stride/planning/gait_coupling.hpp"
+
+namespace stride::planning {
+
+struct StepPlanFollowerParams {
+    bool timing_enabled = true;    ///< planned touchdown time drives the phase rate
+    bool location_enabled = true;  ///< planned landing point offsets the step size
+    double nominal_frequency_steps_s = 2.0;   ///< the gait's own rate
+    double max_offset = 0.6;                  ///< |step offset| per axis, gait-command units
+    double max_offset_rate_per_s = 4.0;       ///< slew rate of the step offset
+    double max_plan_age_s = 0.05;             ///< older plans are not followed
+    GaitCouplingParams coupling;
+};
+
+struct StepPlanInput {
+    PlannedStep step;
+    Eigen::Vector2d nominal_landing_m = Eigen::Vector2d::Zero();
+};
+
+struct StepPlanFollowerOutput {
+    GaitCouplingStatus status = GaitCouplingStatus::kPlanInvalid;
+    bool following = false;                ///< the plan drives the gait this cycle
+    double frequency_delta_steps_s = 0.0;  ///< add to the gait's phase rate
+    Eigen::Vector2d step_offset = Eigen::Vector2d::Zero();  ///< (sagittal, lateral) v_g units
+};
+
+class StepPlanFollower {
+  public:
+    explicit StepPlanFollower(const StepPlanFollowerParams& params);
+    /// One cycle: dt since the last, the plan (valid = false when there is none), the gait phase
+    /// and whether the gait is walking (not starting or stopping).
+    const StepPlanFollowerOutput& update(double dt_s, const StepPlanInput& plan, double phase_rad,
+                                         bool walking);
+    const StepPlanFollowerOutput& output() const { return out_; }
+    void reset();
+
+  private:
+    StepPlanFollowerParams params_;
+    StepPlanFollowerOutput out_;
+};
+
+/// Throws std::invalid_argument naming the field if a parameter is out of range.
+void validate(const StepPlanFollowerParams& p);
+
+}  // namespace stride::planning
