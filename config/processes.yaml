@@ -79,6 +79,12 @@ step_planner:
                                  # support (mu = 0 right, pi left); timer: at the planned touchdown.
                                  # Timer also while GAIT_STATE is stale or not walking.
   swing_samples: 10              # swing foot samples from now to touchdown in STEP_PLAN
+  limit_cycle:                   # plan on the DCM minus the gait's learned deviation from the LIPM
+    enabled: true                # (DcmLimitCycle): undisturbed plan nominal, pushes answered
+    bins: 20                     # over the nominal step duration, per stance foot
+    learning_rate: 0.05          # per visit of a bin (about 20 steps of memory)
+    warmup_visits: 20
+    max_deviation_m: 0.2         # larger deviations (a push) are not learned
   lipm:
     com_height_m: 0.45           # z0: the kid's CoM height (paper 0.8 m), omega0 = 4.67 rad/s
     gravity_m_s2: 9.81

@@ -15,6 +15,10 @@
 //     when the estimator already switched (or has not yet), the swing foot's desired position.
 //   - swing samples: `swing_samples` points from now to touchdown, swing_time_s measured from now,
 //     positions in the stance frame (the same frame as landing_pos_m), z above the stance sole.
+//   - `limit_cycle`: the planner plans on the measured DCM minus the gait's learned deviation from
+//     the LIPM's nominal DCM at this phase of the step (stride::planning::DcmLimitCycle), so the
+//     undisturbed plan is nominal and only disturbances are answered; STEP_PLAN.measured_dcm_m
+//     stays the raw measurement.
 
 #include <stride/est_state_t.hpp>
 #include <stride/gait_state_t.hpp>
@@ -26,6 +30,7 @@
 #include <string>
 
 #include "stride/node/options.hpp"
+#include "stride/planning/dcm_limit_cycle.hpp"
 #include "stride/planning/gait_coupling.hpp"
 #include "stride/planning/step_planner.hpp"
 
@@ -41,6 +46,7 @@ struct ProcessParams {
     double command_timeout_s = 0.5;
     double input_timeout_s = 0.1;
     int swing_samples = 10;
+    planning::DcmLimitCycleParams limit_cycle;
 };
 
 // Reads the `step_planner` section. Bounds of the kid robot (0.9 m, CoM ~0.45 m): the step-timing
@@ -54,6 +60,13 @@ ProcessParams loadParams(const common::Config& c) {
     if (sw != "gait" && sw != "timer")
         c.fail("support_switching", "must be gait or timer, got '" + sw + "'");
     p.switch_on_gait_phase = sw == "gait";
+    const auto lc = c.optionalSection("limit_cycle");
+    auto& l = p.limit_cycle;
+    l.enabled = lc.get<bool>("enabled", l.enabled);
+    l.bins = static_cast<int>(lc.getInRange("bins", l.bins, 1, 1000));
+    l.learning_rate = lc.getInRange("learning_rate", l.learning_rate, 1e-4, 1.0);
+    l.warmup_visits = static_cast<int>(lc.getInRange("warmup_visits", l.warmup_visits, 0, 1e6));
+    l.max_deviation_m = lc.getInRange("max_deviation_m", l.max_deviation_m, 1e-3, 2.0);
 
     auto& pl = p.planner;
     pl.lipm.com_height_m = 0.45;
@@ -168,6 +181,7 @@ int main(int argc, char** argv) {
 
         node::Node n(opts);
         planning::DcmStepPlanner planner(params.planner);
+        planning::DcmLimitCycle limit_cycle(params.limit_cycle);
         const double lp = params.planner.nominal.pelvis_width_m;
 
         est_state_t est{};
@@ -261,7 +275,16 @@ int main(int argc, char** argv) {
                                             : Eigen::Vector2d(before.swing.position_m.head<2>());
             const Eigen::Vector2d dcm_world =
                 ref + before.stance.vectorToWorld({est.dcm_m[0], est.dcm_m[1]});
-            const planning::StepPlan& p = planner.update(t, dcm_world, velocity);
+            // Deviation from the LIPM's nominal DCM at this time of the step, stance frame.
+            const double t_in_step = t - before.step_start_time_s;
+            const double phase01 = t_in_step / before.nominal.duration_s;
+            const Eigen::Vector2d deviation =
+                before.stance.toLocal(dcm_world) -
+                planning::nominalDcm(before.nominal, planner.omega(), t_in_step);
+            const Eigen::Vector2d expected = limit_cycle.expected(before.stance_foot, phase01);
+            limit_cycle.learn(before.stance_foot, phase01, deviation);
+            const planning::StepPlan& p = planner.update(
+                t, dcm_world - before.stance.vectorToWorld(expected), velocity);
             const auto& a = p.adaptation;
 
             plan.valid = true;
