@@ -28,7 +28,8 @@ actuation::ActuatorParams actuatorParams(const common::Config& c,
     p.a1_rad_s_per_rad_v = c.get("a1_rad_s_per_rad_v", p.a1_rad_s_per_rad_v);
     p.a2_rad_v = c.get("a2_rad_v", p.a2_rad_v);
     p.a3_rad_v = c.get("a3_rad_v", p.a3_rad_v);
-    p.stribeck_velocity_rad_s = c.getInRange("stribeck_velocity_rad_s", p.stribeck_velocity_rad_s, 1e-4, 10.0);
+    p.stribeck_velocity_rad_s =
+        c.getInRange("stribeck_velocity_rad_s", p.stribeck_velocity_rad_s, 1e-4, 10.0);
     p.full_p_gain = c.getInRange("full_p_gain", p.full_p_gain, 0.0, 1e4);
     p.min_p_gain = c.getInRange("min_p_gain", p.min_p_gain, 0.0, 1e4);
     p.max_offset_rad = c.getInRange("max_offset_rad", p.max_offset_rad, 0.0, 3.0);
@@ -38,7 +39,7 @@ actuation::ActuatorParams actuatorParams(const common::Config& c,
 // servo_driver.actuator (every joint) and servo_driver.actuator_groups (a list of {name, joints,
 // parameters that differ}) -> parameters per joint of the robot.
 std::vector<actuation::ActuatorParams> actuatorParamsPerJoint(const common::Config& cfg,
-                                                               const node::RobotInfo& robot) {
+                                                              const node::RobotInfo& robot) {
     const auto defaults = actuatorParams(cfg.optionalSection("actuator"));
     std::vector<actuation::ActuatorGroup> groups;
     for (const auto& g : cfg.sectionList("actuator_groups")) {
@@ -56,31 +57,30 @@ std::vector<actuation::ActuatorParams> actuatorParamsPerJoint(const common::Conf
 }
 
 class ServoDriver {
-public:
+  public:
     ServoDriver(node::Node& n, node::RobotInfo robot, actuation::CommandGuardParams guard_params,
                 std::vector<actuation::ActuatorParams> actuator)
         : node_(n),
           robot_(std::move(robot)),
           guard_(robot_.limits, guard_params),
           actuator_(std::move(actuator)) {
-        n.subscribe<joint_cmd_t>("JOINT_CMD", [this](const joint_cmd_t& m) { onJointCmd(m); },
-                                 [](const joint_cmd_t& m) -> std::string {
-                                     if (!node::allFinite(m.position_rad) ||
-                                         !node::allFinite(m.velocity_rad_s) ||
-                                         !node::allFinite(m.acceleration_rad_s2) ||
-                                         !node::allFinite(m.feedforward_torque_nm) ||
-                                         !node::allFinite(m.compliance))
-                                         return "nan";
-                                     return "";
-                                 });
-        n.subscribe<servo_state_t>("SERVO_STATE", [this](const servo_state_t& m) { onServoState(m); },
-                                   [](const servo_state_t& m) -> std::string {
-                                       if (!node::allFinite(m.position_rad) ||
-                                           !node::allFinite(m.velocity_rad_s) ||
-                                           !std::isfinite(m.battery_voltage_v))
-                                           return "nan";
-                                       return "";
-                                   });
+        n.subscribe<joint_cmd_t>(
+            "JOINT_CMD", [this](const joint_cmd_t& m) { onJointCmd(m); },
+            [](const joint_cmd_t& m) -> std::string {
+                if (!node::allFinite(m.position_rad) || !node::allFinite(m.velocity_rad_s) ||
+                    !node::allFinite(m.acceleration_rad_s2) ||
+                    !node::allFinite(m.feedforward_torque_nm) || !node::allFinite(m.compliance))
+                    return "nan";
+                return "";
+            });
+        n.subscribe<servo_state_t>(
+            "SERVO_STATE", [this](const servo_state_t& m) { onServoState(m); },
+            [](const servo_state_t& m) -> std::string {
+                if (!node::allFinite(m.position_rad) || !node::allFinite(m.velocity_rad_s) ||
+                    !std::isfinite(m.battery_voltage_v))
+                    return "nan";
+                return "";
+            });
         n.subscribe<estop_t>("ESTOP", [this](const estop_t& m) { guard_.setEStop(m.stop); });
     }
 
@@ -106,7 +106,7 @@ public:
         node_.publish("SERVO_CMD", out);
     }
 
-private:
+  private:
     void onJointCmd(const joint_cmd_t& m) {
         const auto idx = node::mapJoints(robot_, m.name);
         actuation::GuardedCommand cmd;
@@ -114,8 +114,8 @@ private:
         std::vector<bool> seen(robot_.joint_names.size(), false);
         for (std::size_t k = 0; k < idx.size(); ++k) {
             if (idx[k] < 0) return node_.reject("JOINT_CMD", "unknown_joint");
-            cmd.joints[idx[k]] = {m.position_rad[k], m.velocity_rad_s[k], m.feedforward_torque_nm[k],
-                                  m.compliance[k]};
+            cmd.joints[idx[k]] = {m.position_rad[k], m.velocity_rad_s[k],
+                                  m.feedforward_torque_nm[k], m.compliance[k]};
             seen[idx[k]] = true;
         }
         for (bool s : seen) {
@@ -176,7 +176,8 @@ int main(int argc, char** argv) {
         auto cfg = node::loadProcessSection(args, name);
         auto opts = node::nodeOptions(name, args, cfg);
         actuation::CommandGuardParams gp;
-        gp.command_timeout_s = cfg.getInRange("command_timeout_s", gp.command_timeout_s, 0.005, 10.0);
+        gp.command_timeout_s =
+            cfg.getInRange("command_timeout_s", gp.command_timeout_s, 0.005, 10.0);
         gp.safe_compliance = cfg.getInRange("safe_compliance", gp.safe_compliance, 0.0, 1.0);
         gp.max_step_rad = cfg.getInRange("max_step_rad", gp.max_step_rad, 0.0, 6.3);
         auto robot = node::loadRobotInfo(args.robot_dir);

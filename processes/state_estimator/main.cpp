@@ -223,8 +223,8 @@ int main(int argc, char** argv) {
         acc_params.max_accel_m_s2 =
             ac.getInRange("max_accel_m_s2", acc_params.max_accel_m_s2, 0.0, 50.0);
         const bool compensate_only_walking = ac.get<bool>("only_while_walking", true);
-        const int64_t gait_state_timeout_us = static_cast<int64_t>(
-            1e6 * ac.getInRange("gait_state_timeout_s", 0.2, 0.001, 10.0));
+        const int64_t gait_state_timeout_us =
+            static_cast<int64_t>(1e6 * ac.getInRange("gait_state_timeout_s", 0.2, 0.001, 10.0));
         std::string calib_path = cfg.get<std::string>("calibration_file", "");
         auto robot = node::loadRobotInfo(args.robot_dir);
         if (calib_path.empty()) calib_path = robot.dir + "/calibration.yaml";

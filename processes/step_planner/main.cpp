@@ -283,8 +283,8 @@ int main(int argc, char** argv) {
                 planning::nominalDcm(before.nominal, planner.omega(), t_in_step);
             const Eigen::Vector2d expected = limit_cycle.expected(before.stance_foot, phase01);
             limit_cycle.learn(before.stance_foot, phase01, deviation);
-            const planning::StepPlan& p = planner.update(
-                t, dcm_world - before.stance.vectorToWorld(expected), velocity);
+            const planning::StepPlan& p =
+                planner.update(t, dcm_world - before.stance.vectorToWorld(expected), velocity);
             const auto& a = p.adaptation;
 
             plan.valid = true;

@@ -113,15 +113,15 @@ gait::CpgParams cpgParams(const common::Config& c) {
     return p;
 }
 
-planning::StepPlanFollowerParams stepPlanParams(const common::Config& c,
-                                                const gait::CpgParams& cpg,
+planning::StepPlanFollowerParams stepPlanParams(const common::Config& c, const gait::CpgParams& cpg,
                                                 const gait::MetricCommandMapParams& map) {
     planning::StepPlanFollowerParams p;
     p.timing_enabled = c.get<bool>("timing", p.timing_enabled);
     p.location_enabled = c.get<bool>("location", p.location_enabled);
     p.nominal_frequency_steps_s = cpg.frequency_steps_s;
     p.max_offset = rd(c, "max_step_offset", p.max_offset, 0.0, 2.0);
-    p.max_offset_rate_per_s = rd(c, "max_step_offset_rate_per_s", p.max_offset_rate_per_s, 0.01, 100.0);
+    p.max_offset_rate_per_s =
+        rd(c, "max_step_offset_rate_per_s", p.max_offset_rate_per_s, 0.01, 100.0);
     p.max_plan_age_s = rd(c, "max_plan_age_s", p.max_plan_age_s, 0.001, 1.0);
     auto& k = p.coupling;
     k.min_frequency_steps_s = rd(c, "min_frequency_steps_s", k.min_frequency_steps_s, 0.1, 10.0);
@@ -282,14 +282,16 @@ int main(int argc, char** argv) {
             if (step_plan_enabled) {
                 planning::StepPlanInput in;
                 in.step.valid = have_plan && plan.valid;
-                in.step.stance = plan.support_foot == 0 ? planning::Foot::kLeft
-                                                        : planning::Foot::kRight;
+                in.step.stance =
+                    plan.support_foot == 0 ? planning::Foot::kLeft : planning::Foot::kRight;
                 in.step.time_to_touchdown_s = plan.time_to_touchdown_s;
                 in.step.plan_age_s = (now - plan.utime) * 1e-6;
                 in.step.landing_m = {plan.landing_pos_m[0], plan.landing_pos_m[1]};
-                in.nominal_landing_m = {plan.nominal_landing_pos_m[0], plan.nominal_landing_pos_m[1]};
-                const auto& so = step_follower.update(step_dt, in, cpg.output().phase_rad,
-                                                      cpg.output().state == gait::CpgState::Walking);
+                in.nominal_landing_m = {plan.nominal_landing_pos_m[0],
+                                        plan.nominal_landing_pos_m[1]};
+                const auto& so =
+                    step_follower.update(step_dt, in, cpg.output().phase_rad,
+                                         cpg.output().state == gait::CpgState::Walking);
                 fb.frequency_delta_steps_s += so.frequency_delta_steps_s;
                 fb.step_gcv_offset.x = so.step_offset.x();
                 fb.step_gcv_offset.y = so.step_offset.y();

@@ -229,7 +229,8 @@ TEST(Estimation, GyroScaleCalibrations) {
 TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     // A calibrated robot: this test makes its own calibration first (ctest may run the tests in
     // any order and in parallel, so it must not rely on CalibrationsAndTiltAccuracy's file).
-    const std::string calib_dir = std::string(STRIDE_BINARY_DIR) + "/test-runs/est-stand-calibration";
+    const std::string calib_dir =
+        std::string(STRIDE_BINARY_DIR) + "/test-runs/est-stand-calibration";
     std::filesystem::create_directories(calib_dir);
     const std::string calib = calib_dir + "/calibration.yaml";
     std::filesystem::remove(calib);
@@ -244,8 +245,7 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     const auto est = log.decode<stride::est_state_t>("EST_STATE");
     const auto base = log.decode<stride::est_state_t>("EST_STATE_BASELINE");
     ASSERT_GT(est.size(), 1000u);
-    std::printf("standing (est_stand, calibration %s):\n",
-                "from est_calib_static");
+    std::printf("standing (est_stand, calibration %s):\n", "from est_calib_static");
     const auto a = accuracy(est, truth, 3.0, 12.0);
     const auto ab = accuracy(base, truth, 3.0, 12.0);
     printAccuracy("this estimator", a);
@@ -277,9 +277,10 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     EXPECT_LE(com.max_m, 0.005);
     printCompute(log);
 
-    // Replay: IMU, JOINT_STATE, GAIT_STATE and SIM_CLOCK of the live log into a fresh estimator (--clock sim)
-    // in another network namespace; its EST_STATE must equal the live stream. The estimator's
-    // inputs must all be in the live log (a datagram the logger dropped cannot be replayed).
+    // Replay: IMU, JOINT_STATE, GAIT_STATE and SIM_CLOCK of the live log into a fresh estimator
+    // (--clock sim) in another network namespace; its EST_STATE must equal the live stream. The
+    // estimator's inputs must all be in the live log (a datagram the logger dropped cannot be
+    // replayed).
     EXPECT_EQ(log.count("IMU"), log.count("SIM_CLOCK")) << "live log lacks IMU messages";
     EXPECT_EQ(log.count("JOINT_STATE"), log.count("SIM_CLOCK")) << "live log lacks JOINT_STATE";
     const std::string replay = run.dir + "/replay.lcmlog";

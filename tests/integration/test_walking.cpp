@@ -141,11 +141,12 @@ double trackingRms(const LogReader& log, double t0, double t1) {
 // The estimator's kinematic CoM while walking vs SIM_TRUTH (issue 3: <= 15 mm walking), over the
 // walk and the stop.
 void checkComWhileWalking(const LogReader& log, const std::string& name, double t0, double t1) {
-    const auto com = comErrorVsTruth(log.decode<stride::est_state_t>("EST_STATE"),
-                                     truthByTime(log), t0, t1);
-    std::printf("%s: estimated CoM vs truth while walking (t = [%.1f, %.1f] s): RMS %.2f mm, max "
-                "%.2f mm (%zu samples)\n",
-                name.c_str(), t0, t1, 1e3 * com.rms_m, 1e3 * com.max_m, com.n);
+    const auto com =
+        comErrorVsTruth(log.decode<stride::est_state_t>("EST_STATE"), truthByTime(log), t0, t1);
+    std::printf(
+        "%s: estimated CoM vs truth while walking (t = [%.1f, %.1f] s): RMS %.2f mm, max "
+        "%.2f mm (%zu samples)\n",
+        name.c_str(), t0, t1, 1e3 * com.rms_m, 1e3 * com.max_m, com.n);
     std::ofstream(runDir() + "/" + name + "_com.txt")
         << "com_rms_m " << com.rms_m << "\ncom_max_m " << com.max_m << "\n";
     EXPECT_GT(com.n, 1000u) << name;
@@ -292,11 +293,11 @@ TEST_F(Walking, TurnRight) {
 
 TEST_F(Walking, OmnidirectionalMix) {
     auto log = walk("walk_omni", {{0.10, 0, 0},
-                       {0.08, 0.04, 0},
-                       {0.05, 0, 0.15},
-                       {-0.06, -0.04, 0},
-                       {0, 0.04, -0.15},
-                       {0.12, 0, -0.1}});
+                                  {0.08, 0.04, 0},
+                                  {0.05, 0, 0.15},
+                                  {-0.06, -0.04, 0},
+                                  {0, 0.04, -0.15},
+                                  {0.12, 0, -0.1}});
     const double D = std::max(walkDuration(), 3.0 * 6);
     checkComWhileWalking(*log, "walk_omni", kStand, kStand + D + 1.0);
 

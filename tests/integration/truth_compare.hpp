@@ -44,7 +44,8 @@ inline ComError comErrorVsTruth(const std::vector<stride::est_state_t>& est,
         const double psi = 2 * std::atan2(t.base_quat_wxyz[3], t.base_quat_wxyz[0]);
         const double c = std::cos(psi), sn = std::sin(psi);
         const double x = c * d[0] + sn * d[1], y = -sn * d[0] + c * d[1];
-        const double err = std::hypot(x - e.com_pos_m[0], y - e.com_pos_m[1], d[2] - e.com_pos_m[2]);
+        const double err =
+            std::hypot(x - e.com_pos_m[0], y - e.com_pos_m[1], d[2] - e.com_pos_m[2]);
         r.max_m = std::max(r.max_m, err);
         sum2 += err * err;
         ++r.n;

@@ -31,8 +31,8 @@ void validate(const AttitudeEstimatorParams& p) {
             p.min_acc_norm_m_s2, "must be finite and >= 0");
     require(std::isfinite(p.acc_trust_band_m_s2) && p.acc_trust_band_m_s2 >= 0.0,
             "acc_trust_band_m_s2", p.acc_trust_band_m_s2, "must be finite and >= 0 (0: off)");
-    require(std::isfinite(p.gravity_m_s2) && p.gravity_m_s2 > 0.0, "gravity_m_s2",
-            p.gravity_m_s2, "must be finite and > 0");
+    require(std::isfinite(p.gravity_m_s2) && p.gravity_m_s2 > 0.0, "gravity_m_s2", p.gravity_m_s2,
+            "must be finite and > 0");
     require(std::isfinite(p.max_dt_s) && p.max_dt_s > 0.0, "max_dt_s", p.max_dt_s,
             "must be finite and > 0");
 }

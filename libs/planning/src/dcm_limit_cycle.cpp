@@ -56,8 +56,7 @@ void DcmLimitCycle::learn(Foot stance, double phase_fraction, const Eigen::Vecto
     ++visits_[i];
 }
 
-Eigen::Vector2d nominalDcm(const NominalStep& nominal, double omega0_rad_s,
-                           double time_in_step_s) {
+Eigen::Vector2d nominalDcm(const NominalStep& nominal, double omega0_rad_s, double time_in_step_s) {
     const Eigen::Vector2d xi_T = nominal.landing_m + nominal.dcm_offset_m;
     return xi_T * std::exp(omega0_rad_s * (time_in_step_s - nominal.duration_s));
 }

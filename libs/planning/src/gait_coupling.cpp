@@ -82,12 +82,13 @@ GaitCoupling coupleGait(const GaitCouplingParams& params, const PlannedStep& ste
     return out;
 }
 
-Eigen::Vector2d stepOffsetCommand(const GaitCouplingParams& params, const Eigen::Vector2d& landing_m,
+Eigen::Vector2d stepOffsetCommand(const GaitCouplingParams& params,
+                                  const Eigen::Vector2d& landing_m,
                                   const Eigen::Vector2d& nominal_landing_m, double max_offset) {
     if (!landing_m.allFinite() || !nominal_landing_m.allFinite() || !(max_offset >= 0.0))
         return Eigen::Vector2d::Zero();
-    const double per_unit_x = landing_m.x() >= 0.0 ? params.forward_step_per_unit_m
-                                                    : params.backward_step_per_unit_m;
+    const double per_unit_x =
+        landing_m.x() >= 0.0 ? params.forward_step_per_unit_m : params.backward_step_per_unit_m;
     const Eigen::Vector2d d = landing_m - nominal_landing_m;
     const Eigen::Vector2d cmd(d.x() / per_unit_x, d.y() / params.sideways_step_per_unit_m);
     return cmd.cwiseMax(-max_offset).cwiseMin(max_offset);

@@ -32,7 +32,9 @@ StepPlanFollower::StepPlanFollower(const StepPlanFollowerParams& params) : param
     validate(params_);
 }
 
-void StepPlanFollower::reset() { out_ = StepPlanFollowerOutput{}; }
+void StepPlanFollower::reset() {
+    out_ = StepPlanFollowerOutput{};
+}
 
 const StepPlanFollowerOutput& StepPlanFollower::update(double dt_s, const StepPlanInput& plan,
                                                        double phase_rad, bool walking) {

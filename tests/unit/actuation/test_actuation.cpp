@@ -56,7 +56,9 @@ TEST(ActuatorControl, RawCommandAndGainFloor) {
 }
 
 namespace {
-std::vector<JointLimit> twoJoints() { return {{"a", -1.0, 1.0, 5.0}, {"b", -0.5, 2.0, 5.0}}; }
+std::vector<JointLimit> twoJoints() {
+    return {{"a", -1.0, 1.0, 5.0}, {"b", -0.5, 2.0, 5.0}};
+}
 GuardedCommand cmdOf(double a, double b) {
     GuardedCommand c;
     c.joints = {{a, 0, 0, 1.0}, {b, 0, 0, 1.0}};

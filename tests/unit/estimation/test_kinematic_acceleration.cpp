@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
-#include <cstdio>
 #include <stdexcept>
 
 #include "stride/estimation/kinematic_acceleration.hpp"
@@ -76,7 +76,8 @@ TEST(KinematicAcceleration, RecoversTheSwayAccelerationWithTheFilterDelayOnly) {
         ++n;
     }
     const double rel = std::sqrt(sum_err / sum_true);
-    std::printf("sway: relative RMS error of the kinematic acceleration %.3f (%d samples)\n", rel, n);
+    std::printf("sway: relative RMS error of the kinematic acceleration %.3f (%d samples)\n", rel,
+                n);
     EXPECT_LT(rel, 0.1);
 }
 

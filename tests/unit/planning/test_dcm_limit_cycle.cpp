@@ -39,7 +39,7 @@ TEST(DcmLimitCycle, WarmsUpAndCanBeDisabled) {
     p.warmup_visits = 4;
     sp::DcmLimitCycle c(p);
     c.learn(sp::Foot::kRight, 0.1, Eigen::Vector2d(0.02, 0.0));
-    EXPECT_NEAR(c.expected(sp::Foot::kRight, 0.1).x(), 0.005, 1e-12);  // 1 of 4 visits
+    EXPECT_NEAR(c.expected(sp::Foot::kRight, 0.1).x(), 0.005, 1e-12);       // 1 of 4 visits
     EXPECT_EQ(c.expected(sp::Foot::kRight, 0.6), Eigen::Vector2d::Zero());  // other bin
     p.enabled = false;
     sp::DcmLimitCycle off(p);

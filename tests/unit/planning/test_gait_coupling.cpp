@@ -112,11 +112,12 @@ TEST(GaitCoupling, StepOffsetIsZeroOnTheNominalPlanAndScaledOtherwise) {
     EXPECT_NEAR(o.x(), 0.3, 1e-12);
     EXPECT_NEAR(o.y(), 0.2, 1e-12);
     // Walking backward: the backward calibration.
-    const auto b = sp::stepOffsetCommand(p, Eigen::Vector2d(-0.09, 0.15), Eigen::Vector2d(-0.06, 0.15),
-                                     1.0);
+    const auto b =
+        sp::stepOffsetCommand(p, Eigen::Vector2d(-0.09, 0.15), Eigen::Vector2d(-0.06, 0.15), 1.0);
     EXPECT_NEAR(b.x(), -0.4, 1e-12);
     // Clamped, and nothing from non-finite input.
     const auto c = sp::stepOffsetCommand(p, Eigen::Vector2d(0.5, -0.3), nominal, 0.6);
     EXPECT_EQ(c, Eigen::Vector2d(0.6, -0.6));
-    EXPECT_EQ(sp::stepOffsetCommand(p, Eigen::Vector2d(NAN, 0), nominal, 0.6), Eigen::Vector2d::Zero());
+    EXPECT_EQ(sp::stepOffsetCommand(p, Eigen::Vector2d(NAN, 0), nominal, 0.6),
+              Eigen::Vector2d::Zero());
 }

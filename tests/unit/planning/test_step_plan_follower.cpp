@@ -29,8 +29,8 @@ TEST(StepPlanFollower, NominalPlanLeavesTheGaitAlone) {
     sp::StepPlanFollower f(p);
     // Right support (mu in [0, pi)), a quarter of the step done: 0.375 s to touchdown at 2 /s.
     const Eigen::Vector2d nominal(0.05, 0.15);
-    const auto& o = f.update(0.005, plan(sp::Foot::kRight, 0.375, nominal, nominal), 0.25 * kPi,
-                             true);
+    const auto& o =
+        f.update(0.005, plan(sp::Foot::kRight, 0.375, nominal, nominal), 0.25 * kPi, true);
     EXPECT_TRUE(o.following);
     EXPECT_NEAR(o.frequency_delta_steps_s, 0.0, 1e-12);
     EXPECT_EQ(o.step_offset, Eigen::Vector2d::Zero());

@@ -591,8 +591,9 @@ TEST(Launcher, SetsTheNicenessOfProcessesAndTheLogger) {
     for (const auto& p : sl::scanProcesses()) {
         if (tt::readFile("/proc/" + std::to_string(p.pid) + "/cmdline").rfind("lcm-logger", 0) != 0)
             continue;
-        if (tt::readFile("/proc/" + std::to_string(p.pid) + "/environ").find(
-                "STRIDE_LAUNCH_ID=" + std::to_string(l.child().pid()) + ":") == std::string::npos)
+        if (tt::readFile("/proc/" + std::to_string(p.pid) + "/environ")
+                .find("STRIDE_LAUNCH_ID=" + std::to_string(l.child().pid()) + ":") ==
+            std::string::npos)
             continue;
         // Field 19 of /proc/PID/stat is the niceness (fields 3.. follow the ") " of the name).
         const std::string stat = tt::readFile("/proc/" + std::to_string(p.pid) + "/stat");

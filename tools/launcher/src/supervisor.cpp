@@ -279,7 +279,8 @@ struct Supervisor::Impl {
             sigprocmask(SIG_SETMASK, &none, nullptr);
             if (nice != 0 && setpriority(PRIO_PROCESS, 0, nice) != 0) {
                 // Not fatal: without root a process cannot raise its priority; it runs at 0.
-                const char m[] = "stride-launch: cannot set the niceness (needs root); running at 0\n";
+                const char m[] =
+                    "stride-launch: cannot set the niceness (needs root); running at 0\n";
                 (void)!write(2, m, sizeof m - 1);
             }
             if (!cwd.empty() && chdir(cwd.c_str()) != 0) {

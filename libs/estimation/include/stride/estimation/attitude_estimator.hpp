@@ -41,7 +41,7 @@ struct AttitudeEstimatorParams {
     /// bias the tilt while walking. 0: off (full trust at any |a| >= min_acc_norm_m_s2).
     double acc_trust_band_m_s2 = 0.0;
     double gravity_m_s2 = 9.80665;  ///< g of the trust band
-    double max_dt_s = 0.1;           ///< longer steps (stalls, dropped samples) are clamped
+    double max_dt_s = 0.1;          ///< longer steps (stalls, dropped samples) are clamped
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.

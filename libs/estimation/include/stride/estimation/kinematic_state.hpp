@@ -51,7 +51,7 @@ struct KinematicStateOutput {
     Eigen::Vector3d sole_right_m = Eigen::Vector3d::Zero();  ///< origin, tilt frame
     /// Sole points in trunk coordinates (pure kinematics, no orientation estimate).
     Eigen::Vector3d sole_in_trunk_m[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-    bool valid = false;                                      ///< false until the first update
+    bool valid = false;  ///< false until the first update
 };
 
 class KinematicState {

@@ -18,12 +18,12 @@
 namespace stride::planning {
 
 struct StepPlanFollowerParams {
-    bool timing_enabled = true;    ///< planned touchdown time drives the phase rate
-    bool location_enabled = true;  ///< planned landing point offsets the step size
-    double nominal_frequency_steps_s = 2.0;   ///< the gait's own rate
-    double max_offset = 0.6;                  ///< |step offset| per axis, gait-command units
-    double max_offset_rate_per_s = 4.0;       ///< slew rate of the step offset
-    double max_plan_age_s = 0.05;             ///< older plans are not followed
+    bool timing_enabled = true;              ///< planned touchdown time drives the phase rate
+    bool location_enabled = true;            ///< planned landing point offsets the step size
+    double nominal_frequency_steps_s = 2.0;  ///< the gait's own rate
+    double max_offset = 0.6;                 ///< |step offset| per axis, gait-command units
+    double max_offset_rate_per_s = 4.0;      ///< slew rate of the step offset
+    double max_plan_age_s = 0.05;            ///< older plans are not followed
     GaitCouplingParams coupling;
 };
 
@@ -34,8 +34,8 @@ struct StepPlanInput {
 
 struct StepPlanFollowerOutput {
     GaitCouplingStatus status = GaitCouplingStatus::kPlanInvalid;
-    bool following = false;                ///< the plan drives the gait this cycle
-    double frequency_delta_steps_s = 0.0;  ///< add to the gait's phase rate
+    bool following = false;                                 ///< the plan drives the gait this cycle
+    double frequency_delta_steps_s = 0.0;                   ///< add to the gait's phase rate
     Eigen::Vector2d step_offset = Eigen::Vector2d::Zero();  ///< (sagittal, lateral) v_g units
 };
 

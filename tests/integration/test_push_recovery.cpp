@@ -1,0 +1,118 @@
+// S8 of issue 6: pushes while walking, the gait walking on the step planner's adapted steps
+// (walking_control.step_plan.enabled: step timing and location adaptation) vs the CPG's fixed
+// steps, in the full lockstep simulator with the real group.
+//
+// Every trial: stand 2 s, walk forward at 0.1 m/s, a 0.1 s push of the trunk at t = 6.25 s (the
+// same gait phase in every trial, as the runs are deterministic), stop at 10 s, stand until 12 s;
+// survived = SIM_TRUTH never reports a fall.
+//  - StepPlanner.BackwardPushOnOff (in the suite): 3 N s backwards, survived with adaptation and
+//    not without.
+//  - StepPlanner.S8PushTable (STRIDE_S8_TABLE=1, ~40 trials, ~10 min): bisection of the largest
+//    survivable impulse in four directions, adaptation on and off, printed as a table with the
+//    on/off ratios and written to build/test-runs/s8_push_table.txt.
+
+#include <gtest/gtest.h>
+
+#include <stride/sim_truth_t.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "harness.hpp"
+
+using namespace stride::testing;
+
+namespace {
+
+constexpr double kPushDuration_s = 0.1;
+
+std::string runDir() { return std::string(STRIDE_BINARY_DIR) + "/test-runs"; }
+
+// config/processes.yaml with walking_control.step_plan.enabled set as given.
+std::string configWithStepPlan(bool enabled) {
+    std::string s = readFile(sourceDir() + "/config/processes.yaml");
+    const std::string section = "  step_plan:";
+    const auto at = s.find(section);
+    if (at == std::string::npos) throw std::runtime_error("processes.yaml lacks step_plan:");
+    const std::string key = "    enabled: false";
+    const auto k = s.find(key, at);
+    if (k == std::string::npos) throw std::runtime_error("step_plan lacks 'enabled: false'");
+    if (enabled) s.replace(k, key.size(), "    enabled: true");
+    const std::string path =
+        runDir() + (enabled ? "/processes-step-plan-on.yaml" : "/processes-step-plan-off.yaml");
+    std::filesystem::create_directories(runDir());
+    std::ofstream(path) << s;
+    return path;
+}
+
+// One trial; true when the robot never fell.
+bool survives(bool adaptation, double dir_x, double dir_y, double impulse_ns) {
+    const double force = impulse_ns / kPushDuration_s;
+    char name[128];
+    std::snprintf(name, sizeof name, "s8_%s_%+.0f_%+.0f_%.2f", adaptation ? "on" : "off", dir_x,
+                  dir_y, impulse_ns);
+    const std::string scen = runDir() + "/" + name + ".scenario.yaml";
+    {
+        std::ofstream f(scen);
+        f << "name: " << name << "\nduration_s: 12\nevents:\n"
+          << "  - {t: 2.0, walk: {vx_m_s: 0.1, vy_m_s: 0.0, wz_rad_s: 0.0}}\n"
+          << "  - {t: 6.25, push: {force_n: [" << dir_x * force << ", " << dir_y * force
+          << ", 0], duration_s: " << kPushDuration_s << "}}\n"
+          << "  - {t: 10.0, stop: {}}\n";
+    }
+    const auto run = runGroup(name, scen, {"CONFIG=" + configWithStepPlan(adaptation)});
+    EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    const LogReader log(run.logPath());
+    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
+    EXPECT_GT(truth.size(), 10000u) << name;
+    for (const auto& t : truth)
+        if (t.fallen) {
+            std::printf("  %s: fell at t = %.2f s\n", name, t.utime * 1e-6);
+            return false;
+        }
+    std::printf("  %s: survived\n", name);
+    return true;
+}
+
+}  // namespace
+
+TEST(StepPlanner, BackwardPushOnOff) {
+    const bool on = survives(true, -1, 0, 3.0);
+    const bool off = survives(false, -1, 0, 3.0);
+    std::printf("3 N s backward push while walking: step adaptation on %s, off %s\n",
+                on ? "survived" : "fell", off ? "survived" : "fell");
+    EXPECT_TRUE(on);
+    EXPECT_FALSE(off);
+}
+
+TEST(StepPlanner, S8PushTable) {
+    if (std::getenv("STRIDE_S8_TABLE") == nullptr) GTEST_SKIP() << "set STRIDE_S8_TABLE=1";
+    struct Dir {
+        const char* name;
+        double x, y;
+    };
+    const Dir dirs[] = {{"forward", 1, 0}, {"backward", -1, 0}, {"left", 0, 1}, {"right", 0, -1}};
+    std::ostringstream table;
+    table << "S8: largest survivable push impulse while walking at 0.1 m/s (0.1 s push at t = "
+             "6.25 s, bisection to 0.125 N s)\n"
+          << "direction   adaptation on   off      on/off\n";
+    for (const auto& d : dirs) {
+        double best[2] = {0, 0};
+        for (int on = 1; on >= 0; --on) {
+            double lo = 0.0, hi = 8.0;  // N s; 8 N s knocks the 6.4 kg robot over either way
+            while (hi - lo > 0.125) {
+                const double mid = 0.5 * (lo + hi);
+                (survives(on == 1, d.x, d.y, mid) ? lo : hi) = mid;
+            }
+            best[on] = lo;
+        }
+        char row[160];
+        std::snprintf(row, sizeof row, "%-10s  %6.2f N s     %6.2f N s  %5.2f\n", d.name, best[1],
+                      best[0], best[0] > 0 ? best[1] / best[0] : 0.0);
+        table << row;
+        std::printf("%s", row);
+    }
+    std::printf("\n%s", table.str().c_str());
+    std::ofstream(runDir() + "/s8_push_table.txt") << table.str();
+}
