@@ -7,9 +7,11 @@
 // survived = SIM_TRUTH never reports a fall.
 //  - StepPlanner.BackwardPushOnOff (in the suite): 3 N s backwards, survived with adaptation and
 //    not without.
-//  - StepPlanner.S8PushTable (STRIDE_S8_TABLE=1, ~40 trials, ~10 min): bisection of the largest
-//    survivable impulse in four directions, adaptation on and off, printed as a table with the
-//    on/off ratios and written to build/test-runs/s8_push_table.txt.
+//  - StepPlanner.S8PushTable (STRIDE_S8_TABLE=1; 48 trials, ~16 min, longer than ctest's timeout:
+//    run the binary itself, `tools/netns/stride-netns build/bin/integration_test_push_recovery
+//    --gtest_filter=StepPlanner.S8PushTable`): bisection of the largest survivable impulse in
+//    four directions (STRIDE_S8_DIRS=forward,left,... for some), adaptation on and off, printed
+//    as a table with the on/off ratios and written to build/test-runs/s8_push_table.txt.
 
 #include <gtest/gtest.h>
 
@@ -27,7 +29,9 @@ namespace {
 
 constexpr double kPushDuration_s = 0.1;
 
-std::string runDir() { return std::string(STRIDE_BINARY_DIR) + "/test-runs"; }
+std::string runDir() {
+    return std::string(STRIDE_BINARY_DIR) + "/test-runs";
+}
 
 // config/processes.yaml with walking_control.step_plan.enabled set as given.
 std::string configWithStepPlan(bool enabled) {
@@ -69,9 +73,11 @@ bool survives(bool adaptation, double dir_x, double dir_y, double impulse_ns) {
     for (const auto& t : truth)
         if (t.fallen) {
             std::printf("  %s: fell at t = %.2f s\n", name, t.utime * 1e-6);
+            std::fflush(stdout);
             return false;
         }
     std::printf("  %s: survived\n", name);
+    std::fflush(stdout);
     return true;
 }
 
@@ -84,6 +90,20 @@ TEST(StepPlanner, BackwardPushOnOff) {
                 on ? "survived" : "fell", off ? "survived" : "fell");
     EXPECT_TRUE(on);
     EXPECT_FALSE(off);
+
+    // Footprints, CoM and DCM (like the step-timing paper's Fig. 2) of the recovered run.
+    if (shell("command -v gnuplot > /dev/null") != 0) GTEST_SKIP() << "gnuplot is not installed";
+    const std::string dir = runDir() + "/s8_on_-1_+0_3.00";
+    ASSERT_EQ(shell("STRIDE_BIN=" + binDir() + " " + sourceDir() + "/tools/plot/stride-plot.sh " +
+                    dir + " > " + dir + "/plot.out 2>&1"),
+              0)
+        << readFile(dir + "/plot.out");
+    for (const std::string plot : {"footsteps", "com_dcm"}) {
+        const std::string png = dir + "/plots/" + plot + ".png";
+        ASSERT_TRUE(std::filesystem::exists(png)) << png;
+        EXPECT_GT(std::filesystem::file_size(png), 10000u) << png << " looks empty";
+        std::printf("plot: %s\n", png.c_str());
+    }
 }
 
 TEST(StepPlanner, S8PushTable) {
@@ -97,7 +117,9 @@ TEST(StepPlanner, S8PushTable) {
     table << "S8: largest survivable push impulse while walking at 0.1 m/s (0.1 s push at t = "
              "6.25 s, bisection to 0.125 N s)\n"
           << "direction   adaptation on   off      on/off\n";
+    const char* only = std::getenv("STRIDE_S8_DIRS");
     for (const auto& d : dirs) {
+        if (only && std::string(only).find(d.name) == std::string::npos) continue;
         double best[2] = {0, 0};
         for (int on = 1; on >= 0; --on) {
             double lo = 0.0, hi = 8.0;  // N s; 8 N s knocks the 6.4 kg robot over either way
