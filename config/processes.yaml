@@ -132,7 +132,61 @@ walking_control:
     max_sideways_m_s: 0.09
     max_turn_rad_s: 0.28
   feedback:
-    enabled: false               # fused angle feedback (§V), issue 5
+    enabled: false               # fused angle feedback (§V), issue 5: not tuned for the kid yet
+    limit_cycle:                 # §V-A expected fused angles: offset + magnitude sin(mu + phase)
+      roll_offset_rad: 0.0
+      roll_magnitude_rad: 0.0485
+      roll_phase_rad: -0.5
+      pitch_offset_rad: 0.0
+      pitch_magnitude_rad: 0.0
+      pitch_phase_rad: 0.0
+    proportional:                # mean filter, smooth deadband (eq. 11), gain -> e_P
+      enabled: true
+      mean_filter_s: 0.1
+      deadband_lat_rad: 0.02
+      deadband_sag_rad: 0.035
+      gain_lat: 1.0
+      gain_sag: 1.0
+    derivative:                  # WLBF slope, smooth deadband, gain -> e_D
+      enabled: true
+      wlbf_window_s: 0.35
+      deadband_lat_rad_s: 0.08
+      deadband_sag_rad_s: 0.08
+      gain_lat: 0.2
+      gain_sag: 0.2
+    integral:                    # EW integrator (eq. 12-14), mean filter, gain -> e_I
+      enabled: true
+      half_life_s: 5.0
+      mean_filter_s: 0.0
+      gain_lat: 1.0
+      gain_sag: 1.0
+      freeze_after_s: 0.1
+      decay_after_s: 20.0
+    actions:                     # K_a (eq. 9): nonzero entries by action and term of e (eq. 8)
+      enabled: true
+      gains:
+        arm_angle_sag: {p_sag: 2.1, d_sag: 2.4}
+        com_shift_lat: {i_lat: 0.05}
+        com_shift_sag: {i_sag: 0.05}
+      disabled: []               # e.g. [support_foot_angle_lat]
+    support_fade:
+      double_support_phase_rad: 0.6
+      fade_phase_rad: 0.5
+    timing:                      # eq. (15)-(17)
+      enabled: true
+      mean_filter_s: 0.1
+      weight_factor: 1.4
+      double_support_phase_rad: 0.6
+      deadband_rad: 0.02
+      gain_speed_up: 5.0
+      gain_slow_down: 10.3
+      min_frequency_steps_s: 0.0
+      max_frequency_steps_s: 3.2
+    virtual_slope:               # §V-E
+      enabled: true
+      min_angle_rad: 0.04
+      gain_ascending_m_per_rad: 0.08
+      gain_descending_m_per_rad: 0.08
   step_plan:                     # walk on step_planner's adapted steps (STEP_PLAN, issue 6)
     enabled: false
     timing: true                 # planned touchdown time -> gait phase rate

@@ -16,6 +16,7 @@
 
 #include <memory>
 
+#include "feedback_config.hpp"
 #include "stride/gait/cpg.hpp"
 #include "stride/gait/feedback_pipeline.hpp"
 #include "stride/model/feed_forward_torques.hpp"
@@ -167,6 +168,7 @@ int main(int argc, char** argv) {
         const gait::MetricCommandMapParams map = mapParams(cfg.optionalSection("command_map"));
         auto fbc = cfg.optionalSection("feedback");
         const bool feedback_enabled = fbc.get<bool>("enabled", false);
+        const gait::FusedAngleFeedbackParams feedback_params = walking_control::feedbackParams(fbc);
         const auto spc = cfg.optionalSection("step_plan");
         const bool step_plan_enabled = spc.get<bool>("enabled", false);
         planning::StepPlanFollower step_follower(stepPlanParams(spc, cpg_params, map));
@@ -195,7 +197,7 @@ int main(int argc, char** argv) {
 
         node::Node n(opts);
         const double dt = static_cast<double>(n.periodUs()) * 1e-6;
-        gait::FusedAngleFeedback feedback(gait::FusedAngleFeedbackParams{}, dt);
+        gait::FusedAngleFeedback feedback(feedback_params, dt);
 
         est_state_t est{};
         bool have_est = false;

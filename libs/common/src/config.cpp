@@ -23,8 +23,8 @@ Config Config::fromString(const std::string& yaml, const std::string& origin) {
     try {
         root = YAML::Load(yaml);
     } catch (const YAML::Exception& e) {
-        throw ConfigError(origin + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                          ": " + e.msg);
+        throw ConfigError(origin + ": YAML syntax error at line " +
+                          std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap()) throw ConfigError(origin + ": top level must be a mapping of keys");
@@ -33,21 +33,28 @@ Config Config::fromString(const std::string& yaml, const std::string& origin) {
     return Config(root, state, "");
 }
 
-std::string Config::path(const std::string& key) const { return prefix_ + key; }
+std::string Config::path(const std::string& key) const {
+    return prefix_ + key;
+}
 
 void Config::fail(const std::string& key, const std::string& reason) const {
     throw ConfigError(state_->file + ": key '" + path(key) + "': " + reason);
 }
 
-void Config::markUsed(const std::string& key) const { state_->used.insert(path(key)); }
+void Config::markUsed(const std::string& key) const {
+    state_->used.insert(path(key));
+}
 
-bool Config::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool Config::has(const std::string& key) const {
+    return static_cast<bool>(node_[key]);
+}
 
 Config Config::section(const std::string& key) const {
     markUsed(key);
     const YAML::Node n = node_[key];
     if (!n) fail(key, "missing required section");
     if (!n.IsMap()) fail(key, "must be a mapping of keys");
+    state_->opened.insert(path(key));
     return Config(n, state_, path(key) + ".");
 }
 
@@ -56,6 +63,7 @@ Config Config::optionalSection(const std::string& key) const {
     const YAML::Node n = node_[key];
     if (!n || n.IsNull()) return Config(YAML::Node(YAML::NodeType::Map), state_, path(key) + ".");
     if (!n.IsMap()) fail(key, "must be a mapping of keys");
+    state_->opened.insert(path(key));
     return Config(n, state_, path(key) + ".");
 }
 
@@ -122,7 +130,7 @@ void Config::collectUnused(const YAML::Node& n, const std::string& prefix,
         } else if (kv.second.IsMap()) {
             // Only descend into sections that were opened as sections; a map read as a whole
             // value (e.g. get<std::map>) counts as used entirely.
-            bool opened_as_section = false;
+            bool opened_as_section = state_->opened.count(key) > 0;
             for (const auto& u : state_->used) {
                 if (u.rfind(key + ".", 0) == 0) opened_as_section = true;
             }

@@ -79,7 +79,8 @@ public:
 private:
     struct State {
         std::string file;
-        std::set<std::string> used;  // full key paths
+        std::set<std::string> used;    // full key paths
+        std::set<std::string> opened;  // full paths of sections opened with (optional)section()
         std::map<std::string, YAML::Node> resolved;  // full key path -> value used
     };
     template <typename T>

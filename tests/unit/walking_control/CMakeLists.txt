@@ -1,0 +1,4 @@
+if(TARGET stride_walking_control_config)
+  stride_add_gtest(NAME test_walking_control_config SOURCES test_feedback_config.cpp
+                   DEPS stride_walking_control_config)
+endif()

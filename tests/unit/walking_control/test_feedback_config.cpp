@@ -1,0 +1,96 @@
+// walking_control.feedback.* -> FusedAngleFeedbackParams: defaults, every mechanism's section,
+// the K_a entries by name, and errors naming the key; the shipped config parses.
+#include <gtest/gtest.h>
+
+#include "feedback_config.hpp"
+
+namespace sc = stride::common;
+namespace sg = stride::gait;
+namespace wc = stride::walking_control;
+
+namespace {
+std::string error(const std::string& yaml) {
+    try {
+        const auto c = sc::Config::fromString(yaml, "f.yaml");
+        wc::feedbackParams(c);
+        c.finish();
+    } catch (const sc::ConfigError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+}  // namespace
+
+TEST(FeedbackConfig, EmptySectionGivesTheLibraryDefaults) {
+    const auto c = sc::Config::fromString("{}", "f.yaml");
+    const auto p = wc::feedbackParams(c);
+    const sg::FusedAngleFeedbackParams d;
+    EXPECT_EQ(p.proportional.gain_sag, d.proportional.gain_sag);
+    EXPECT_EQ(p.timing.gain_slow_down, d.timing.gain_slow_down);
+    EXPECT_EQ(p.actions.gains, sg::defaultCorrectiveGains());
+    EXPECT_TRUE(p.virtual_slope.enabled);
+}
+
+TEST(FeedbackConfig, EveryMechanismAndTheGainMatrixByName) {
+    const auto c = sc::Config::fromString(R"(
+limit_cycle: {roll_magnitude_rad: 0.03, pitch_offset_rad: -0.01}
+proportional: {enabled: false, deadband_sag_rad: 0.05, gain_lat: 0.5}
+derivative: {wlbf_window_s: 0.2, gain_sag: 0.3}
+integral: {half_life_s: 3.0, gain_sag: 0.8}
+actions:
+  gains:
+    hip_angle_sag: {p_sag: 0.4, d_sag: 0.1}
+    com_shift_lat: {i_lat: 0.02}
+  disabled: [support_foot_angle_lat]
+support_fade: {fade_phase_rad: 0.4}
+timing: {enabled: false, gain_speed_up: 4.0}
+virtual_slope: {min_angle_rad: 0.05}
+)",
+                                          "f.yaml");
+    const auto p = wc::feedbackParams(c);
+    c.finish();
+    EXPECT_EQ(p.limit_cycle.roll_magnitude_rad, 0.03);
+    EXPECT_EQ(p.limit_cycle.pitch_offset_rad, -0.01);
+    EXPECT_FALSE(p.proportional.enabled);
+    EXPECT_EQ(p.proportional.deadband_sag_rad, 0.05);
+    EXPECT_EQ(p.proportional.gain_lat, 0.5);
+    EXPECT_EQ(p.derivative.wlbf_window_s, 0.2);
+    EXPECT_EQ(p.integral.half_life_s, 3.0);
+    using A = sg::CorrectiveAction;
+    using T = sg::FeedbackTerm;
+    auto K = [&](A a, T t) {
+        return p.actions.gains(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(t));
+    };
+    EXPECT_EQ(K(A::HipAngleSag, T::PSag), 0.4);
+    EXPECT_EQ(K(A::HipAngleSag, T::DSag), 0.1);
+    EXPECT_EQ(K(A::ComShiftLat, T::ILat), 0.02);
+    EXPECT_EQ(K(A::ArmAngleSag, T::PSag), 0.0);  // the given matrix replaces the default
+    EXPECT_FALSE(p.actions.action_enabled[static_cast<std::size_t>(A::SupportFootAngleLat)]);
+    EXPECT_TRUE(p.actions.action_enabled[static_cast<std::size_t>(A::SupportFootAngleSag)]);
+    EXPECT_EQ(p.support_fade.fade_phase_rad, 0.4);
+    EXPECT_FALSE(p.timing.enabled);
+    EXPECT_EQ(p.timing.gain_speed_up, 4.0);
+    EXPECT_EQ(p.virtual_slope.min_angle_rad, 0.05);
+}
+
+TEST(FeedbackConfig, ErrorsNameTheKey) {
+    EXPECT_NE(error("proportional: {gian_lat: 1}").find("proportional.gian_lat"),
+              std::string::npos);
+    EXPECT_NE(error("actions: {gains: {arm_angel_sag: {p_sag: 1}}}").find("arm_angel_sag"),
+              std::string::npos);
+    EXPECT_NE(error("actions: {gains: {arm_angle_sag: {p_sagg: 1}}}").find("p_sagg"),
+              std::string::npos);
+    EXPECT_NE(error("actions: {disabled: [wings]}").find("unknown corrective action 'wings'"),
+              std::string::npos);
+    EXPECT_NE(error("timing: {weight_factor: 0.5}").find("timing.weight_factor"),
+              std::string::npos);
+}
+
+TEST(FeedbackConfig, TheShippedConfigParses) {
+    const auto all =
+        sc::Config::loadFile(std::string(STRIDE_SOURCE_DIR) + "/config/processes.yaml");
+    const auto f = all.section("walking_control").optionalSection("feedback");
+    f.get<bool>("enabled", false);
+    EXPECT_NO_THROW(wc::feedbackParams(f));
+    EXPECT_NO_THROW(f.finish());
+}
