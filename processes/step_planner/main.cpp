@@ -245,8 +245,8 @@ int main(int argc, char** argv) {
                 plan.swing_time_s.clear();
                 plan.swing_pos_m.clear();
                 plan.support_foot = est.support_foot;
-                plan.measured_dcm_m[0] = est.dcm_m[0];
-                plan.measured_dcm_m[1] = est.dcm_m[1];
+                plan.measured_dcm_m[0] = plan.planned_dcm_m[0] = est.dcm_m[0];
+                plan.measured_dcm_m[1] = plan.planned_dcm_m[1] = est.dcm_m[1];
                 n.setState(walking ? "no EST_STATE: plan invalid" : "standing");
                 n.publish("STEP_PLAN", plan);
                 return;
@@ -307,6 +307,8 @@ int main(int argc, char** argv) {
             const Eigen::Vector2d dcm_local = p.stance.toLocal(dcm_world);
             plan.measured_dcm_m[0] = dcm_local.x();
             plan.measured_dcm_m[1] = dcm_local.y();
+            plan.planned_dcm_m[0] = dcm_local.x() - expected.x();
+            plan.planned_dcm_m[1] = dcm_local.y() - expected.y();
 
             // Swing samples from now to touchdown (stance frame), from this cycle's polynomials.
             const auto& sw = planner.swingTrajectory();

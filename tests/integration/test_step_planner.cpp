@@ -72,6 +72,8 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
                  t_max = cfg["nominal.step_duration_max_s"];
     const double margin = cfg["adaptation.min_time_to_touchdown_s"];
     const double z_max = cfg["swing.max_height_m"];
+    ASSERT_TRUE(cfg.count("limit_cycle.max_deviation_m")) << "resolved config lacks limit_cycle";
+    const double max_dev = cfg["limit_cycle.max_deviation_m"];
     const int samples = static_cast<int>(cfg["swing_samples"]);
     ASSERT_EQ(cfg["rate_hz"], 200.0);
 
@@ -131,10 +133,12 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
         EXPECT_LE(p.landing_pos_m[0], l_max + 1e-9);
         EXPECT_GE(side * p.landing_pos_m[1], w_min - 1e-9);
         EXPECT_LE(side * p.landing_pos_m[1], w_max + 1e-9);
-        // Eq. (13) holds: u + b = (ξ_mea − u0) e^{−ω0 t} τ.
+        // Eq. (13) holds: u + b = (ξ − u0) e^{−ω0 t} τ, ξ the DCM planned on: the measured one
+        // minus the gait's learned limit-cycle deviation, which is bounded by max_deviation_m.
         const double growth = std::exp(omega * (p.step_duration_s - p.time_in_step_s));
         for (int k = 0; k < 2; ++k) {
-            EXPECT_NEAR(p.landing_pos_m[k] + p.dcm_offset_m[k], p.measured_dcm_m[k] * growth, 1e-6);
+            EXPECT_NEAR(p.landing_pos_m[k] + p.dcm_offset_m[k], p.planned_dcm_m[k] * growth, 1e-6);
+            EXPECT_LE(std::abs(p.planned_dcm_m[k] - p.measured_dcm_m[k]), max_dev + 1e-9);
         }
 
         // Swing samples: from now to touchdown, ending at the landing point, 0 ≤ z ≤ Z_max.
