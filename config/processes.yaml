@@ -203,6 +203,7 @@ walking_control:
     step_height_grad_x: 0.02
     step_height_grad_y: 0.02
     foot_lift_trim_rad: 0.0
+    hip_angle_extension_compensation: true   # lateral hip angle feedback keeps both feet down
     sag_swing_grad_fwd_rad: 0.15
     sag_swing_grad_bwd_rad: 0.12
     lat_swing_grad_rad: 0.065

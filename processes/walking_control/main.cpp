@@ -83,6 +83,8 @@ gait::CpgParams cpgParams(const common::Config& c) {
     p.step_height_grad_x = rd(c, "step_height_grad_x", p.step_height_grad_x, 0.0, 0.3);
     p.step_height_grad_y = rd(c, "step_height_grad_y", p.step_height_grad_y, 0.0, 0.3);
     p.foot_lift_trim_rad = rd(c, "foot_lift_trim_rad", p.foot_lift_trim_rad, -0.3, 0.3);
+    p.hip_angle_extension_compensation =
+        c.get<bool>("hip_angle_extension_compensation", p.hip_angle_extension_compensation);
     p.sag_swing_grad_fwd_rad = rd(c, "sag_swing_grad_fwd_rad", p.sag_swing_grad_fwd_rad, 0.0, 0.6);
     p.sag_swing_grad_bwd_rad = rd(c, "sag_swing_grad_bwd_rad", p.sag_swing_grad_bwd_rad, 0.0, 0.6);
     p.lat_swing_grad_rad = rd(c, "lat_swing_grad_rad", p.lat_swing_grad_rad, 0.0, 0.5);

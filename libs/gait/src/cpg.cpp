@@ -105,7 +105,16 @@ AbstractPose Cpg::abstractPose(double mu, const GaitCommand& g, double b, double
                        std::sin(mu - p_.hip_swing_phase_offset_rad);
     const auto& o = fb.offsets;
 
-    auto leg = [&](AbstractLegPose& l, double phi, double side, double swing, double fade) {
+    // Leg-extension compensation of the lateral hip angle (CpgParams): hip height change over
+    // reach.
+    const double hip_sin = std::sin(b * o.hip_angle_x_rad);
+    auto hipCompensation = [&](const model::LegKinematics& kin) {
+        if (!p_.hip_angle_extension_compensation) return 0.0;
+        return kin.geometry().hip_point_m.y() * hip_sin / kin.geometry().maxReach();
+    };
+    const double hip_ext_left = hipCompensation(*left_), hip_ext_right = hipCompensation(*right_);
+    auto leg = [&](AbstractLegPose& l, double phi, double side, double swing, double fade,
+                   double hip_extension) {
         const double lift = legLift(phi, ds);
         l.extension += b * height * lift;
         l.foot_angle_y += b * p_.foot_lift_trim_rad * lift;
@@ -122,14 +131,15 @@ AbstractPose Cpg::abstractPose(double mu, const GaitCommand& g, double b, double
         l.foot_angle_y -= lean_y;
         // Feedback (feedback_actions.hpp): hip angle = leg and foot angles, foot angles.
         l.angle_x += b * o.hip_angle_x_rad;
+        l.extension += hip_extension;
         l.foot_angle_x +=
             b * (o.hip_angle_x_rad + o.foot_angle_x_rad + fade * o.support_foot_angle_x_rad);
         l.angle_y += b * o.hip_angle_y_rad;
         l.foot_angle_y +=
             b * (o.hip_angle_y_rad + o.foot_angle_y_rad + fade * o.support_foot_angle_y_rad);
     };
-    leg(a.left_leg, phi_l, 1.0, s_l, fb.support_fade_left);
-    leg(a.right_leg, phi_r, -1.0, s_r, fb.support_fade_right);
+    leg(a.left_leg, phi_l, 1.0, s_l, fb.support_fade_left, hip_ext_left);
+    leg(a.right_leg, phi_r, -1.0, s_r, fb.support_fade_right, hip_ext_right);
 
     // Arm swing opposite to the contralateral leg: the left arm goes forward with the right leg.
     const double arm = p_.arm_swing_grad_rad * g.x;

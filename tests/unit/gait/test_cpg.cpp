@@ -290,3 +290,32 @@ TEST(Cpg, StepOffsetChangesTheStepNotTheCommandLimiter) {
     EXPECT_NEAR(spread_plain, 0.0, 0.005);
     EXPECT_GT(spread_adj, 0.02) << "the right foot should land ahead of the left";
 }
+
+TEST(Cpg, LateralHipAngleKeepsBothFeetOnTheGroundWithTheExtensionCompensation) {
+    // Standing blend b = 1 at a double-support phase, lateral hip angle theta: the legs (and the
+    // feet with them) rotate by theta about +x, so with the feet flat on the ground the trunk is
+    // at Rx(-theta). Both soles must then be at the same height in the world; without the
+    // compensation they differ by about 2 h sin(theta) (h: half the hip width).
+    const double theta = 0.1;
+    auto heightDifference = [&](bool compensate) {
+        CpgParams p;
+        p.hip_angle_extension_compensation = compensate;
+        Cpg cpg(p, legs().left, legs().right);
+        CpgFeedbackInput fb;
+        fb.offsets.hip_angle_x_rad = theta;
+        const auto a = cpg.abstractPose(0.0, {}, 1.0, 0, 0, fb);
+        const auto lf = toInverse(a.left_leg, legs().left),
+                   rf = toInverse(a.right_leg, legs().right);
+        const Eigen::Matrix3d world_from_trunk =
+            Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitX()).toRotationMatrix();
+        return (world_from_trunk * lf.foot_pos).z() - (world_from_trunk * rf.foot_pos).z();
+    };
+    const double h = legs().left.geometry().hip_point_m.y();
+    const double without = heightDifference(false), with = heightDifference(true);
+    std::printf(
+        "lateral hip angle %.2f rad: sole height difference %.2f mm without, %.3f mm with "
+        "the compensation\n",
+        theta, 1e3 * without, 1e3 * with);
+    EXPECT_NEAR(std::abs(without), 2 * h * std::sin(theta), 0.002);
+    EXPECT_LT(std::abs(with), 0.0005);
+}

@@ -53,6 +53,12 @@ struct CpgParams {
     double step_height_grad_x = 0.02;  ///< per |v_g.x|
     double step_height_grad_y = 0.02;  ///< per |v_g.y|
     double foot_lift_trim_rad = 0.0;   ///< foot angle y added while lifted (+ = toes down)
+    /// Lateral hip angle feedback (§V-C) with the leg-extension compensation: rotating both legs
+    /// by theta about +x tilts the trunk by -theta with the feet planted, which lowers the left
+    /// hip (at y = +h) by h sin(theta) and raises the right one; each leg's extension changes by
+    /// y_hip sin(theta) / reach (reach = 2 L: eta shortens the hip-ankle distance by 2 L eta) so
+    /// that both feet stay on the ground. false: the plain hip angle.
+    bool hip_angle_extension_compensation = true;
 
     // leg swing magnitudes per unit v_g (rad of the abstract leg angle)
     double sag_swing_grad_fwd_rad = 0.15;

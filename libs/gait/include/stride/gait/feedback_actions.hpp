@@ -96,7 +96,8 @@ class CorrectiveActionMixer {
 ///   hip_angle_x/y:  added to the abstract leg angle AND foot angle of both legs, i.e. a pure hip
 ///                   rotation: the legs rotate about +y/+x relative to the trunk, so with the feet
 ///                   on the ground the trunk tilts back / to the left. (The gait compensates the
-///                   lateral foot height difference through the leg extension.)
+///                   lateral hip height difference through the leg extensions:
+///                   CpgParams::hip_angle_extension_compensation.)
 ///   foot_angle_x/y: continuous abstract foot angle offset of both feet: +y puts the toes down
 ///                   (robot leans back), +x puts the right foot edges down (robot leans left).
 ///   support_foot_angle_x/y: as foot_angle, for the support foot only, times supportFootFade().
