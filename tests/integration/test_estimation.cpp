@@ -12,16 +12,21 @@
 #include <cstdlib>
 
 #include <stride/est_state_t.hpp>
+#include <stride/imu_t.hpp>
+#include <stride/joint_state_t.hpp>
 #include <stride/proc_status_t.hpp>
+#include <stride/sim_clock_t.hpp>
 #include <stride/sim_truth_t.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <regex>
+#include <set>
 
 #include "harness.hpp"
 #include "truth_compare.hpp"
@@ -278,11 +283,28 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     printCompute(log);
 
     // Replay: IMU, JOINT_STATE, GAIT_STATE and SIM_CLOCK of the live log into a fresh estimator
-    // (--clock sim) in another network namespace; its EST_STATE must equal the live stream. The
-    // estimator's inputs must all be in the live log (a datagram the logger dropped cannot be
-    // replayed).
-    EXPECT_EQ(log.count("IMU"), log.count("SIM_CLOCK")) << "live log lacks IMU messages";
-    EXPECT_EQ(log.count("JOINT_STATE"), log.count("SIM_CLOCK")) << "live log lacks JOINT_STATE";
+    // (--clock sim) in another network namespace; its EST_STATE must equal the live stream. A
+    // datagram lcm-logger lost cannot be replayed (LoggerConfig::nice makes that rare, not
+    // impossible): the comparison runs up to the first clock tick whose IMU or JOINT_STATE is
+    // missing from the live log, which must leave at least 80 % of the run.
+    int64_t gap_utime = std::numeric_limits<int64_t>::max();
+    {
+        std::set<int64_t> imu_t, js_t;
+        for (const auto& m : log.decode<stride::imu_t>("IMU")) imu_t.insert(m.utime);
+        for (const auto& m : log.decode<stride::joint_state_t>("JOINT_STATE")) js_t.insert(m.utime);
+        for (const auto& c : log.decode<stride::sim_clock_t>("SIM_CLOCK")) {
+            if (!imu_t.count(c.utime) || !js_t.count(c.utime)) {
+                gap_utime = c.utime;
+                break;
+            }
+        }
+    }
+    if (gap_utime != std::numeric_limits<int64_t>::max())
+        std::printf("  live log lacks an input at t = %.3f s: replay compared up to there\n",
+                    gap_utime * 1e-6);
+    const std::size_t est_before_gap = static_cast<std::size_t>(std::count_if(
+        est.begin(), est.end(), [&](const stride::est_state_t& e) { return e.utime < gap_utime; }));
+    ASSERT_GE(est_before_gap, est.size() * 8 / 10) << "lcm-logger lost an input early in the run";
     const std::string replay = run.dir + "/replay.lcmlog";
     const std::string cmd =
         sourceDir() + "/tools/netns/stride-netns bash -c '" + "lcm-logger -q -f " + replay +
@@ -301,6 +323,7 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     int64_t max_utime = 0;
     std::size_t matched = 0;
     for (const auto& r : rest) {
+        if (r.utime >= gap_utime) break;
         auto it = live.find(r.utime);
         if (it == live.end()) continue;
         const auto& l = *it->second;
@@ -328,11 +351,11 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
         EXPECT_EQ(r.support_foot, l.support_foot);
     }
     std::printf("  replay: %zu of %zu live EST_STATE messages reproduced, max difference %.3g\n",
-                matched, est.size(), max_diff);
+                matched, est_before_gap, max_diff);
     if (max_diff > 0)
         std::printf("  largest difference in %s at utime %lld\n", max_field.c_str(),
                     static_cast<long long>(max_utime));
     // The live stream runs on while the group shuts down (ticks after the logged clock ends).
-    EXPECT_GE(matched, est.size() * 98 / 100);
+    EXPECT_GE(matched, est_before_gap * 98 / 100);
     EXPECT_LE(max_diff, 1e-9);
 }

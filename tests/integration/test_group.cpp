@@ -18,6 +18,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <map>
 #include <numeric>
 
@@ -37,7 +39,8 @@ template <typename Msg>
 void expectRate(const LogReader& log, const std::string& channel, double rate_hz, int64_t t0,
                 int64_t t1) {
     const double r = log.rateHz<Msg>(channel, t0, t1);
-    EXPECT_NEAR(r, rate_hz, 0.02 * rate_hz) << channel << " at " << r << " Hz, configured " << rate_hz;
+    EXPECT_NEAR(r, rate_hz, 0.02 * rate_hz)
+        << channel << " at " << r << " Hz, configured " << rate_hz;
 }
 
 std::map<std::string, std::vector<stride::proc_status_t>> statusByProcess(const LogReader& log) {
@@ -86,8 +89,8 @@ TEST(Group, StandsTenSecondsLogsEveryChannelAtRateAndReplays) {
     expectRate<stride::gait_state_t>(log, "GAIT_STATE", 200, t0, t1);
     expectRate<stride::walk_cmd_t>(log, "WALK_CMD", 100, t0, t1);
     const auto status = statusByProcess(log);
-    for (const char* p : {"sim", "servo_driver", "state_estimator", "step_planner", "walking_control",
-                          "scenario"}) {
+    for (const char* p : {"sim", "servo_driver", "state_estimator", "step_planner",
+                          "walking_control", "scenario"}) {
         ASSERT_TRUE(status.count(p)) << "no PROC_STATUS from " << p;
         int64_t n = 0;
         for (const auto& s : status.at(p)) n += (s.utime >= t0 && s.utime < t1);
@@ -98,9 +101,9 @@ TEST(Group, StandsTenSecondsLogsEveryChannelAtRateAndReplays) {
     // Replay: lcm-logplayer plays the log into a fresh network namespace where a receiver with
     // an unbounded queue counts every message per channel.
     const std::string counts = run.dir + "/replay-counts.txt";
-    const std::string cmd = sourceDir() + "/tools/netns/stride-netns bash -c 'nice -n -10 " + binDir() +
-                            "/stride-lcm-count 3 > " + counts + " & C=$!; sleep 0.5; lcm-logplayer " +
-                            run.logPath() + " && wait $C'";
+    const std::string cmd = sourceDir() + "/tools/netns/stride-netns bash -c 'nice -n -10 " +
+                            binDir() + "/stride-lcm-count 3 > " + counts +
+                            " & C=$!; sleep 0.5; lcm-logplayer " + run.logPath() + " && wait $C'";
     ASSERT_EQ(shell(cmd), 0);
     std::map<std::string, long> received;
     {
@@ -110,7 +113,8 @@ TEST(Group, StandsTenSecondsLogsEveryChannelAtRateAndReplays) {
         while (in >> ch >> n) received[ch] = n;
     }
     for (const auto& ch : log.channels()) {
-        EXPECT_EQ(received[ch], static_cast<long>(log.count(ch))) << "replay lost messages on " << ch;
+        EXPECT_EQ(received[ch], static_cast<long>(log.count(ch)))
+            << "replay lost messages on " << ch;
     }
 }
 
@@ -120,16 +124,43 @@ TEST(Group, TwoLockstepRunsAreIdentical) {
     ASSERT_EQ(a.exit_code, 0) << readFile(a.launcherLog());
     ASSERT_EQ(b.exit_code, 0) << readFile(b.launcherLog());
     LogReader la(a.logPath()), lb(b.logPath());
+    // Messages are matched by their time stamp (utime, the first field: bytes 8..15 after the
+    // type fingerprint), not by position: lcm-logger 1.3.1 can still lose a datagram now and then
+    // (LoggerConfig::nice), and one lost message must not shift every later comparison. Every
+    // message present in both logs must be byte-identical; at most 1 % may be missing from one.
+    // After the scenario ends the group shuts down on the wall clock, so only the time span both
+    // runs cover is compared.
+    auto utimeOf = [](const LogEvent& e) {
+        int64_t t = 0;
+        for (int k = 8; k < 16 && k < static_cast<int>(e.data.size()); ++k)
+            t = (t << 8) | static_cast<uint8_t>(e.data[static_cast<std::size_t>(k)]);
+        return t;
+    };
     for (const char* ch : {"JOINT_CMD", "SERVO_CMD", "EST_STATE", "SIM_TRUTH", "IMU"}) {
         const auto& ea = la.events(ch);
         const auto& eb = lb.events(ch);
         ASSERT_GT(ea.size(), 100u) << ch;
-        // After the scenario ends (both runs completed it: exit code 0) the group shuts down on
-        // the wall clock, so how many messages follow varies; everything up to the shorter run's
-        // last message must be identical.
-        const std::size_t n = std::min(ea.size(), eb.size());
-        std::size_t differing = 0;
-        for (std::size_t i = 0; i < n; ++i) differing += ea[i].data != eb[i].data;
+        ASSERT_GT(eb.size(), 100u) << ch;
+        std::map<int64_t, const LogEvent*> by_time;
+        for (const auto& e : eb) by_time[utimeOf(e)] = &e;
+        const int64_t end = std::min(utimeOf(ea.back()), utimeOf(eb.back()));
+        std::size_t compared = 0, differing = 0, missing = 0;
+        for (const auto& e : ea) {
+            const int64_t t = utimeOf(e);
+            if (t > end) break;
+            auto it = by_time.find(t);
+            if (it == by_time.end()) {
+                ++missing;
+                continue;
+            }
+            ++compared;
+            differing += e.data != it->second->data;
+        }
+        const std::size_t in_b = static_cast<std::size_t>(std::count_if(
+            eb.begin(), eb.end(), [&](const LogEvent& e) { return utimeOf(e) <= end; }));
+        std::printf("%s: %zu messages compared, %zu differ, %zu only in run b, %zu only in run a\n",
+                    ch, compared, differing, in_b - compared, missing);
         EXPECT_EQ(differing, 0u) << ch << ": payloads differ between two lockstep runs";
+        EXPECT_LE(missing + (in_b - compared), compared / 100) << ch << ": too many messages lost";
     }
 }
