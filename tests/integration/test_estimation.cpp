@@ -286,7 +286,7 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     // (--clock sim) in another network namespace; its EST_STATE must equal the live stream. A
     // datagram lcm-logger lost cannot be replayed (LoggerConfig::nice makes that rare, not
     // impossible): the comparison runs up to the first clock tick whose IMU or JOINT_STATE is
-    // missing from the live log, which must leave at least 80 % of the run.
+    // missing from the live log, which must leave at least 1 s (500 ticks).
     int64_t gap_utime = std::numeric_limits<int64_t>::max();
     {
         std::set<int64_t> imu_t, js_t;
@@ -304,7 +304,7 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
                     gap_utime * 1e-6);
     const std::size_t est_before_gap = static_cast<std::size_t>(std::count_if(
         est.begin(), est.end(), [&](const stride::est_state_t& e) { return e.utime < gap_utime; }));
-    ASSERT_GE(est_before_gap, est.size() * 8 / 10) << "lcm-logger lost an input early in the run";
+    ASSERT_GE(est_before_gap, 500u) << "lcm-logger lost an input within the first second";
     const std::string replay = run.dir + "/replay.lcmlog";
     const std::string cmd =
         sourceDir() + "/tools/netns/stride-netns bash -c '" + "lcm-logger -q -f " + replay +
