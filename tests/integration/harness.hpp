@@ -2,8 +2,10 @@
 // Simulator-in-the-loop test harness: runs the real process group under the real launcher (and
 // lcm-logger) in lockstep, inside the test's private network namespace, and reads the log.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,8 +17,12 @@
 
 namespace stride::testing {
 
-inline std::string sourceDir() { return STRIDE_SOURCE_DIR; }
-inline std::string binDir() { return std::string(STRIDE_BINARY_DIR) + "/bin"; }
+inline std::string sourceDir() {
+    return STRIDE_SOURCE_DIR;
+}
+inline std::string binDir() {
+    return std::string(STRIDE_BINARY_DIR) + "/bin";
+}
 
 struct GroupRun {
     std::string dir;
@@ -42,7 +48,8 @@ inline std::string readFile(const std::string& path) {
 inline std::string launchCommand(const GroupRun& run, const std::string& scenario,
                                  const std::vector<std::string>& sets, const std::string& group) {
     std::string scen = scenario;
-    if (scen.find('/') == std::string::npos) scen = sourceDir() + "/config/scenarios/" + scen + ".yaml";
+    if (scen.find('/') == std::string::npos)
+        scen = sourceDir() + "/config/scenarios/" + scen + ".yaml";
     std::string cmd = binDir() + "/stride-launch run " + sourceDir() + "/config/groups/" + group +
                       ".yaml --out " + run.dir + " --set SCENARIO=" + scen;
     for (const auto& s : sets) cmd += " --set '" + s + "'";
@@ -67,7 +74,8 @@ inline GroupRun runGroupWhile(const std::string& name, const std::string& scenar
     {
         std::ofstream script(script_path);
         script << "RUN=" << run.dir << "\nBIN=" << binDir() << "\n"
-               << launchCommand(run, scenario, sets, group) << " > " << run.launcherLog() << " 2>&1 &\n"
+               << launchCommand(run, scenario, sets, group) << " > " << run.launcherLog()
+               << " 2>&1 &\n"
                << "L=$!\n( " << during << " ) > " << run.dir << "/during.out 2>&1\nwait $L\n";
     }
     run.exit_code = shell("bash " + script_path);
@@ -80,8 +88,29 @@ inline GroupRun runGroup(const std::string& name, const std::string& scenario,
                          const std::vector<std::string>& sets = {},
                          const std::string& group = "sim") {
     GroupRun run = prepareRun(name);
-    run.exit_code = shell(launchCommand(run, scenario, sets, group) + " > " + run.launcherLog() + " 2>&1");
+    run.exit_code =
+        shell(launchCommand(run, scenario, sets, group) + " > " + run.launcherLog() + " 2>&1");
     return run;
+}
+
+// Runs tools/plot/stride-plot.sh on a run folder and checks that each named plot was drawn
+// (a PNG of more than 10 kB in RUN/plots). Skips the test when gnuplot is not installed; call
+// it last in a test.
+inline void drawAndCheckPlots(const std::string& run_dir,
+                              std::initializer_list<const char*> plots) {
+    if (shell("command -v gnuplot > /dev/null") != 0) GTEST_SKIP() << "gnuplot is not installed";
+    const std::string out = run_dir + "/plot.out";
+    ASSERT_EQ(shell("STRIDE_BIN=" + binDir() + " " + sourceDir() + "/tools/plot/stride-plot.sh " +
+                    run_dir + " > " + out + " 2>&1"),
+              0)
+        << readFile(out);
+    for (const std::string plot : plots) {
+        const std::string png = run_dir + "/plots/" + plot + ".png";
+        ASSERT_TRUE(std::filesystem::exists(png)) << png << "\n" << readFile(out);
+        EXPECT_GT(std::filesystem::file_size(png), 10000u) << png << " looks empty";
+        std::printf("plot: %s (%ju bytes)\n", png.c_str(),
+                    static_cast<std::uintmax_t>(std::filesystem::file_size(png)));
+    }
 }
 
 }  // namespace stride::testing

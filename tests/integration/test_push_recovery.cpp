@@ -92,18 +92,7 @@ TEST(StepPlanner, BackwardPushOnOff) {
     EXPECT_FALSE(off);
 
     // Footprints, CoM and DCM (like the step-timing paper's Fig. 2) of the recovered run.
-    if (shell("command -v gnuplot > /dev/null") != 0) GTEST_SKIP() << "gnuplot is not installed";
-    const std::string dir = runDir() + "/s8_on_-1_+0_3.00";
-    ASSERT_EQ(shell("STRIDE_BIN=" + binDir() + " " + sourceDir() + "/tools/plot/stride-plot.sh " +
-                    dir + " > " + dir + "/plot.out 2>&1"),
-              0)
-        << readFile(dir + "/plot.out");
-    for (const std::string plot : {"footsteps", "com_dcm"}) {
-        const std::string png = dir + "/plots/" + plot + ".png";
-        ASSERT_TRUE(std::filesystem::exists(png)) << png;
-        EXPECT_GT(std::filesystem::file_size(png), 10000u) << png << " looks empty";
-        std::printf("plot: %s\n", png.c_str());
-    }
+    drawAndCheckPlots(runDir() + "/s8_on_-1_+0_3.00", {"footsteps", "com_dcm"});
 }
 
 TEST(StepPlanner, S8PushTable) {

@@ -303,19 +303,8 @@ TEST_F(Walking, OmnidirectionalMix) {
 
     // The plots of issue 4 from this walking run: gait phase, joint commands vs positions,
     // footprints (and the rest of stride-plot's set).
-    if (shell("command -v gnuplot > /dev/null") != 0) GTEST_SKIP() << "gnuplot is not installed";
-    const std::string dir = runDir() + "/" + runName("walk_omni");
-    ASSERT_EQ(shell("STRIDE_BIN=" + binDir() + " " + sourceDir() + "/tools/plot/stride-plot.sh " +
-                    dir + " > " + dir + "/plot.out 2>&1"),
-              0)
-        << readFile(dir + "/plot.out");
-    for (const std::string plot : {"gait", "leg_joints", "footsteps", "fused_angles", "com_dcm"}) {
-        const std::string png = dir + "/plots/" + plot + ".png";
-        ASSERT_TRUE(std::filesystem::exists(png)) << png << "\n" << readFile(dir + "/plot.out");
-        EXPECT_GT(std::filesystem::file_size(png), 10000u) << png << " looks empty";
-        std::printf("plot: %s (%ju bytes)\n", png.c_str(),
-                    static_cast<std::uintmax_t>(std::filesystem::file_size(png)));
-    }
+    drawAndCheckPlots(runDir() + "/" + runName("walk_omni"),
+                      {"gait", "leg_joints", "footsteps", "fused_angles", "com_dcm"});
 }
 
 // Maximum stable forward speed, open loop (run by hand, skipped in ctest):
