@@ -187,6 +187,15 @@ walking_control:
       min_angle_rad: 0.04
       gain_ascending_m_per_rad: 0.08
       gain_descending_m_per_rad: 0.08
+    excitation:                  # §VI tuning (tools/tune): multisine added to one activation u_a
+      enabled: false             # while walking steadily; GAIT_STATE.action_value logs u
+      action: arm_angle_sag
+      start_after_s: 2.0
+      peak_amplitude: 0.15       # rad (m for com_shift_*)
+      base_frequency_hz: 0.05    # period 20 s
+      frequencies_hz: [0.15, 0.25, 0.4, 0.65, 0.85, 1.25, 1.6, 2.3, 2.7, 3.4, 4.3, 5.5]  # none on
+                                 # the gait's 1 Hz cycle or its harmonics (in d anyway)
+      ramp_in_s: 2.0
   step_plan:                     # walk on step_planner's adapted steps (STEP_PLAN, issue 6)
     enabled: false
     timing: true                 # planned touchdown time -> gait phase rate

@@ -109,6 +109,29 @@ gait::FusedAngleFeedbackParams feedbackParams(const common::Config& f) {
         rd(vc, "gain_ascending_m_per_rad", V.gain_ascending_m_per_rad, -10.0, 10.0);
     V.gain_descending_m_per_rad =
         rd(vc, "gain_descending_m_per_rad", V.gain_descending_m_per_rad, -10.0, 10.0);
+
+    const auto ec = f.optionalSection("excitation");  // §VI tuning (tools/tune)
+    auto& E = p.excitation;
+    E.enabled = ec.get<bool>("enabled", E.enabled);
+    const auto action = ec.get<std::string>("action", std::string(gait::name(E.action)));
+    bool known = false;
+    for (std::size_t a = 0; a < gait::kCorrectiveActions; ++a) {
+        if (gait::name(static_cast<gait::CorrectiveAction>(a)) == action) {
+            E.action = static_cast<gait::CorrectiveAction>(a);
+            known = true;
+        }
+    }
+    if (!known) ec.fail("action", "unknown corrective action '" + action + "'");
+    E.start_after_s = rd(ec, "start_after_s", E.start_after_s, 0.0, 600.0);
+    auto& S = E.signal;
+    S.frequencies_hz = ec.get<std::vector<double>>("frequencies_hz", S.frequencies_hz);
+    S.base_frequency_hz = rd(ec, "base_frequency_hz", S.base_frequency_hz, 1e-3, 100.0);
+    S.min_frequency_hz = rd(ec, "min_frequency_hz", S.min_frequency_hz, 1e-3, 100.0);
+    S.max_frequency_hz = rd(ec, "max_frequency_hz", S.max_frequency_hz, 1e-3, 100.0);
+    S.count = static_cast<int>(rd(ec, "count", S.count, 1, 200));
+    S.peak_amplitude = rd(ec, "peak_amplitude", S.peak_amplitude, 0.0, 1.0);
+    S.offset = rd(ec, "offset", S.offset, -1.0, 1.0);
+    S.ramp_in_s = rd(ec, "ramp_in_s", S.ramp_in_s, 0.0, 60.0);
     return p;
 }
 

@@ -10,7 +10,8 @@ FusedAngleFeedback::FusedAngleFeedback(const FusedAngleFeedbackParams& p, double
       integral_(p.integral, nominal_dt_s),
       mixer_(p.actions),
       timing_(p.timing, nominal_dt_s),
-      virtual_slope_(p.virtual_slope) {}
+      virtual_slope_(p.virtual_slope),
+      excitation_(p.excitation) {}
 
 const FusedAngleFeedbackOutput& FusedAngleFeedback::update(const FusedAngleFeedbackInput& in) {
     const double mu = in.gait_phase_rad;
@@ -19,6 +20,8 @@ const FusedAngleFeedbackOutput& FusedAngleFeedback::update(const FusedAngleFeedb
     out_.e.d = derivative_.update(out_.deviation, in.t_s, in.derivative_weight);
     out_.e.i = integral_.update(out_.deviation, in.dt_s, in.walking);
     out_.actions = mixer_.compute(out_.e);
+    out_.excitation_u = excitation_.update(in.dt_s, in.steady_walking);
+    excitation_.apply(out_.actions);
     out_.pose_offsets = toPoseOffsets(out_.actions);
     out_.support_fade_left = supportFootFade(Leg::Left, mu, p_.support_fade);
     out_.support_fade_right = supportFootFade(Leg::Right, mu, p_.support_fade);

@@ -86,6 +86,27 @@ TEST(FeedbackConfig, ErrorsNameTheKey) {
               std::string::npos);
 }
 
+TEST(FeedbackConfig, TuningExcitation) {
+    const auto c = sc::Config::fromString(R"(
+excitation: {enabled: true, action: hip_angle_sag, start_after_s: 1.5, peak_amplitude: 0.1,
+             base_frequency_hz: 0.05, min_frequency_hz: 0.3, max_frequency_hz: 6, count: 9}
+)",
+                                          "f.yaml");
+    const auto p = wc::feedbackParams(c);
+    c.finish();
+    EXPECT_TRUE(p.excitation.enabled);
+    EXPECT_EQ(p.excitation.action, sg::CorrectiveAction::HipAngleSag);
+    EXPECT_EQ(p.excitation.start_after_s, 1.5);
+    EXPECT_EQ(p.excitation.signal.peak_amplitude, 0.1);
+    EXPECT_EQ(p.excitation.signal.count, 9);
+    EXPECT_EQ(p.excitation.signal.max_frequency_hz, 6.0);
+    EXPECT_FALSE(wc::feedbackParams(sc::Config::fromString("{}", "f.yaml")).excitation.enabled);
+    EXPECT_NE(error("excitation: {action: tail_sag}").find("unknown corrective action 'tail_sag'"),
+              std::string::npos);
+    EXPECT_NE(error("excitation: {peak_amplitude: 3}").find("excitation.peak_amplitude"),
+              std::string::npos);
+}
+
 TEST(FeedbackConfig, TheShippedConfigParses) {
     const auto all =
         sc::Config::loadFile(std::string(STRIDE_SOURCE_DIR) + "/config/processes.yaml");

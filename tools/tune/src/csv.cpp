@@ -64,7 +64,8 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
     throw CsvError("no column '" + name + "' in the CSV; available: " + avail);
 }
 
-CsvTable readCsv(std::istream& in, const std::string& source) {
+CsvTable readCsv(std::istream& in, const std::string& source,
+                 const std::vector<std::string>& only) {
     CsvTable t;
     std::string line;
     std::size_t lineno = 0;
@@ -74,18 +75,31 @@ CsvTable readCsv(std::istream& in, const std::string& source) {
     }
     if (trim(line).empty()) throw CsvError(source + ": empty file, expected a header row");
     for (const auto& c : splitRecord(line)) t.columns.push_back(trim(c));
-    t.data.resize(t.columns.size());
+    const std::size_t header_cells = t.columns.size();
+    std::vector<std::size_t> keep;  // cell index of each kept column
+    if (only.empty()) {
+        for (std::size_t i = 0; i < header_cells; ++i) keep.push_back(i);
+    } else {
+        for (const auto& name : only) {
+            std::size_t i = 0;
+            while (i < header_cells && t.columns[i] != name) ++i;
+            if (i == header_cells) t.column(name);  // throws, listing the available columns
+            keep.push_back(i);
+        }
+        t.columns = only;
+    }
+    t.data.resize(keep.size());
     while (std::getline(in, line)) {
         ++lineno;
         if (trim(line).empty()) continue;
         const auto cells = splitRecord(line);
-        if (cells.size() != t.columns.size()) {
+        if (cells.size() != header_cells) {
             throw CsvError(source + ":" + std::to_string(lineno) + ": " +
                            std::to_string(cells.size()) + " cells, the header has " +
-                           std::to_string(t.columns.size()));
+                           std::to_string(header_cells));
         }
-        for (std::size_t i = 0; i < cells.size(); ++i) {
-            const std::string s = trim(cells[i]);
+        for (std::size_t i = 0; i < keep.size(); ++i) {
+            const std::string s = trim(cells[keep[i]]);
             double v = std::numeric_limits<double>::quiet_NaN();
             if (!s.empty()) {
                 char* end = nullptr;
@@ -102,10 +116,10 @@ CsvTable readCsv(std::istream& in, const std::string& source) {
     return t;
 }
 
-CsvTable readCsvFile(const std::string& path) {
+CsvTable readCsvFile(const std::string& path, const std::vector<std::string>& only) {
     std::ifstream f(path);
     if (!f) throw CsvError(path + ": cannot open for reading");
-    return readCsv(f, path);
+    return readCsv(f, path, only);
 }
 
 }  // namespace stride::tune

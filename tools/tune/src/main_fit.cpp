@@ -27,6 +27,9 @@ const char* kUsage =
     "  --dt S           resampling period (default: median sample spacing)\n"
     "  --begin S        start of the analysis window, s after the first sample (default 0)\n"
     "  --end S          end of the analysis window, s after the first sample (default: all)\n"
+    "  --phase COL      gait phase column: remove d's phase-locked part (the gait's own limit\n"
+    "                   cycle) before the fit\n"
+    "  --phase-bins N   bins of the gait cycle for --phase (default 36)\n"
     "  --skip S         transient skipped at the start of the window (default 0.5)\n"
     "  --iterations N   output-error (Steiglitz-McBride) iterations (default 30; 0 = ARX)\n"
     "  --x-max A,B      Bryson state maxima (default: max |x| of the model's simulated response)\n"
@@ -86,6 +89,10 @@ int main(int argc, char** argv) {
                 opt.begin_s = parseNumber(value(), a);
             else if (a == "--end")
                 opt.end_s = parseNumber(value(), a);
+            else if (a == "--phase")
+                opt.phase_column = value();
+            else if (a == "--phase-bins")
+                opt.phase_bins = static_cast<int>(parseNumber(value(), a));
             else if (a == "--skip")
                 opt.skip_s = parseNumber(value(), a);
             else if (a == "--iterations")
@@ -127,7 +134,13 @@ int main(int argc, char** argv) {
             std::cout << stride::tune::formatTuning(stride::tune::tuneModel(m, xm, um));
             return 0;
         }
-        const auto table = stride::tune::readCsvFile(file);
+        // Only the three columns used: a log's string fields (controller, names) are skipped.
+        const auto table = stride::tune::readCsvFile(
+            file, opt.phase_column.empty()
+                      ? std::vector<std::string>{opt.time_column, opt.input_column,
+                                                 opt.output_column}
+                      : std::vector<std::string>{opt.time_column, opt.input_column,
+                                                 opt.output_column, opt.phase_column});
         const auto res = stride::tune::fitAndTune(table, opt);
         std::cout << "File: " << file << " (t = '" << opt.time_column << "', u = '"
                   << opt.input_column << "', d = '" << opt.output_column << "')\n"

@@ -25,6 +25,15 @@ std::string fmtPoles(const Eigen::VectorXcd& p) {
     return s.str();
 }
 
+double rms(const std::vector<double>& v) {
+    if (v.empty()) return 0.0;
+    double m = 0.0, s = 0.0;
+    for (double x : v) m += x;
+    m /= static_cast<double>(v.size());
+    for (double x : v) s += (x - m) * (x - m);
+    return std::sqrt(s / static_cast<double>(v.size()));
+}
+
 std::string fmtMatrix(const Eigen::MatrixXd& m, const std::string& indent) {
     std::ostringstream s;
     s << std::setprecision(6);
@@ -55,20 +64,50 @@ LqrTuning tuneModel(const math::StateSpace& model, const Eigen::VectorXd& x_max,
     return t;
 }
 
+std::vector<double> removePhaseLocked(const std::vector<double>& phase_rad,
+                                      std::vector<double>& values, int bins) {
+    if (bins < 1) throw std::invalid_argument("removePhaseLocked: bins must be >= 1");
+    if (phase_rad.size() != values.size())
+        throw std::invalid_argument("removePhaseLocked: phase and values differ in length");
+    const double two_pi = 2.0 * M_PI;
+    auto bin = [&](double mu) {
+        const double w = mu - two_pi * std::floor((mu + M_PI) / two_pi);  // [-pi, pi)
+        return std::min(bins - 1, static_cast<int>((w + M_PI) / two_pi * bins));
+    };
+    std::vector<double> sum(static_cast<std::size_t>(bins), 0.0), mean(sum.size(), 0.0);
+    std::vector<std::size_t> count(sum.size(), 0);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        const auto b = static_cast<std::size_t>(bin(phase_rad[k]));
+        sum[b] += values[k];
+        ++count[b];
+    }
+    for (std::size_t b = 0; b < sum.size(); ++b)
+        mean[b] = count[b] ? sum[b] / static_cast<double>(count[b]) : 0.0;
+    for (std::size_t k = 0; k < values.size(); ++k)
+        values[k] -= mean[static_cast<std::size_t>(bin(phase_rad[k]))];
+    return mean;
+}
+
 TuneResult fitAndTune(const std::vector<double>& t_in, const std::vector<double>& u_in,
-                      const std::vector<double>& d_in, const TuneOptions& opt) {
+                      const std::vector<double>& d_in, const TuneOptions& opt,
+                      const std::vector<double>& phase_in) {
     if (t_in.size() != u_in.size() || t_in.size() != d_in.size())
         throw std::invalid_argument("fitAndTune: t, u and d must have the same length");
+    if (!phase_in.empty() && phase_in.size() != t_in.size())
+        throw std::invalid_argument("fitAndTune: the phase column must have one value per sample");
     TuneResult res;
-    std::vector<double> t, u, d;
+    std::vector<double> t, u, d, phase;
     for (std::size_t k = 0; k < t_in.size(); ++k) {
-        if (!std::isfinite(t_in[k]) || !std::isfinite(u_in[k]) || !std::isfinite(d_in[k])) {
+        const bool phase_ok = phase_in.empty() || std::isfinite(phase_in[k]);
+        if (!std::isfinite(t_in[k]) || !std::isfinite(u_in[k]) || !std::isfinite(d_in[k]) ||
+            !phase_ok) {
             ++res.dropped_rows;
             continue;
         }
         t.push_back(t_in[k]);
         u.push_back(u_in[k]);
         d.push_back(d_in[k]);
+        if (!phase_in.empty()) phase.push_back(phase_in[k]);
     }
     if (t.size() < 50) {
         throw std::invalid_argument("fitAndTune: only " + std::to_string(t.size()) +
@@ -90,6 +129,21 @@ TuneResult fitAndTune(const std::vector<double>& t_in, const std::vector<double>
     const double t1 = std::min(t.back(), t.front() + opt.end_s);
     if (!(t1 > t0)) throw std::invalid_argument("fitAndTune: empty analysis window");
     const std::size_t n = static_cast<std::size_t>(std::floor((t1 - t0) / dt)) + 1;
+    if (!phase.empty()) {  // phase-locked part of d over the analysis window only
+        std::vector<double> ph_w, d_w;
+        std::vector<std::size_t> idx;
+        for (std::size_t k = 0; k < t.size(); ++k) {
+            if (t[k] < t0 || t[k] > t1) continue;
+            idx.push_back(k);
+            ph_w.push_back(phase[k]);
+            d_w.push_back(d[k]);
+        }
+        res.phase_locked_rms = rms(d_w);
+        removePhaseLocked(ph_w, d_w, opt.phase_bins);
+        for (std::size_t j = 0; j < idx.size(); ++j) d[idx[j]] = d_w[j];
+        res.phase_removed = true;
+        res.residual_rms = rms(d_w);
+    }
     const std::vector<double> ur = math::resampleUniform(t, u, t0, dt, n);
     const std::vector<double> dr = math::resampleUniform(t, d, t0, dt, n);
     res.samples = n;
@@ -137,7 +191,9 @@ TuneResult fitAndTune(const CsvTable& table, const TuneOptions& opt) {
     }
     std::vector<double> t(tc.size());
     for (std::size_t k = 0; k < tc.size(); ++k) t[k] = tc[k] * scale;
-    return fitAndTune(t, table.column(opt.input_column), table.column(opt.output_column), opt);
+    const std::vector<double> none;
+    return fitAndTune(t, table.column(opt.input_column), table.column(opt.output_column), opt,
+                      opt.phase_column.empty() ? none : table.column(opt.phase_column));
 }
 
 std::string formatTuning(const LqrTuning& t) {
@@ -180,6 +236,9 @@ std::string formatReport(const TuneResult& r) {
     s << std::setprecision(6);
     s << "Data: " << r.samples << " samples at dt = " << r.dt_s << " s";
     if (r.dropped_rows) s << " (" << r.dropped_rows << " rows with missing values dropped)";
+    if (r.phase_removed)
+        s << "\nGait limit cycle removed from d (mean per phase bin): rms " << r.phase_locked_rms
+          << " -> " << r.residual_rms;
     s << "\nFit: " << r.fit.fit_percent << " % (simulation), rms error " << r.fit.rms_error << ", "
       << r.fit.iterations << " output-error iterations; means removed u " << r.fit.u_mean << ", d "
       << r.fit.y_mean << "\n"

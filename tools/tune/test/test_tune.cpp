@@ -35,6 +35,25 @@ TEST(Csv, ErrorsNameTheLine) {
     EXPECT_THROW(tune::readCsv(cells, "g.csv"), tune::CsvError);
 }
 
+TEST(Csv, ReadsOnlyTheRequestedColumns) {
+    // A GAIT_STATE export: string cells in other columns do not matter.
+    std::istringstream in("utime,controller,u,d\n1,cpg,0.5,1e-3\n2,cpg,0.25,\n");
+    const tune::CsvTable t = tune::readCsv(in, "gait.csv", {"utime", "d", "u"});
+    ASSERT_EQ(t.columns, (std::vector<std::string>{"utime", "d", "u"}));
+    EXPECT_EQ(t.rows(), 2u);
+    EXPECT_DOUBLE_EQ(t.column("u")[1], 0.25);
+    EXPECT_DOUBLE_EQ(t.column("d")[0], 1e-3);
+    EXPECT_TRUE(std::isnan(t.column("d")[1]));
+    std::istringstream again("utime,controller,u\n1,cpg,0.5\n");
+    try {
+        tune::readCsv(again, "gait.csv", {"utime", "fused_dev_rad[1]"});
+        FAIL();
+    } catch (const tune::CsvError& e) {
+        EXPECT_NE(std::string(e.what()).find("fused_dev_rad[1]"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("controller"), std::string::npos) << e.what();
+    }
+}
+
 TEST(Tune, FitsLoggedDataWithJitterAndMicrosecondTime) {
     // Paper model driven by a multisine, logged with timing jitter in microseconds.
     const math::StateSpace c = math::paperSagittalModel();

@@ -1,11 +1,13 @@
 // The complete fused angle feedback pipeline of Fig. 4 (fused-angle paper §V): limit cycle ->
 // deviations -> P / D / I -> e (eq. 8) -> u_a = K_a e (eq. 9) -> pose offsets, plus timing
-// feedback (eq. 15-17), virtual slope (§V-E) and the support foot fade. A convenience composition
+// feedback (eq. 15-17), virtual slope (§V-E), the support foot fade and, for the tuning of §VI, an
+// excitation added to one activation. A convenience composition
 // of the individual mechanisms for the gait; each part is usable (and tested) on its own.
 #pragma once
 
 #include "stride/gait/feedback_actions.hpp"
 #include "stride/gait/feedback_derivative.hpp"
+#include "stride/gait/feedback_excitation.hpp"
 #include "stride/gait/feedback_integral.hpp"
 #include "stride/gait/feedback_limit_cycle.hpp"
 #include "stride/gait/feedback_proportional.hpp"
@@ -23,6 +25,7 @@ struct FusedAngleFeedbackParams {
     SupportFootFadeParams support_fade;
     TimingFeedbackParams timing;
     VirtualSlopeParams virtual_slope;
+    ActionExcitationParams excitation;  ///< §VI tuning only (off by default)
 };
 
 struct FusedAngleFeedbackInput {
@@ -35,6 +38,7 @@ struct FusedAngleFeedbackInput {
     double nominal_frequency_steps_s = 0.0;  ///< f_n
     bool walking = true;             ///< whether the gait applies the actions (integral freeze)
     double derivative_weight = 1.0;  ///< WLBF confidence of this sample
+    bool steady_walking = false;     ///< blended-in gait (runs the excitation clock)
 };
 
 struct FusedAngleFeedbackOutput {
@@ -45,6 +49,7 @@ struct FusedAngleFeedbackOutput {
     double support_fade_left = 0.0, support_fade_right = 0.0;
     TimingFeedbackOutput timing;
     VirtualSlopeOutput virtual_slope;
+    double excitation_u = 0.0;  ///< included in actions.u of the excited action
 };
 
 class FusedAngleFeedback {
@@ -70,6 +75,7 @@ class FusedAngleFeedback {
     CorrectiveActionMixer mixer_;
     TimingFeedback timing_;
     VirtualSlope virtual_slope_;
+    ActionExcitation excitation_;
     FusedAngleFeedbackOutput out_;
 };
 

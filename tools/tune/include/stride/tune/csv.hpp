@@ -24,8 +24,11 @@ struct CsvTable {
 };
 
 /// Parses a CSV stream; `source` names it in errors ("file:line: ..."). Non-numeric cells and
-/// rows with the wrong number of cells are errors; empty cells are NaN.
-CsvTable readCsv(std::istream& in, const std::string& source);
-CsvTable readCsvFile(const std::string& path);
+/// rows with the wrong number of cells are errors; empty cells are NaN. With `only` given, just
+/// those columns are read (a log's string fields elsewhere in the row do not matter); a column
+/// of `only` missing from the header is an error listing the available ones.
+CsvTable readCsv(std::istream& in, const std::string& source,
+                 const std::vector<std::string>& only = {});
+CsvTable readCsvFile(const std::string& path, const std::vector<std::string>& only = {});
 
 }  // namespace stride::tune

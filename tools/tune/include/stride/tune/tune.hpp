@@ -38,6 +38,12 @@ struct TuneOptions {
     double u_max_scale = 1.0;
     std::vector<double> x_max;
     double u_max = 0.0;
+    /// Gait phase column (rad): if set, the phase-locked part of d (its mean over each of
+    /// phase_bins bins of the gait cycle) is removed before the fit. The gait's own limit cycle
+    /// oscillation is not a response to u and would otherwise be fitted as a resonance at the
+    /// gait frequency; the excitation avoids that frequency and its harmonics.
+    std::string phase_column;
+    int phase_bins = 36;
 };
 
 /// LQR and PD part on a given continuous 2-state SISO model.
@@ -56,15 +62,25 @@ struct TuneResult {
     std::size_t samples = 0;  ///< after resampling and windowing
     double dt_s = 0.0;
     std::size_t dropped_rows = 0;  ///< rows with NaN in the selected columns
+    bool phase_removed = false;    ///< the phase-locked part of d was removed
+    double phase_locked_rms = 0.0, residual_rms = 0.0;  ///< rms of d before / after the removal
     math::SecondOrderFit fit;
     LqrTuning tuning;
 };
 
+/// Subtracts from `values` their mean over each of `bins` equal bins of the phase in (-pi, pi]
+/// (any phase is wrapped); returns the bin means. Bins without samples have mean 0. Throws
+/// std::invalid_argument for bins < 1 or sizes that differ.
+std::vector<double> removePhaseLocked(const std::vector<double>& phase_rad,
+                                      std::vector<double>& values, int bins);
+
 /// Throws std::invalid_argument / std::runtime_error with a message naming the problem (too few
 /// samples, non-increasing time, a fit without continuous equivalent, ...).
 LqrTuning tuneModel(const math::StateSpace& model, const Eigen::VectorXd& x_max, double u_max);
+/// `phase` may be empty (no phase-locked removal) or one gait phase per sample.
 TuneResult fitAndTune(const std::vector<double>& t_s, const std::vector<double>& u,
-                      const std::vector<double>& d, const TuneOptions& opt);
+                      const std::vector<double>& d, const TuneOptions& opt,
+                      const std::vector<double>& phase = {});
 TuneResult fitAndTune(const CsvTable& table, const TuneOptions& opt);
 
 /// Human-readable report: model, poles, fit quality, Q, R, K, closed-loop poles, PD gains.
