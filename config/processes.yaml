@@ -135,8 +135,8 @@ walking_control:
     enabled: false               # fused angle feedback (§V), issue 5: not tuned for the kid yet
     limit_cycle:                 # §V-A expected fused angles: offset + magnitude sin(mu + phase)
       roll_offset_rad: 0.0
-      roll_magnitude_rad: 0.0485
-      roll_phase_rad: -0.5
+      roll_magnitude_rad: 0.014  # measured walking on the spot, open loop (roll: +-0.014 at
+      roll_phase_rad: 2.3        # the gait cycle, beside a slow +-0.03 sway)
       pitch_offset_rad: 0.0
       pitch_magnitude_rad: 0.0
       pitch_phase_rad: 0.0
@@ -179,9 +179,10 @@ walking_control:
       double_support_phase_rad: 0.6
       deadband_rad: 0.02
       gain_speed_up: 5.0
-      gain_slow_down: 10.3
-      min_frequency_steps_s: 0.0
-      max_frequency_steps_s: 3.2
+      gain_slow_down: 4.0        # paper's xs1 10.3 overshoots the kid: it rebounds and tips over
+                                 # the other foot (S4, tests/integration/test_feedback.cpp)
+      min_frequency_steps_s: 1.0   # never hold a step: tipped out over the edge of the support
+      max_frequency_steps_s: 3.2   # foot, a frozen phase only keeps the swing foot in the air
     virtual_slope:               # §V-E
       enabled: true
       min_angle_rad: 0.04

@@ -4,13 +4,16 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "log_reader.hpp"
@@ -91,6 +94,37 @@ inline GroupRun runGroup(const std::string& name, const std::string& scenario,
     run.exit_code =
         shell(launchCommand(run, scenario, sets, group) + " > " + run.launcherLog() + " 2>&1");
     return run;
+}
+
+// config/processes.yaml with some keys set, written to <build>/test-runs/<name>.processes.yaml;
+// returns the path (for --set CONFIG=...). Each override is a dotted key path and a YAML value,
+// e.g. {"walking_control.feedback.timing.enabled", "false"} or {"...gains", "{p_sag: 1}"}. Every
+// section of the path but the last key must exist (a misspelt path fails instead of being
+// ignored by the test and then rejected by the process).
+using ConfigOverrides = std::vector<std::pair<std::string, std::string>>;
+inline std::string writeConfig(const std::string& name, const ConfigOverrides& overrides) {
+    YAML::Node root = YAML::LoadFile(sourceDir() + "/config/processes.yaml");
+    for (const auto& [path, value] : overrides) {
+        std::vector<std::string> keys;
+        std::stringstream ss(path);
+        for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
+        // yaml-cpp's operator[] on a non-const node returns a handle into the tree; walk by
+        // reassigning handles (a Node copy shares the same underlying node).
+        std::vector<YAML::Node> chain{root};
+        for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+            YAML::Node next = chain.back()[keys[i]];
+            if (!next.IsMap())
+                throw std::runtime_error("writeConfig: processes.yaml has no section '" +
+                                         keys[i] + "' on the path " + path);
+            chain.push_back(next);
+        }
+        chain.back()[keys.back()] = YAML::Load(value);
+    }
+    const std::string dir = std::string(STRIDE_BINARY_DIR) + "/test-runs";
+    std::filesystem::create_directories(dir);
+    const std::string out = dir + "/" + name + ".processes.yaml";
+    std::ofstream(out) << YAML::Dump(root) << "\n";
+    return out;
 }
 
 // Runs tools/plot/stride-plot.sh on a run folder and checks that each named plot was drawn

@@ -288,6 +288,46 @@ else
     skip gait "channel GAIT_STATE absent"
 fi
 
+# --- 5b. fused angle feedback (fused-angle paper Fig. 5 style) ---------------------------------
+# Only when the gait ran its feedback pipeline (GAIT_STATE then carries the activations).
+if export_ch GAIT_STATE && [[ -n "$(col "$csv/GAIT_STATE.csv" "action_value[0]")" ]]; then
+    f="$csv/GAIT_STATE.csv"; u=$(col "$f" utime); n=$(every "$f")
+    # "column title" of each corrective action whose activation is ever nonzero.
+    act_plot=""
+    while read -r c title; do
+        act_plot+="${act_plot:+, }'$f' every $n::1 using ((\$$u-t0)/1e6):$c with lines title '$title'"
+    done < <(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) {
+                          if ($i ~ /^action_value\[/) val[substr($i, 14, length($i) - 14)] = i
+                          if ($i ~ /^action_name\[/) nam[substr($i, 13, length($i) - 13)] = i }
+                        next }
+        NR == 2 { for (k in nam) { t = $(nam[k]); gsub(/"/, "", t); title[k] = t } }
+        { for (k in val) if ($(val[k]) != "" && $(val[k]) + 0 != 0) used[k] = 1 }
+        END { for (k in used) print val[k], title[k] }' "$f" | sort -n)
+    [[ -n "$act_plot" ]] || act_plot="'$f' every $n::1 using ((\$$u-t0)/1e6):(0) with lines title 'no activation (K_a zero or disabled)'"
+    run_gnuplot feedback 1200,1000 <<EOF
+set multiplot layout 4,1 title 'Fused angle feedback (GAIT_STATE)'
+set ylabel 'deviation [rad]'
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "fused_dev_rad[1]") with lines title 'd_theta (pitch)', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "fused_dev_rad[0]") with lines title 'd_phi (roll)'
+set ylabel 'feedback e'
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "p_feed[1]") with lines title 'e_P sag', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "d_feed[1]") with lines title 'e_D sag', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "i_feed[1]") with lines title 'e_I sag', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "p_feed[0]") with lines title 'e_P lat', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "d_feed[0]") with lines title 'e_D lat', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "i_feed[0]") with lines title 'e_I lat'
+set ylabel 'activation u_a'
+plot $act_plot
+set ylabel 'timing [Hz], slope [m]'
+set xlabel 't [s]'
+plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" timing_freq_delta_hz) with lines title 'timing feedback delta f', \
+     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" virtual_slope_rad) with lines title 'virtual slope height gradient [m]'
+unset multiplot
+EOF
+else
+    skip feedback "GAIT_STATE has no feedback activations (walking_control.feedback off)"
+fi
+
 # --- 6. leg joints: command vs position --------------------------------------------------------
 legs=(left_hip_yaw left_hip_roll left_hip_pitch left_knee_pitch left_ankle_pitch left_ankle_roll
       right_hip_yaw right_hip_roll right_hip_pitch right_knee_pitch right_ankle_pitch right_ankle_roll)

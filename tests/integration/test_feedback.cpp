@@ -1,0 +1,223 @@
+// Closed-loop gait (issue 5): the direct fused angle feedback mechanisms of the fused-angle paper
+// §V in the full lockstep simulator with the real group, each shown by an on/off pair of runs
+// that differ only in that mechanism, and the §VI tuning run (excitation -> identified model ->
+// LQR -> PD gains).
+//
+//  - Feedback.S4LateralPushTimingOnOff: walking on the spot, a 0.1 s push to the right in the
+//    middle of the right support phase (the robot tips out over its support foot): with timing
+//    feedback (eq. 15-17) the step is held until the robot falls back and it recovers; without,
+//    the left foot lifts on schedule and it falls.
+//  - Feedback.TuningIdentifiesTheSagittalModel: walking on the spot with a multisine on the
+//    sagittal hip angle activation (feedback.excitation), stride-tune-fit identifies u -> d_theta
+//    (eq. 18) and designs LQR / PD gains (eq. 23-24).
+//  - Feedback.PushTable (STRIDE_FEEDBACK_PUSH_TABLE=1, ~25 min: run the binary itself,
+//    `tools/netns/stride-netns build/bin/integration_test_feedback
+//    --gtest_filter=Feedback.PushTable`): bisection of the largest survivable 0.1 s push while
+//    walking on the spot, per direction, feedback on vs off.
+
+#include <gtest/gtest.h>
+
+#include <stride/gait_state_t.hpp>
+#include <stride/sim_truth_t.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "harness.hpp"
+
+using namespace stride::testing;
+
+namespace {
+
+constexpr double kPushDuration_s = 0.1;
+
+std::string runDir() {
+    return std::string(STRIDE_BINARY_DIR) + "/test-runs";
+}
+
+// Feedback on, with every corrective action, the timing feedback and the virtual slope switched
+// as given (the rest of the shipped feedback configuration as it is).
+ConfigOverrides feedbackWith(bool actions, bool timing, bool virtual_slope) {
+    return {{"walking_control.feedback.enabled", "true"},
+            {"walking_control.feedback.actions.enabled", actions ? "true" : "false"},
+            {"walking_control.feedback.timing.enabled", timing ? "true" : "false"},
+            {"walking_control.feedback.virtual_slope.enabled", virtual_slope ? "true" : "false"}};
+}
+
+struct Trial {
+    bool fell = false;
+    double fall_time_s = 0.0;
+    std::string dir;
+};
+
+// Runs the group on a scenario given by its events (YAML flow mappings) and reports whether
+// SIM_TRUTH ever said fallen.
+Trial runTrial(const std::string& name, double duration_s, const std::vector<std::string>& events,
+               const ConfigOverrides& config) {
+    const std::string scen = runDir() + "/" + name + ".scenario.yaml";
+    {
+        std::filesystem::create_directories(runDir());
+        std::ofstream f(scen);
+        f << "name: " << name << "\nduration_s: " << duration_s << "\nevents:\n";
+        for (const auto& e : events) f << "  - " << e << "\n";
+    }
+    const auto run = runGroup(name, scen, {"CONFIG=" + writeConfig(name, config)});
+    EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    const LogReader log(run.logPath());
+    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
+    EXPECT_GT(truth.size(), static_cast<std::size_t>(duration_s * 900)) << name;
+    Trial t;
+    t.dir = run.dir;
+    for (const auto& m : truth)
+        if (m.fallen) {
+            t.fell = true;
+            t.fall_time_s = m.utime * 1e-6;
+            break;
+        }
+    if (t.fell)
+        std::printf("  %s: fell at t = %.2f s\n", name.c_str(), t.fall_time_s);
+    else
+        std::printf("  %s: walked on\n", name.c_str());
+    std::fflush(stdout);
+    return t;
+}
+
+std::string pushEvent(double t_s, double fx_n, double fy_n) {
+    char e[160];
+    std::snprintf(e, sizeof e, "{t: %.3f, push: {force_n: [%.3f, %.3f, 0], duration_s: %.2f}}",
+                  t_s, fx_n, fy_n, kPushDuration_s);
+    return e;
+}
+
+// Walking on the spot from t = 2 s; a push of `impulse_ns` along (dir_x, dir_y) at push_t_s.
+// At 2 steps/s the gait is at the same phase at the same time in every run (lockstep): 5.25 s
+// is the middle of a right support phase (mu = pi / 2).
+Trial pushOnTheSpot(const std::string& name, double dir_x, double dir_y, double impulse_ns,
+                    const ConfigOverrides& config, double push_t_s = 5.25) {
+    const double f = impulse_ns / kPushDuration_s;
+    return runTrial(name, 10.0,
+                    {"{t: 2.0, walk: {vx_m_s: 0.0, vy_m_s: 0.0, wz_rad_s: 0.0}}",
+                     pushEvent(push_t_s, dir_x * f, dir_y * f), "{t: 8.5, stop: {}}"},
+                    config);
+}
+
+}  // namespace
+
+TEST(Feedback, S4LateralPushTimingOnOff) {
+    // Only the timing feedback acts (no corrective actions, no virtual slope), so the pair
+    // differs in that mechanism alone.
+    const auto on = pushOnTheSpot("s4_timing_on", 0, -1, 3.0, feedbackWith(false, true, false));
+    const auto off = pushOnTheSpot("s4_timing_off", 0, -1, 3.0, feedbackWith(false, false, false));
+    std::printf("S4: 3 N s push to the right in mid right support, walking on the spot: timing "
+                "feedback on %s, off %s\n",
+                on.fell ? "fell" : "recovered", off.fell ? "fell" : "recovered");
+    EXPECT_FALSE(on.fell);
+    EXPECT_TRUE(off.fell);
+
+    // Fig. 5c-style plot of the recovered run: fused roll, deviation and the timing term.
+    drawAndCheckPlots(on.dir, {"gait", "fused_angles", "feedback"});
+}
+
+namespace {
+// The number after `key` on the first line of `text` containing it (NaN if absent).
+double numberAfter(const std::string& text, const std::string& key) {
+    const auto at = text.find(key);
+    if (at == std::string::npos) return std::nan("");
+    return std::strtod(text.c_str() + at + key.size(), nullptr);
+}
+// Real parts of the poles listed after `key` ("a + bi, a - bi, c  (|p| = ...").
+std::vector<double> poleRealParts(const std::string& text, const std::string& key) {
+    std::vector<double> re;
+    const auto at = text.find(key);
+    if (at == std::string::npos) return re;
+    const auto end = text.find("(|p|", at);
+    std::stringstream list(text.substr(at + key.size(), end - at - key.size()));
+    for (std::string pole; std::getline(list, pole, ',');) re.push_back(std::stod(pole));
+    return re;
+}
+}  // namespace
+
+TEST(Feedback, TuningIdentifiesTheSagittalModel) {
+    // §VI: walk on the spot, the corrective actions off (open loop), a multisine of 0.03 rad peak
+    // on the sagittal hip angle activation (frequencies off the gait's 1 Hz and harmonics,
+    // config/processes.yaml feedback.excitation); ~40 s of data.
+    const auto run = runTrial(
+        "tuning", 47.0,
+        {"{t: 2.0, walk: {vx_m_s: 0.0, vy_m_s: 0.0, wz_rad_s: 0.0}}", "{t: 45.0, stop: {}}"},
+        {{"walking_control.feedback.enabled", "true"},
+         {"walking_control.feedback.actions.enabled", "false"},
+         {"walking_control.feedback.timing.enabled", "false"},
+         {"walking_control.feedback.virtual_slope.enabled", "false"},
+         {"walking_control.feedback.excitation.enabled", "true"},
+         {"walking_control.feedback.excitation.action", "hip_angle_sag"},
+         {"walking_control.feedback.excitation.peak_amplitude", "0.03"}});
+    ASSERT_FALSE(run.fell);
+    const std::string csv = run.dir + "/gait_state.csv", fit = run.dir + "/tune_fit.txt";
+    ASSERT_EQ(shell(binDir() + "/stride-logexport " + run.dir + "/log.lcmlog --channel GAIT_STATE" +
+                    " --out " + csv),
+              0);
+    // action_value[3] = hip_angle_sag (gait::CorrectiveAction order), fused_dev_rad[1] = d_theta.
+    const int rc = shell(binDir() + "/stride-tune-fit --t utime --u 'action_value[3]' --d " +
+                         "'fused_dev_rad[1]' --phase phase_rad --begin 7 --end 44 " + csv + " > " +
+                         fit + " 2>&1");
+    const std::string report = readFile(fit);
+    std::printf("%s", report.c_str());
+    ASSERT_EQ(rc, 0) << report;
+
+    // The hip angle tilts the trunk against it about one to one (a kinematic effect): DC gain
+    // of u -> d_theta negative and near -1; the data explain a good part of d.
+    const double dc = numberAfter(report, "DC gain");
+    EXPECT_LT(dc, -0.5);
+    EXPECT_GT(dc, -2.0);
+    EXPECT_GT(numberAfter(report, "Fit: "), 20.0);
+    // The designed PD gains act in the gait's sense (positive D: damping) and the closed loop
+    // they give is stable.
+    EXPECT_GT(numberAfter(report, "g_D = "), 0.0);
+    const auto re = poleRealParts(report, "closed-loop poles with these PD gains:");
+    ASSERT_EQ(re.size(), 2u) << report;
+    for (double r : re) EXPECT_LT(r, 0.0);
+}
+
+TEST(Feedback, PushTable) {
+    if (std::getenv("STRIDE_FEEDBACK_PUSH_TABLE") == nullptr)
+        GTEST_SKIP() << "set STRIDE_FEEDBACK_PUSH_TABLE=1";
+    struct Dir {
+        const char* name;
+        double x, y;
+    };
+    const Dir dirs[] = {{"forward", 1, 0}, {"backward", -1, 0}, {"left", 0, 1}, {"right", 0, -1}};
+    std::ostringstream table;
+    table << "Largest survivable 0.1 s push while walking on the spot (t = 5.25 s, mid right "
+             "support; bisection to 0.125 N s)\n"
+          << "direction   feedback on   off        on/off\n";
+    const char* only = std::getenv("STRIDE_FEEDBACK_PUSH_DIRS");
+    for (const auto& d : dirs) {
+        if (only && std::string(only).find(d.name) == std::string::npos) continue;
+        double best[2] = {0, 0};
+        for (int on = 1; on >= 0; --on) {
+            const ConfigOverrides cfg =
+                on ? feedbackWith(true, true, true)
+                   : ConfigOverrides{{"walking_control.feedback.enabled", "false"}};
+            double lo = 0.0, hi = 8.0;  // N s; 8 N s knocks the 6.4 kg robot over either way
+            while (hi - lo > 0.125) {
+                const double mid = 0.5 * (lo + hi);
+                char name[96];
+                std::snprintf(name, sizeof name, "fbpush_%s_%s_%.3f", on ? "on" : "off", d.name,
+                              mid);
+                (pushOnTheSpot(name, d.x, d.y, mid, cfg).fell ? hi : lo) = mid;
+            }
+            best[on] = lo;
+        }
+        char row[160];
+        std::snprintf(row, sizeof row, "%-10s  %6.2f N s    %6.2f N s   %5.2f\n", d.name, best[1],
+                      best[0], best[0] > 0 ? best[1] / best[0] : 0.0);
+        table << row;
+        std::printf("%s", row);
+    }
+    std::printf("\n%s", table.str().c_str());
+    std::ofstream(runDir() + "/feedback_push_table.txt") << table.str();
+}
