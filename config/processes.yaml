@@ -164,10 +164,12 @@ walking_control:
       decay_after_s: 20.0
     actions:                     # K_a (eq. 9): nonzero entries by action and term of e (eq. 8)
       enabled: true
-      gains:
-        arm_angle_sag: {p_sag: 2.1, d_sag: 2.4}
-        com_shift_lat: {i_lat: 0.05}
-        com_shift_sag: {i_sag: 0.05}
+      gains:                     # §VI tuning (Feedback.TuningIdentifiesTheSagittalModel): LQR
+                                 # -> g_P 0.038, g_D 0.142 s on d_theta; d_sag = g_D / derivative
+                                 # gain_sag 0.2. The paper's arm angle (2.1 / 2.4) barely moves
+                                 # the kid's pitch (light arms: 2 % fit) and destabilised fast
+                                 # walking.
+        hip_angle_sag: {p_sag: 0.04, d_sag: 0.7}
       disabled: []               # e.g. [support_foot_angle_lat]
     support_fade:
       double_support_phase_rad: 0.6
@@ -183,8 +185,8 @@ walking_control:
                                  # the other foot (S4, tests/integration/test_feedback.cpp)
       min_frequency_steps_s: 1.0   # never hold a step: tipped out over the edge of the support
       max_frequency_steps_s: 3.2   # foot, a frozen phase only keeps the swing foot in the air
-    virtual_slope:               # §V-E
-      enabled: true
+    virtual_slope:               # §V-E; off: in S5 (continuous forward push) the kid topples
+      enabled: false             # over its fixed step length, not on early foot strikes
       min_angle_rad: 0.04
       gain_ascending_m_per_rad: 0.08
       gain_descending_m_per_rad: 0.08

@@ -7,9 +7,13 @@
 //    middle of the right support phase (the robot tips out over its support foot): with timing
 //    feedback (eq. 15-17) the step is held until the robot falls back and it recovers; without,
 //    the left foot lifts on schedule and it falls.
+//  - Feedback.S3FloorStepDownPdOnOff: walking forward down an unexpected 1.5 cm floor step:
+//    with the P and D fused pitch feedback it walks on, open loop it falls.
 //  - Feedback.TuningIdentifiesTheSagittalModel: walking on the spot with a multisine on the
 //    sagittal hip angle activation (feedback.excitation), stride-tune-fit identifies u -> d_theta
 //    (eq. 18) and designs LQR / PD gains (eq. 23-24).
+//  - Feedback.ClosedLoopForwardSpeed: 60 s at the full forward command with longer steps; the
+//    closed loop keeps walking at >= 0.21 m/s (the paper's figure), the open loop is reported.
 //  - Feedback.PushTable (STRIDE_FEEDBACK_PUSH_TABLE=1, ~25 min: run the binary itself,
 //    `tools/netns/stride-netns build/bin/integration_test_feedback
 //    --gtest_filter=Feedback.PushTable`): bisection of the largest survivable 0.1 s push while
@@ -122,6 +126,27 @@ TEST(Feedback, S4LateralPushTimingOnOff) {
     drawAndCheckPlots(on.dir, {"gait", "fused_angles", "feedback"});
 }
 
+TEST(Feedback, S3FloorStepDownPdOnOff) {
+    // Walking forward at 0.15 m/s onto a floor 1.5 cm lower from x = 0.4 m (the robot does not
+    // know): the late touchdown pitches it forward. With the P and D fused pitch feedback (the
+    // tuned sagittal hip angle; timing feedback off, so the pair differs in P+D alone) it walks
+    // on; open loop it falls.
+    const std::vector<std::string> events = {
+        "{t: 0.0, terrain: {step_height_m: -0.015, step_x_m: 0.4}}",
+        "{t: 2.0, walk: {vx_m_s: 0.15, vy_m_s: 0.0, wz_rad_s: 0.0}}", "{t: 12.0, stop: {}}"};
+    const auto on = runTrial("s3_pd_on", 14.0, events,
+                             {{"walking_control.feedback.enabled", "true"},
+                              {"walking_control.feedback.timing.enabled", "false"}});
+    const auto off =
+        runTrial("s3_pd_off", 14.0, events, {{"walking_control.feedback.enabled", "false"}});
+    std::printf("S3: 1.5 cm step down while walking forward at 0.15 m/s: P+D feedback on %s, off "
+                "%s\n",
+                on.fell ? "fell" : "walked on", off.fell ? "fell" : "walked on");
+    EXPECT_FALSE(on.fell);
+    EXPECT_TRUE(off.fell);
+    drawAndCheckPlots(on.dir, {"feedback", "fused_angles", "footsteps"});
+}
+
 namespace {
 // The number after `key` on the first line of `text` containing it (NaN if absent).
 double numberAfter(const std::string& text, const std::string& key) {
@@ -182,6 +207,63 @@ TEST(Feedback, TuningIdentifiesTheSagittalModel) {
     for (double r : re) EXPECT_LT(r, 0.0);
 }
 
+namespace {
+struct WalkSpeed {
+    double path_m_s = 0.0;     ///< distance travelled / time
+    double forward_m_s = 0.0;  ///< displacement along the trunk's heading / time
+};
+// Speed of the trunk over [t0_s, t1_s] from SIM_TRUTH, forward in the heading frame (fused yaw
+// of the trunk, sampled every 1 s: one gait cycle, so the lateral sway cancels).
+WalkSpeed walkSpeed(const std::string& run_dir, double t0_s, double t1_s) {
+    const LogReader log(run_dir + "/log.lcmlog");
+    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
+    WalkSpeed w;
+    const stride::sim_truth_t* prev = nullptr;
+    double path = 0.0, forward = 0.0, t_prev = 0.0;
+    for (const auto& m : truth) {
+        const double t = m.utime * 1e-6;
+        if (t < t0_s || t > t1_s || (prev && t - t_prev < 1.0 - 1e-9)) continue;
+        if (prev) {
+            const double dx = m.base_pos_m[0] - prev->base_pos_m[0];
+            const double dy = m.base_pos_m[1] - prev->base_pos_m[1];
+            const double yaw = 2 * std::atan2(prev->base_quat_wxyz[3], prev->base_quat_wxyz[0]);
+            path += std::hypot(dx, dy);
+            forward += dx * std::cos(yaw) + dy * std::sin(yaw);
+        }
+        prev = &m;
+        t_prev = t;
+    }
+    w.path_m_s = path / (t1_s - t0_s);
+    w.forward_m_s = forward / (t1_s - t0_s);
+    return w;
+}
+}  // namespace
+
+TEST(Feedback, ClosedLoopForwardSpeed) {
+    // 60 s at the gait's full forward command (v_g.x = 1) with longer steps than the shipped
+    // gait (sagittal swing gradient 0.17 instead of 0.15 rad per unit command): the closed loop
+    // (the shipped feedback: tuned sagittal hip angle PD, timing feedback) keeps walking; open
+    // loop the same gait is printed for comparison (it fell at 56 s when this was written).
+    const std::vector<std::string> events = {
+        "{t: 2.0, walk: {vx_m_s: 1.0, vy_m_s: 0.0, wz_rad_s: 0.0}}", "{t: 62.0, stop: {}}"};
+    const std::pair<std::string, std::string> longer_steps = {
+        "walking_control.cpg.sag_swing_grad_fwd_rad", "0.17"};
+    const auto on = runTrial("fast_closed_loop", 66.0, events,
+                             {{"walking_control.feedback.enabled", "true"}, longer_steps});
+    const auto off = runTrial("fast_open_loop", 66.0, events,
+                              {{"walking_control.feedback.enabled", "false"}, longer_steps});
+    const auto v_on = walkSpeed(on.dir, 32.0, 62.0);
+    const auto v_off = walkSpeed(off.dir, 32.0, off.fell ? std::min(62.0, off.fall_time_s) : 62.0);
+    std::printf("60 s at v_g.x = 1, steps 0.17 rad per unit command, speed over the last 30 s:\n"
+                "  closed loop: %s, path %.3f m/s, forward %.3f m/s\n"
+                "  open loop:   %s, path %.3f m/s, forward %.3f m/s (until the fall)\n",
+                on.fell ? "fell" : "walked on", v_on.path_m_s, v_on.forward_m_s,
+                off.fell ? "fell" : "walked on", v_off.path_m_s, v_off.forward_m_s);
+    EXPECT_FALSE(on.fell);
+    EXPECT_GE(v_on.path_m_s, 0.21);  // the paper's closed-loop figure
+    drawAndCheckPlots(on.dir, {"feedback", "footsteps"});
+}
+
 TEST(Feedback, PushTable) {
     if (std::getenv("STRIDE_FEEDBACK_PUSH_TABLE") == nullptr)
         GTEST_SKIP() << "set STRIDE_FEEDBACK_PUSH_TABLE=1";
@@ -199,9 +281,8 @@ TEST(Feedback, PushTable) {
         if (only && std::string(only).find(d.name) == std::string::npos) continue;
         double best[2] = {0, 0};
         for (int on = 1; on >= 0; --on) {
-            const ConfigOverrides cfg =
-                on ? feedbackWith(true, true, true)
-                   : ConfigOverrides{{"walking_control.feedback.enabled", "false"}};
+            const ConfigOverrides cfg = {
+                {"walking_control.feedback.enabled", on ? "true" : "false"}};  // as shipped
             double lo = 0.0, hi = 8.0;  // N s; 8 N s knocks the 6.4 kg robot over either way
             while (hi - lo > 0.125) {
                 const double mid = 0.5 * (lo + hi);
