@@ -140,6 +140,7 @@ walking_control:
       pitch_offset_rad: 0.0
       pitch_magnitude_rad: 0.0
       pitch_phase_rad: 0.0
+      include_gait_lean: true    # the CPG's commanded forward / backward lean is expected
     proportional:                # mean filter, smooth deadband (eq. 11), gain -> e_P
       enabled: true
       mean_filter_s: 0.1
@@ -165,11 +166,13 @@ walking_control:
     actions:                     # K_a (eq. 9): nonzero entries by action and term of e (eq. 8)
       enabled: true
       gains:                     # §VI tuning (Feedback.TuningIdentifiesTheSagittalModel): LQR
-                                 # -> g_P 0.038, g_D 0.142 s on d_theta; d_sag = g_D / derivative
-                                 # gain_sag 0.2. The paper's arm angle (2.1 / 2.4) barely moves
-                                 # the kid's pitch (light arms: 2 % fit) and destabilised fast
-                                 # walking.
-        hip_angle_sag: {p_sag: 0.04, d_sag: 0.7}
+                                 # g_P 0.038, g_D 0.142 s on d_theta (= p_sag 0.04, d_sag 0.7, as
+                                 # e_D carries derivative.gain_sag 0.2), then by hand, as the
+                                 # paper advises, more D and P: at the LQR gains the 1.5 cm step
+                                 # down (S3) was marginal. The paper's arm angle (2.1 / 2.4)
+                                 # barely moves the kid's pitch (light arms: 2 % fit) and
+                                 # destabilised fast walking.
+        hip_angle_sag: {p_sag: 0.2, d_sag: 1.4}
       disabled: []               # e.g. [support_foot_angle_lat]
     support_fade:
       double_support_phase_rad: 0.6

@@ -25,6 +25,7 @@ gait::FusedAngleFeedbackParams feedbackParams(const common::Config& f) {
     l.pitch_offset_rad = rd(lc, "pitch_offset_rad", l.pitch_offset_rad, -0.5, 0.5);
     l.pitch_magnitude_rad = rd(lc, "pitch_magnitude_rad", l.pitch_magnitude_rad, 0.0, 0.5);
     l.pitch_phase_rad = rd(lc, "pitch_phase_rad", l.pitch_phase_rad, -7.0, 7.0);
+    l.include_gait_lean = lc.get<bool>("include_gait_lean", l.include_gait_lean);
 
     const auto pc = f.optionalSection("proportional");  // eq. (11)
     auto& P = p.proportional;

@@ -277,6 +277,7 @@ int main(int argc, char** argv) {
                 in.nominal_frequency_steps_s = cpg_params.frequency_steps_s;
                 in.walking = cpg.output().walking;
                 in.steady_walking = cpg.output().state == gait::CpgState::Walking;
+                in.gait_lean_pitch_rad = cpg.output().lean_pitch_rad;
                 const auto& o = feedback.update(in);
                 fb.offsets = o.pose_offsets;
                 fb.support_fade_left = o.support_fade_left;

@@ -248,6 +248,7 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
     out_.walking = state_ != CpgState::Standing;
     out_.gcv = gcv;
     out_.state = state_;
+    out_.lean_pitch_rad = lean_y;
     return out_;
 }
 

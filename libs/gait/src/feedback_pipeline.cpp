@@ -16,6 +16,7 @@ FusedAngleFeedback::FusedAngleFeedback(const FusedAngleFeedbackParams& p, double
 const FusedAngleFeedbackOutput& FusedAngleFeedback::update(const FusedAngleFeedbackInput& in) {
     const double mu = in.gait_phase_rad;
     out_.deviation = limit_cycle_.deviation(in.fused_roll_rad, in.fused_pitch_rad, mu);
+    if (p_.limit_cycle.include_gait_lean) out_.deviation.pitch_rad -= in.gait_lean_pitch_rad;
     out_.e.p = proportional_.update(out_.deviation);
     out_.e.d = derivative_.update(out_.deviation, in.t_s, in.derivative_weight);
     out_.e.i = integral_.update(out_.deviation, in.dt_s, in.walking);

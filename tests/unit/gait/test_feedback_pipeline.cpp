@@ -53,3 +53,35 @@ TEST(FusedAngleFeedbackPipeline, EverythingDisabledIsExactlyZero) {
         EXPECT_EQ(o.virtual_slope.height_gradient_m, 0.0);
     }
 }
+
+// The gait's commanded lean is part of the expected pitch: leaning exactly as commanded is no
+// deviation (nothing for the integrator to wind up on), and the flag restores the paper's form.
+TEST(FusedAngleFeedbackPipeline, CommandedGaitLeanIsExpected) {
+    for (const bool include : {true, false}) {
+        FusedAngleFeedbackParams p;
+        p.limit_cycle.include_gait_lean = include;
+        FusedAngleFeedback fb(p, 0.005);
+        FusedAngleFeedbackInput in;
+        in.dt_s = 0.005;
+        in.nominal_frequency_steps_s = 2.0;
+        in.gcv_x = 0.75;
+        in.gait_lean_pitch_rad = 0.03;
+        for (int k = 0; k < 400; ++k) {
+            in.t_s = 0.005 * k;
+            in.gait_phase_rad = std::remainder(k * 0.005 * std::numbers::pi * 2.0,
+                                               2 * std::numbers::pi);
+            in.fused_roll_rad = ExpectedLimitCycle(p.limit_cycle).expectedRoll(in.gait_phase_rad);
+            in.fused_pitch_rad =
+                ExpectedLimitCycle(p.limit_cycle).expectedPitch(in.gait_phase_rad) + 0.03;
+            fb.update(in);
+        }
+        const auto& o = fb.output();
+        if (include) {
+            EXPECT_NEAR(o.deviation.pitch_rad, 0.0, 1e-15);
+            EXPECT_EQ(o.e.i.sag, 0.0);
+        } else {
+            EXPECT_NEAR(o.deviation.pitch_rad, 0.03, 1e-15);
+            EXPECT_GT(o.e.i.sag, 0.0);
+        }
+    }
+}

@@ -120,6 +120,9 @@ struct CpgOutput {
     int support_foot = 0;  ///< 0 left, 1 right (the leg with the larger support weight)
     GaitCommand gcv;       ///< limited gait command
     CpgState state = CpgState::Standing;
+    /// The intended sagittal trunk lean (rad, forward > 0) applied at the hips: velocity and
+    /// acceleration leaning. The trunk's fused pitch follows it.
+    double lean_pitch_rad = 0.0;
 };
 
 class Cpg {

@@ -20,6 +20,10 @@ struct LimitCycleParams {
     double pitch_offset_rad = 0.0;
     double pitch_magnitude_rad = 0.0;
     double pitch_phase_rad = 0.0;
+    /// Add the gait's own intended sagittal lean (CpgOutput::lean_pitch_rad: forward when
+    /// walking forward) to the expected pitch: a commanded lean is not a disturbance, and the
+    /// integral feedback would otherwise wind up against it.
+    bool include_gait_lean = true;
 };
 
 class ExpectedLimitCycle {

@@ -39,6 +39,7 @@ struct FusedAngleFeedbackInput {
     bool walking = true;             ///< whether the gait applies the actions (integral freeze)
     double derivative_weight = 1.0;  ///< WLBF confidence of this sample
     bool steady_walking = false;     ///< blended-in gait (runs the excitation clock)
+    double gait_lean_pitch_rad = 0.0;  ///< CpgOutput::lean_pitch_rad (LimitCycleParams)
 };
 
 struct FusedAngleFeedbackOutput {
