@@ -172,7 +172,7 @@ walking_control:
                                  # down (S3) was marginal. The paper's arm angle (2.1 / 2.4)
                                  # barely moves the kid's pitch (light arms: 2 % fit) and
                                  # destabilised fast walking.
-        hip_angle_sag: {p_sag: 0.2, d_sag: 1.4}
+        hip_angle_sag: {p_sag: 0.2, d_sag: 1.4, i_sag: 0.2}   # I: a steady pitch error
       disabled: []               # e.g. [support_foot_angle_lat]
     support_fade:
       double_support_phase_rad: 0.6

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -114,8 +115,8 @@ inline std::string writeConfig(const std::string& name, const ConfigOverrides& o
         for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
             YAML::Node next = chain.back()[keys[i]];
             if (!next.IsMap())
-                throw std::runtime_error("writeConfig: processes.yaml has no section '" +
-                                         keys[i] + "' on the path " + path);
+                throw std::runtime_error("writeConfig: processes.yaml has no section '" + keys[i] +
+                                         "' on the path " + path);
             chain.push_back(next);
         }
         chain.back()[keys.back()] = YAML::Load(value);
@@ -125,6 +126,49 @@ inline std::string writeConfig(const std::string& name, const ConfigOverrides& o
     const std::string out = dir + "/" + name + ".processes.yaml";
     std::ofstream(out) << YAML::Dump(root) << "\n";
     return out;
+}
+
+// Push-impulse table: for each horizontal direction (forward, backward, left, right) the largest
+// push impulse (N s) that `survives(on, dir_x, dir_y, impulse_ns)` survives with the mechanism
+// under test on and off, by bisection on [0, 8] N s (8 N s knocks the 6.4 kg robot over either
+// way) to 0.125 N s. Environment variable `dirs_env`, if set, picks directions by name. The table
+// (with the on/off ratios) is printed and written to <build>/test-runs/<file_name>.
+inline void pushImpulseTable(const std::string& title, const std::string& mechanism,
+                             const char* dirs_env, const std::string& file_name,
+                             const std::function<bool(bool, double, double, double)>& survives) {
+    struct Dir {
+        const char* name;
+        double x, y;
+    };
+    const Dir dirs[] = {{"forward", 1, 0}, {"backward", -1, 0}, {"left", 0, 1}, {"right", 0, -1}};
+    std::ostringstream table;
+    char head[160];
+    std::snprintf(head, sizeof head, "%-10s  %-14s  %-9s  on/off\n", "direction",
+                  (mechanism + " on").c_str(), "off");
+    table << title << " (bisection to 0.125 N s)\n" << head;
+    const char* only = std::getenv(dirs_env);
+    for (const auto& d : dirs) {
+        if (only && std::string(only).find(d.name) == std::string::npos) continue;
+        double best[2] = {0, 0};
+        for (int on = 1; on >= 0; --on) {
+            double lo = 0.0, hi = 8.0;
+            while (hi - lo > 0.125) {
+                const double mid = 0.5 * (lo + hi);
+                (survives(on == 1, d.x, d.y, mid) ? lo : hi) = mid;
+            }
+            best[on] = lo;
+        }
+        char row[160];
+        std::snprintf(row, sizeof row, "%-10s  %6.2f N s      %6.2f N s  %5.2f\n", d.name, best[1],
+                      best[0], best[0] > 0 ? best[1] / best[0] : 0.0);
+        table << row;
+        std::printf("%s", row);
+        std::fflush(stdout);
+    }
+    std::printf("\n%s", table.str().c_str());
+    const std::string dir = std::string(STRIDE_BINARY_DIR) + "/test-runs";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/" + file_name) << table.str();
 }
 
 // Runs tools/plot/stride-plot.sh on a run folder and checks that each named plot was drawn

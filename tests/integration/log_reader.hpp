@@ -17,7 +17,7 @@ struct LogEvent {
 };
 
 class LogReader {
-public:
+  public:
     explicit LogReader(const std::string& path) {
         lcm::LogFile log(path, "r");
         if (!log.good()) throw std::runtime_error(path + ": cannot open log");
@@ -66,7 +66,7 @@ public:
         return 1e6 * static_cast<double>(n) / static_cast<double>(t1_us - t0_us);
     }
 
-private:
+  private:
     std::map<std::string, std::vector<LogEvent>> channels_;
 };
 

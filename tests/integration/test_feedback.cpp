@@ -9,6 +9,8 @@
 //    the left foot lifts on schedule and it falls.
 //  - Feedback.S3FloorStepDownPdOnOff: walking forward down an unexpected 1.5 cm floor step:
 //    with the P and D fused pitch feedback it walks on, open loop it falls.
+//  - Feedback.IntegralRejectsASteadyPitchError: a steady forward push walking on the spot:
+//    P+D leave a pitch error, with the integral term it is rejected within a few seconds.
 //  - Feedback.TuningIdentifiesTheSagittalModel: walking on the spot with a multisine on the
 //    sagittal hip angle activation (feedback.excitation), stride-tune-fit identifies u -> d_theta
 //    (eq. 18) and designs LQR / PD gains (eq. 23-24).
@@ -92,8 +94,8 @@ Trial runTrial(const std::string& name, double duration_s, const std::vector<std
 
 std::string pushEvent(double t_s, double fx_n, double fy_n) {
     char e[160];
-    std::snprintf(e, sizeof e, "{t: %.3f, push: {force_n: [%.3f, %.3f, 0], duration_s: %.2f}}",
-                  t_s, fx_n, fy_n, kPushDuration_s);
+    std::snprintf(e, sizeof e, "{t: %.3f, push: {force_n: [%.3f, %.3f, 0], duration_s: %.2f}}", t_s,
+                  fx_n, fy_n, kPushDuration_s);
     return e;
 }
 
@@ -116,9 +118,10 @@ TEST(Feedback, S4LateralPushTimingOnOff) {
     // differs in that mechanism alone.
     const auto on = pushOnTheSpot("s4_timing_on", 0, -1, 3.0, feedbackWith(false, true, false));
     const auto off = pushOnTheSpot("s4_timing_off", 0, -1, 3.0, feedbackWith(false, false, false));
-    std::printf("S4: 3 N s push to the right in mid right support, walking on the spot: timing "
-                "feedback on %s, off %s\n",
-                on.fell ? "fell" : "recovered", off.fell ? "fell" : "recovered");
+    std::printf(
+        "S4: 3 N s push to the right in mid right support, walking on the spot: timing "
+        "feedback on %s, off %s\n",
+        on.fell ? "fell" : "recovered", off.fell ? "fell" : "recovered");
     EXPECT_FALSE(on.fell);
     EXPECT_TRUE(off.fell);
 
@@ -139,12 +142,57 @@ TEST(Feedback, S3FloorStepDownPdOnOff) {
                               {"walking_control.feedback.timing.enabled", "false"}});
     const auto off =
         runTrial("s3_pd_off", 14.0, events, {{"walking_control.feedback.enabled", "false"}});
-    std::printf("S3: 1.5 cm step down while walking forward at 0.15 m/s: P+D feedback on %s, off "
-                "%s\n",
-                on.fell ? "fell" : "walked on", off.fell ? "fell" : "walked on");
+    std::printf(
+        "S3: 1.5 cm step down while walking forward at 0.15 m/s: P+D feedback on %s, off "
+        "%s\n",
+        on.fell ? "fell" : "walked on", off.fell ? "fell" : "walked on");
     EXPECT_FALSE(on.fell);
     EXPECT_TRUE(off.fell);
     drawAndCheckPlots(on.dir, {"feedback", "fused_angles", "footsteps"});
+}
+
+namespace {
+// Mean fused pitch deviation d_theta (GAIT_STATE) over [t0_s, t1_s].
+double meanPitchDeviation(const std::string& run_dir, double t0_s, double t1_s) {
+    const LogReader log(run_dir + "/log.lcmlog");
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& g : log.decode<stride::gait_state_t>("GAIT_STATE")) {
+        const double t = g.utime * 1e-6;
+        if (t < t0_s || t > t1_s) continue;
+        sum += g.fused_dev_rad[1];
+        ++n;
+    }
+    return n ? sum / n : std::nan("");
+}
+}  // namespace
+
+TEST(Feedback, IntegralRejectsASteadyPitchError) {
+    // Walking on the spot, pushed forward with a steady 3 N from t = 4 s: P and D (inside its
+    // deadband) leave a steady forward pitch error; the integral term (EW integrator, eq. 12-14,
+    // on the sagittal hip angle) takes it out within a few seconds.
+    const std::vector<std::string> events = {
+        "{t: 2.0, walk: {vx_m_s: 0.0, vy_m_s: 0.0, wz_rad_s: 0.0}}",
+        "{t: 4.0, push: {force_n: [3.0, 0, 0], duration_s: 20.0}}", "{t: 24.0, stop: {}}"};
+    const auto pd = runTrial(
+        "integral_off", 26.0, events,
+        {{"walking_control.feedback.enabled", "true"},
+         {"walking_control.feedback.actions.gains", "{hip_angle_sag: {p_sag: 0.2, d_sag: 1.4}}"}});
+    const auto pdi =
+        runTrial("integral_on", 26.0, events, {{"walking_control.feedback.enabled", "true"}});
+    ASSERT_FALSE(pd.fell);
+    ASSERT_FALSE(pdi.fell);
+    std::printf(
+        "Steady 3 N forward push from t = 4 s, mean d_theta per 2 s (rad):\n  t     P+D      "
+        "P+D+I\n");
+    for (double t = 2.0; t < 24.0; t += 2.0)
+        std::printf("  %4.0f  %+.4f  %+.4f\n", t, meanPitchDeviation(pd.dir, t, t + 2.0),
+                    meanPitchDeviation(pdi.dir, t, t + 2.0));
+    const double late_pd = meanPitchDeviation(pd.dir, 12.0, 24.0);
+    const double late_pdi = meanPitchDeviation(pdi.dir, 12.0, 24.0);
+    EXPECT_GT(late_pd, 0.02);            // P+D: a steady error remains
+    EXPECT_LT(late_pdi, 0.5 * late_pd);  // P+D+I: most of it rejected
+    EXPECT_LT(meanPitchDeviation(pdi.dir, 10.0, 12.0), 0.5 * late_pd);  // within ~6 s
 }
 
 namespace {
@@ -254,11 +302,12 @@ TEST(Feedback, ClosedLoopForwardSpeed) {
                               {{"walking_control.feedback.enabled", "false"}, longer_steps});
     const auto v_on = walkSpeed(on.dir, 32.0, 62.0);
     const auto v_off = walkSpeed(off.dir, 32.0, off.fell ? std::min(62.0, off.fall_time_s) : 62.0);
-    std::printf("60 s at v_g.x = 1, steps 0.17 rad per unit command, speed over the last 30 s:\n"
-                "  closed loop: %s, path %.3f m/s, forward %.3f m/s\n"
-                "  open loop:   %s, path %.3f m/s, forward %.3f m/s (until the fall)\n",
-                on.fell ? "fell" : "walked on", v_on.path_m_s, v_on.forward_m_s,
-                off.fell ? "fell" : "walked on", v_off.path_m_s, v_off.forward_m_s);
+    std::printf(
+        "60 s at v_g.x = 1, steps 0.17 rad per unit command, speed over the last 30 s:\n"
+        "  closed loop: %s, path %.3f m/s, forward %.3f m/s\n"
+        "  open loop:   %s, path %.3f m/s, forward %.3f m/s (until the fall)\n",
+        on.fell ? "fell" : "walked on", v_on.path_m_s, v_on.forward_m_s,
+        off.fell ? "fell" : "walked on", v_off.path_m_s, v_off.forward_m_s);
     EXPECT_FALSE(on.fell);
     EXPECT_GE(v_on.path_m_s, 0.21);  // the paper's closed-loop figure
     drawAndCheckPlots(on.dir, {"feedback", "footsteps"});
@@ -267,38 +316,16 @@ TEST(Feedback, ClosedLoopForwardSpeed) {
 TEST(Feedback, PushTable) {
     if (std::getenv("STRIDE_FEEDBACK_PUSH_TABLE") == nullptr)
         GTEST_SKIP() << "set STRIDE_FEEDBACK_PUSH_TABLE=1";
-    struct Dir {
-        const char* name;
-        double x, y;
-    };
-    const Dir dirs[] = {{"forward", 1, 0}, {"backward", -1, 0}, {"left", 0, 1}, {"right", 0, -1}};
-    std::ostringstream table;
-    table << "Largest survivable 0.1 s push while walking on the spot (t = 5.25 s, mid right "
-             "support; bisection to 0.125 N s)\n"
-          << "direction   feedback on   off        on/off\n";
-    const char* only = std::getenv("STRIDE_FEEDBACK_PUSH_DIRS");
-    for (const auto& d : dirs) {
-        if (only && std::string(only).find(d.name) == std::string::npos) continue;
-        double best[2] = {0, 0};
-        for (int on = 1; on >= 0; --on) {
-            const ConfigOverrides cfg = {
-                {"walking_control.feedback.enabled", on ? "true" : "false"}};  // as shipped
-            double lo = 0.0, hi = 8.0;  // N s; 8 N s knocks the 6.4 kg robot over either way
-            while (hi - lo > 0.125) {
-                const double mid = 0.5 * (lo + hi);
-                char name[96];
-                std::snprintf(name, sizeof name, "fbpush_%s_%s_%.3f", on ? "on" : "off", d.name,
-                              mid);
-                (pushOnTheSpot(name, d.x, d.y, mid, cfg).fell ? hi : lo) = mid;
-            }
-            best[on] = lo;
-        }
-        char row[160];
-        std::snprintf(row, sizeof row, "%-10s  %6.2f N s    %6.2f N s   %5.2f\n", d.name, best[1],
-                      best[0], best[0] > 0 ? best[1] / best[0] : 0.0);
-        table << row;
-        std::printf("%s", row);
-    }
-    std::printf("\n%s", table.str().c_str());
-    std::ofstream(runDir() + "/feedback_push_table.txt") << table.str();
+    pushImpulseTable(
+        "Largest survivable 0.1 s push while walking on the spot (t = 5.25 s, mid right support)",
+        "feedback", "STRIDE_FEEDBACK_PUSH_DIRS", "feedback_push_table.txt",
+        [](bool on, double x, double y, double impulse_ns) {
+            char name[96];
+            std::snprintf(name, sizeof name, "fbpush_%s_%+.0f_%+.0f_%.3f", on ? "on" : "off", x, y,
+                          impulse_ns);
+            // The shipped feedback configuration, on or off as a whole.
+            return !pushOnTheSpot(name, x, y, impulse_ns,
+                                  {{"walking_control.feedback.enabled", on ? "true" : "false"}})
+                        .fell;
+        });
 }

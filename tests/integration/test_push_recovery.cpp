@@ -97,33 +97,7 @@ TEST(StepPlanner, BackwardPushOnOff) {
 
 TEST(StepPlanner, S8PushTable) {
     if (std::getenv("STRIDE_S8_TABLE") == nullptr) GTEST_SKIP() << "set STRIDE_S8_TABLE=1";
-    struct Dir {
-        const char* name;
-        double x, y;
-    };
-    const Dir dirs[] = {{"forward", 1, 0}, {"backward", -1, 0}, {"left", 0, 1}, {"right", 0, -1}};
-    std::ostringstream table;
-    table << "S8: largest survivable push impulse while walking at 0.1 m/s (0.1 s push at t = "
-             "6.25 s, bisection to 0.125 N s)\n"
-          << "direction   adaptation on   off      on/off\n";
-    const char* only = std::getenv("STRIDE_S8_DIRS");
-    for (const auto& d : dirs) {
-        if (only && std::string(only).find(d.name) == std::string::npos) continue;
-        double best[2] = {0, 0};
-        for (int on = 1; on >= 0; --on) {
-            double lo = 0.0, hi = 8.0;  // N s; 8 N s knocks the 6.4 kg robot over either way
-            while (hi - lo > 0.125) {
-                const double mid = 0.5 * (lo + hi);
-                (survives(on == 1, d.x, d.y, mid) ? lo : hi) = mid;
-            }
-            best[on] = lo;
-        }
-        char row[160];
-        std::snprintf(row, sizeof row, "%-10s  %6.2f N s     %6.2f N s  %5.2f\n", d.name, best[1],
-                      best[0], best[0] > 0 ? best[1] / best[0] : 0.0);
-        table << row;
-        std::printf("%s", row);
-    }
-    std::printf("\n%s", table.str().c_str());
-    std::ofstream(runDir() + "/s8_push_table.txt") << table.str();
+    pushImpulseTable(
+        "S8: largest survivable push impulse while walking at 0.1 m/s (0.1 s push at t = 6.25 s)",
+        "adaptation", "STRIDE_S8_DIRS", "s8_push_table.txt", survives);
 }

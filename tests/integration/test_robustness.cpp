@@ -41,22 +41,24 @@ TEST(Robustness, BadInputOnEveryChannelIsCountedAndRobotKeepsStanding) {
     // stride-fuzz publishes random bytes, truncated messages and NaN/Inf-filled messages on every
     // input channel from 1 s after start until the group has ended (10 s standing, simulated).
     auto run = runGroupWhile("bad-input", "stand",
-                             "sleep 1; $BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --duration 600 --rate 40 & F=$!; "
+                             "sleep 1; $BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz "
+                             "--duration 600 --rate 40 & F=$!; "
                              "while kill -0 $L 2>/dev/null; do sleep 0.2; done; kill $F");
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     LogReader log(run.logPath());
     expectNeverFell(log);
     const auto status = lastStatus(log);
-    for (const char* p : {"sim", "servo_driver", "state_estimator", "step_planner", "walking_control",
-                          "scenario"}) {
+    for (const char* p : {"sim", "servo_driver", "state_estimator", "step_planner",
+                          "walking_control", "scenario"}) {
         ASSERT_TRUE(status.count(p)) << p;
         EXPECT_GT(status.at(p).rejected_total, 0) << p << " counted no rejected input";
         std::string counters;
         for (int i = 0; i < status.at(p).num_counters; ++i) {
-            counters += status.at(p).counter_name[i] + "=" + std::to_string(status.at(p).counter_value[i]) + " ";
+            counters += status.at(p).counter_name[i] + "=" +
+                        std::to_string(status.at(p).counter_value[i]) + " ";
         }
-        std::printf("%-16s rejected %6lld: %s\n", p, static_cast<long long>(status.at(p).rejected_total),
-                    counters.c_str());
+        std::printf("%-16s rejected %6lld: %s\n", p,
+                    static_cast<long long>(status.at(p).rejected_total), counters.c_str());
     }
     // Each process saw undecodable and NaN messages on its own inputs.
     const auto& sd = status.at("servo_driver");
@@ -68,7 +70,8 @@ TEST(Robustness, BadInputOnEveryChannelIsCountedAndRobotKeepsStanding) {
     EXPECT_TRUE(nan && undecodable);
     // No process died: the launcher reports no restart and every process reported to the end.
     for (const auto& g : log.decode<stride::group_status_t>("GROUP_STATUS")) {
-        for (int i = 0; i < g.num_procs; ++i) EXPECT_EQ(g.restarts[i], 0) << g.name[i] << " restarted";
+        for (int i = 0; i < g.num_procs; ++i)
+            EXPECT_EQ(g.restarts[i], 0) << g.name[i] << " restarted";
     }
 }
 
@@ -88,38 +91,45 @@ TEST(Robustness, BadConfigurationStopsStartUpWithAClearMessage) {
     for (const char* prog : {"stride-servo-driver", "stride-walking-control", "stride-sim"}) {
         const std::string bin = binDir() + "/" + prog;
         if (std::string(prog) == "stride-servo-driver") {
-            auto [rc, out] = capture(bin + " --config " + dir + "/typo.yaml --robot " + robot, dir + "/out.txt");
+            auto [rc, out] =
+                capture(bin + " --config " + dir + "/typo.yaml --robot " + robot, dir + "/out.txt");
             EXPECT_EQ(rc, 2) << out;
             EXPECT_NE(out.find("typo.yaml"), std::string::npos) << out;
             EXPECT_NE(out.find("servo_driver.command_timout_s"), std::string::npos) << out;
         }
         {
-            auto [rc, out] = capture(bin + " --config " + config + " --robot " + dir + "/no-urdf", dir + "/out.txt");
+            auto [rc, out] = capture(bin + " --config " + config + " --robot " + dir + "/no-urdf",
+                                     dir + "/out.txt");
             EXPECT_NE(rc, 0) << prog << ": " << out;
             EXPECT_NE(out.find("robot.urdf"), std::string::npos) << prog << ": " << out;
             std::printf("%s, missing URDF (exit %d): %s", prog, rc, out.c_str());
         }
         {
-            auto [rc, out] = capture(bin + " --config " + config + " --robot " + dir + "/bad-urdf", dir + "/out.txt");
+            auto [rc, out] = capture(bin + " --config " + config + " --robot " + dir + "/bad-urdf",
+                                     dir + "/out.txt");
             EXPECT_NE(rc, 0) << prog << ": " << out;
             EXPECT_NE(out.find("robot.urdf"), std::string::npos) << prog << ": " << out;
             std::printf("%s, malformed URDF (exit %d): %s", prog, rc, out.c_str());
         }
     }
     // A bad value in the group file stops the launcher before anything starts.
-    shell("sed 's/stop_timeout_s: 3/stop_timeout_s: -3/' " + sourceDir() + "/config/groups/sim.yaml > " + dir +
-          "/group.yaml");
-    auto [rc, out] = capture(binDir() + "/stride-launch run " + dir + "/group.yaml --out " + dir + "/run", dir + "/out.txt");
+    shell("sed 's/stop_timeout_s: 3/stop_timeout_s: -3/' " + sourceDir() +
+          "/config/groups/sim.yaml > " + dir + "/group.yaml");
+    auto [rc, out] =
+        capture(binDir() + "/stride-launch run " + dir + "/group.yaml --out " + dir + "/run",
+                dir + "/out.txt");
     EXPECT_EQ(rc, 2) << out;
     EXPECT_NE(out.find("stop_timeout_s"), std::string::npos) << out;
 }
 
 TEST(Robustness, KilledProcessIsRespawnedAndReported) {
-    auto run = runGroupWhile(
-        "respawn", "stand",
-        "for i in $(seq 100); do $BIN/stride-launch status --run $RUN 2>/dev/null | grep -q '^walking_control *running' && break; sleep 0.1; done; "
-        "sleep 3; P=$($BIN/stride-launch status --run $RUN | awk '$1==\"walking_control\"{print $3}'); "
-        "echo killing $P; kill -9 $P");
+    auto run =
+        runGroupWhile("respawn", "stand",
+                      "for i in $(seq 100); do $BIN/stride-launch status --run $RUN 2>/dev/null | "
+                      "grep -q '^walking_control *running' && break; sleep 0.1; done; "
+                      "sleep 3; P=$($BIN/stride-launch status --run $RUN | awk "
+                      "'$1==\"walking_control\"{print $3}'); "
+                      "echo killing $P; kill -9 $P");
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     EXPECT_NE(readFile(run.dir + "/during.out").find("killing "), std::string::npos);
     LogReader log(run.logPath());
@@ -140,19 +150,22 @@ TEST(Robustness, KilledProcessIsRespawnedAndReported) {
 }
 
 TEST(Robustness, ServoDriverHoldsSafePoseWhenControllerDies) {
-    auto run = runGroupWhile(
-        "controller-dies", "stand",
-        "for i in $(seq 100); do $BIN/stride-launch status --run $RUN 2>/dev/null | grep -q '^walking_control *running' && break; sleep 0.1; done; "
-        "sleep 3; P=$($BIN/stride-launch status --run $RUN | awk '$1==\"walking_control\"{print $3}'); "
-        "echo killing $P; kill -9 $P",
-        {"processes.walking_control.respawn=false"});
+    auto run =
+        runGroupWhile("controller-dies", "stand",
+                      "for i in $(seq 100); do $BIN/stride-launch status --run $RUN 2>/dev/null | "
+                      "grep -q '^walking_control *running' && break; sleep 0.1; done; "
+                      "sleep 3; P=$($BIN/stride-launch status --run $RUN | awk "
+                      "'$1==\"walking_control\"{print $3}'); "
+                      "echo killing $P; kill -9 $P",
+                      {"processes.walking_control.respawn=false"});
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     LogReader log(run.logPath());
     // After JOINT_CMD stops, servo_driver reports that it holds the last safe pose, and keeps
     // commanding the servos.
     bool holding = false;
     for (const auto& s : log.decode<stride::proc_status_t>("PROC_STATUS")) {
-        if (s.process == "servo_driver" && s.state.find("timeout") != std::string::npos) holding = true;
+        if (s.process == "servo_driver" && s.state.find("timeout") != std::string::npos)
+            holding = true;
     }
     EXPECT_TRUE(holding) << "servo_driver never reported the JOINT_CMD timeout";
     const auto& cmds = log.events("JOINT_CMD");

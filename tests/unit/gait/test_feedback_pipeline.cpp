@@ -68,8 +68,8 @@ TEST(FusedAngleFeedbackPipeline, CommandedGaitLeanIsExpected) {
         in.gait_lean_pitch_rad = 0.03;
         for (int k = 0; k < 400; ++k) {
             in.t_s = 0.005 * k;
-            in.gait_phase_rad = std::remainder(k * 0.005 * std::numbers::pi * 2.0,
-                                               2 * std::numbers::pi);
+            in.gait_phase_rad =
+                std::remainder(k * 0.005 * std::numbers::pi * 2.0, 2 * std::numbers::pi);
             in.fused_roll_rad = ExpectedLimitCycle(p.limit_cycle).expectedRoll(in.gait_phase_rad);
             in.fused_pitch_rad =
                 ExpectedLimitCycle(p.limit_cycle).expectedPitch(in.gait_phase_rad) + 0.03;

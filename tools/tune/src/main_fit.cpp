@@ -136,11 +136,11 @@ int main(int argc, char** argv) {
         }
         // Only the three columns used: a log's string fields (controller, names) are skipped.
         const auto table = stride::tune::readCsvFile(
-            file, opt.phase_column.empty()
-                      ? std::vector<std::string>{opt.time_column, opt.input_column,
-                                                 opt.output_column}
-                      : std::vector<std::string>{opt.time_column, opt.input_column,
-                                                 opt.output_column, opt.phase_column});
+            file,
+            opt.phase_column.empty()
+                ? std::vector<std::string>{opt.time_column, opt.input_column, opt.output_column}
+                : std::vector<std::string>{opt.time_column, opt.input_column, opt.output_column,
+                                           opt.phase_column});
         const auto res = stride::tune::fitAndTune(table, opt);
         std::cout << "File: " << file << " (t = '" << opt.time_column << "', u = '"
                   << opt.input_column << "', d = '" << opt.output_column << "')\n"

@@ -36,9 +36,9 @@ struct FusedAngleFeedbackInput {
     double gait_phase_rad = 0.0;             ///< mu
     double gcv_x = 0.0;                      ///< sagittal gait command velocity (dimensionless)
     double nominal_frequency_steps_s = 0.0;  ///< f_n
-    bool walking = true;             ///< whether the gait applies the actions (integral freeze)
-    double derivative_weight = 1.0;  ///< WLBF confidence of this sample
-    bool steady_walking = false;     ///< blended-in gait (runs the excitation clock)
+    bool walking = true;               ///< whether the gait applies the actions (integral freeze)
+    double derivative_weight = 1.0;    ///< WLBF confidence of this sample
+    bool steady_walking = false;       ///< blended-in gait (runs the excitation clock)
     double gait_lean_pitch_rad = 0.0;  ///< CpgOutput::lean_pitch_rad (LimitCycleParams)
 };
 

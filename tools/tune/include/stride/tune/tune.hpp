@@ -61,8 +61,8 @@ struct LqrTuning {
 struct TuneResult {
     std::size_t samples = 0;  ///< after resampling and windowing
     double dt_s = 0.0;
-    std::size_t dropped_rows = 0;  ///< rows with NaN in the selected columns
-    bool phase_removed = false;    ///< the phase-locked part of d was removed
+    std::size_t dropped_rows = 0;                       ///< rows with NaN in the selected columns
+    bool phase_removed = false;                         ///< the phase-locked part of d was removed
     double phase_locked_rms = 0.0, residual_rms = 0.0;  ///< rms of d before / after the removal
     math::SecondOrderFit fit;
     LqrTuning tuning;
