@@ -95,6 +95,7 @@ void quatY(double a, double* q) {
 struct LogSpec {
     bool truth = true, est = true, gait = true, joints = true, status = true, clock = true,
          servo = true;
+    bool feedback = true;  // GAIT_STATE carries the fused angle feedback (walking_control.feedback)
     double seconds = 2.0;
     double wall_per_sim = 2.0;  // log time advances this much per simulated second (RTF 0.5)
     int64_t latency_us = 3000;  // SERVO_CMD utime - source_utime
@@ -169,6 +170,14 @@ void writeLog(const fs::path& path, const LogSpec& s) {
                 m.gait_frequency_hz = 2.0;
                 m.support_coeff_left = 0.5 + 0.5 * std::sin(m.phase_rad);
                 m.support_coeff_right = 1 - m.support_coeff_left;
+                if (s.feedback) {
+                    m.fused_dev_rad[1] = 0.02 * std::sin(t);
+                    m.p_feed[1] = 0.5 * m.fused_dev_rad[1];
+                    m.timing_freq_delta_hz = 0.1 * std::cos(t);
+                    m.num_actions = 3;
+                    m.action_name = {"arm_angle_lat", "hip_angle_sag", "com_shift_sag"};
+                    m.action_value = {0.0, 0.1 * m.fused_dev_rad[1], 0.0};  // one ever nonzero
+                }
                 put(w, lt, "GAIT_STATE", m);
             }
             if (s.joints) {
@@ -217,8 +226,9 @@ void writeLog(const fs::path& path, const LogSpec& s) {
     }
 }
 
-const std::vector<std::string> kAllPlots = {
-    "fused_angles", "zmp_cop", "com_dcm", "footsteps", "gait", "leg_joints", "compute_fraction"};
+const std::vector<std::string> kAllPlots = {"fused_angles",     "zmp_cop", "com_dcm",
+                                            "footsteps",        "gait",    "leg_joints",
+                                            "compute_fraction", "feedback"};
 
 std::vector<std::string> pngs(const fs::path& dir) {
     std::vector<std::string> v;
@@ -284,6 +294,19 @@ TEST(StridePlot, SkipsPlotsWhoseChannelsAreAbsent) {
     EXPECT_EQ(pngs(tmp.path() / "plots"), want) << r.out;
     for (const char* p : {"zmp_cop", "footsteps", "gait", "leg_joints"})
         EXPECT_NE(r.out.find(std::string("skipped ") + p), std::string::npos) << p << "\n" << r.out;
+}
+
+TEST(StridePlot, FeedbackPlotOnlyWhenTheFeedbackRan) {
+    if (!haveGnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+    TmpDir tmp;
+    LogSpec s;
+    s.feedback = false;  // walking_control.feedback off: GAIT_STATE without activations
+    writeLog(tmp.path() / "log.lcmlog", s);
+    const auto r = run(env() + plotScript() + " " + tmp.path().string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("skipped feedback"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(tmp.path() / "plots" / "gait.png"));
+    EXPECT_FALSE(fs::exists(tmp.path() / "plots" / "feedback.png"));
 }
 
 TEST(StridePlot, FailsClearlyWithoutALog) {
