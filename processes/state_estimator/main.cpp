@@ -27,7 +27,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <optional>
+#include <vector>
 
 #include "stride/estimation/attitude_estimator.hpp"
 #include "stride/estimation/complementary_filter.hpp"
@@ -275,16 +277,29 @@ int main(int argc, char** argv) {
             "IMU", [&](const imu_t& m) { imu_queue.push_back(m); }, checkImu);
         Eigen::VectorXd q = halt;
         bool have_joints = false;
+        // Joint states are applied by their utime, not by arrival: a tick uses the newest one
+        // stamped before it. servo_driver publishes the state of the same instant in answer to
+        // the same clock tick, and whether it arrives before this tick runs is a race; by
+        // utime the live run and a replay of its log take the same inputs.
+        std::vector<joint_state_t> joint_queue;
         n.subscribe<joint_state_t>(
-            "JOINT_STATE",
-            [&](const joint_state_t& m) {
+            "JOINT_STATE", [&](const joint_state_t& m) { joint_queue.push_back(m); }, checkJoints);
+        auto applyJointStates = [&](int64_t now) {
+            std::stable_sort(
+                joint_queue.begin(), joint_queue.end(),
+                [](const joint_state_t& a, const joint_state_t& b) { return a.utime < b.utime; });
+            std::size_t used = 0;
+            for (; used < joint_queue.size() && joint_queue[used].utime < now; ++used) {
+                const auto& m = joint_queue[used];
                 const auto idx = node::mapJoints(robot, m.name);
                 for (std::size_t k = 0; k < idx.size(); ++k) {
                     if (idx[k] >= 0) q[idx[k]] = m.position_rad[k];
                 }
                 have_joints = true;
-            },
-            checkJoints);
+            }
+            joint_queue.erase(joint_queue.begin(),
+                              joint_queue.begin() + static_cast<std::ptrdiff_t>(used));
+        };
         int64_t walking_seen_utime = -1;  // newest GAIT_STATE reporting walking
         n.subscribe<gait_state_t>("GAIT_STATE", [&](const gait_state_t& m) {
             if (m.walking) walking_seen_utime = m.utime;
@@ -432,6 +447,7 @@ int main(int argc, char** argv) {
         n.run([&](int64_t now) {
             for (const auto& m : imu_queue) processImu(m);
             imu_queue.clear();
+            applyJointStates(now);
             const double dt = last_tick < 0 ? 0.0 : 1e-6 * static_cast<double>(now - last_tick);
             last_tick = now;
             const Quaterniond qt = attitude.orientation();
