@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "stride/math/rotations.hpp"
+
 namespace stride::tune {
 
 namespace {
@@ -69,10 +71,9 @@ std::vector<double> removePhaseLocked(const std::vector<double>& phase_rad,
     if (bins < 1) throw std::invalid_argument("removePhaseLocked: bins must be >= 1");
     if (phase_rad.size() != values.size())
         throw std::invalid_argument("removePhaseLocked: phase and values differ in length");
-    const double two_pi = 2.0 * M_PI;
     auto bin = [&](double mu) {
-        const double w = mu - two_pi * std::floor((mu + M_PI) / two_pi);  // [-pi, pi)
-        return std::min(bins - 1, static_cast<int>((w + M_PI) / two_pi * bins));
+        const double w = math::wrapAngle(mu);  // (-pi, pi]
+        return std::min(bins - 1, static_cast<int>((w + M_PI) / (2.0 * M_PI) * bins));
     };
     std::vector<double> sum(static_cast<std::size_t>(bins), 0.0), mean(sum.size(), 0.0);
     std::vector<std::size_t> count(sum.size(), 0);
