@@ -285,16 +285,29 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     // Replay: IMU, JOINT_STATE, GAIT_STATE and SIM_CLOCK of the live log into a fresh estimator
     // (--clock sim) in another network namespace; its EST_STATE must equal the live stream. A
     // datagram lcm-logger lost cannot be replayed (LoggerConfig::nice makes that rare, not
-    // impossible): the comparison runs up to the first clock tick whose IMU or JOINT_STATE is
-    // missing from the live log, which must leave at least 1 s (500 ticks).
+    // impossible): the comparison runs up to the first clock tick that is missing from the live
+    // log or whose IMU or JOINT_STATE is, which must leave at least 1 s (500 ticks). A lost
+    // SIM_CLOCK matters as much as a lost input: the replayed estimator then ticks a step late
+    // and its kinematic velocity sees another dt (CI once: 7 ticks unmatched, 3e-3 in com_vel).
     int64_t gap_utime = std::numeric_limits<int64_t>::max();
     {
         std::set<int64_t> imu_t, js_t;
         for (const auto& m : log.decode<stride::imu_t>("IMU")) imu_t.insert(m.utime);
         for (const auto& m : log.decode<stride::joint_state_t>("JOINT_STATE")) js_t.insert(m.utime);
-        for (const auto& c : log.decode<stride::sim_clock_t>("SIM_CLOCK")) {
-            if (!imu_t.count(c.utime) || !js_t.count(c.utime)) {
-                gap_utime = c.utime;
+        const auto clocks = log.decode<stride::sim_clock_t>("SIM_CLOCK");
+        ASSERT_GE(clocks.size(), 2u);
+        int64_t step_us = std::numeric_limits<int64_t>::max();
+        for (std::size_t i = 1; i < clocks.size(); ++i)
+            if (clocks[i].utime > clocks[i - 1].utime)
+                step_us = std::min(step_us, clocks[i].utime - clocks[i - 1].utime);
+        for (std::size_t i = 0; i < clocks.size(); ++i) {
+            const int64_t t = clocks[i].utime;
+            if (i > 0 && t - clocks[i - 1].utime > step_us) {
+                gap_utime = clocks[i - 1].utime + step_us;  // this clock tick was lost
+                break;
+            }
+            if (!imu_t.count(t) || !js_t.count(t)) {
+                gap_utime = t;
                 break;
             }
         }

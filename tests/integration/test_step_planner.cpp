@@ -92,12 +92,21 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
     int n_valid = 0, n_valid_in_window = 0, n_overdue = 0, n_adapted_t = 0, n_adapted_u = 0;
     int max_step = -1;
     double t_lo = 1e9, t_hi = -1e9, ux_lo = 1e9, ux_hi = -1e9, uy_abs_lo = 1e9, uy_abs_hi = -1e9;
+    int n_lost_by_logger = 0;
     for (std::size_t i = 0; i < plans.size(); ++i) {
         const auto& p = plans[i];
-        // Every tick while walking (a datagram lost by lcm-logger at start-up is not the
-        // planner's).
+        // On the 5 ms grid while walking. A gap of whole ticks is a datagram lcm-logger 1.3.1
+        // lost (it drops when starved, see LoggerConfig::nice); that the planner itself ran
+        // every tick is checked below from its own tick count.
         if (i > 0 && p.utime > kWalkStart_us && p.utime <= kWalkStop_us) {
-            EXPECT_EQ(p.utime - plans[i - 1].utime, 5000) << "STEP_PLAN gap at " << p.utime;
+            const int64_t gap = p.utime - plans[i - 1].utime;
+            EXPECT_TRUE(gap >= 5000 && gap % 5000 == 0)
+                << "STEP_PLAN off the 5 ms grid at " << p.utime << " (gap " << gap << " us)";
+            if (gap > 5000) {
+                n_lost_by_logger += static_cast<int>(gap / 5000 - 1);
+                std::printf("  STEP_PLAN missing from the log before t = %.3f s (%lld us gap)\n",
+                            p.utime * 1e-6, static_cast<long long>(gap));
+            }
         }
         // WALK_CMD reaches the planner within a tick or two of the scenario's event.
         if (p.utime < kWalkStart_us || p.utime > kWalkStop_us + 20'000) {
@@ -163,9 +172,11 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
         n_adapted_u += std::abs(p.landing_pos_m[0] - p.nominal_landing_pos_m[0]) > 1e-3 ||
                        std::abs(p.landing_pos_m[1] - p.nominal_landing_pos_m[1]) > 1e-3;
     }
-    // 200 Hz over the walking window.
+    // 200 Hz over the walking window, up to the few datagrams the logger lost (at most 1 %).
     const double window_s = (kWalkStop_us - kWalkStart_us - 20'000) * 1e-6;
     EXPECT_NEAR(n_valid_in_window / window_s, 200.0, 2.0);
+    EXPECT_LE(n_lost_by_logger, static_cast<int>(0.01 * 200.0 * window_s))
+        << "lcm-logger lost too many STEP_PLAN messages";
     EXPECT_GE(max_step, 3) << "the planner never switched support";
     std::printf("STEP_PLAN: %zu messages, %d valid (%.1f Hz while walking), %d steps\n",
                 plans.size(), n_valid, n_valid_in_window / window_s, max_step + 1);
@@ -178,12 +189,25 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
         "%d\n",
         n_adapted_t, n_adapted_u, n_overdue);
 
-    // The planner's own status: compute time and rejected inputs.
-    for (const auto& s : log.decode<stride::proc_status_t>("PROC_STATUS")) {
+    // The planner's own status: compute time and rejected inputs, and its tick count, which
+    // must grow by one per 5 ms of simulated time while walking (it publishes on every tick).
+    const stride::proc_status_t* prev_status = nullptr;
+    int status_intervals_checked = 0;
+    const auto statuses = log.decode<stride::proc_status_t>("PROC_STATUS");
+    for (const auto& s : statuses) {
         if (s.process != "step_planner") continue;
+        if (prev_status && prev_status->utime >= kWalkStart_us && s.utime <= kWalkStop_us) {
+            EXPECT_EQ(s.ticks - prev_status->ticks, (s.utime - prev_status->utime) / 5000)
+                << "step_planner ticks between t = " << prev_status->utime * 1e-6 << " and "
+                << s.utime * 1e-6 << " s";
+            ++status_intervals_checked;
+        }
+        prev_status = &s;
         std::string counters;
         for (int i = 0; i < s.num_counters; ++i)
             counters += s.counter_name[i] + "=" + std::to_string(s.counter_value[i]) + " ";
         std::printf("  step_planner status: %s | %s\n", s.state.c_str(), counters.c_str());
     }
+    EXPECT_GE(status_intervals_checked, 3) << "too few step_planner PROC_STATUS while walking";
+    std::printf("  STEP_PLAN lost by lcm-logger while walking: %d\n", n_lost_by_logger);
 }
