@@ -132,7 +132,7 @@ walking_control:
     max_sideways_m_s: 0.09
     max_turn_rad_s: 0.28
   feedback:
-    enabled: false               # fused angle feedback (§V), issue 5: not tuned for the kid yet
+    enabled: false               # fused angle feedback (§V); tuned in tests/integration/test_feedback.cpp
     limit_cycle:                 # §V-A expected fused angles: offset + magnitude sin(mu + phase)
       roll_offset_rad: 0.0
       roll_magnitude_rad: 0.014  # measured walking on the spot, open loop (roll: +-0.014 at
@@ -205,6 +205,7 @@ walking_control:
   step_plan:                     # walk on step_planner's adapted steps (STEP_PLAN, issue 6)
     enabled: false
     timing: true                 # planned touchdown time -> gait phase rate
+    supersedes_timing_feedback: true   # while it does, feedback.timing (eq. 15-17) waits
     location: true               # planned landing - nominal landing -> step size offset
     max_step_offset: 0.6         # gait-command units per axis
     max_step_offset_rate_per_s: 4.0

@@ -121,6 +121,8 @@ planning::StepPlanFollowerParams stepPlanParams(const common::Config& c, const g
     planning::StepPlanFollowerParams p;
     p.timing_enabled = c.get<bool>("timing", p.timing_enabled);
     p.location_enabled = c.get<bool>("location", p.location_enabled);
+    p.supersedes_timing_feedback =
+        c.get<bool>("supersedes_timing_feedback", p.supersedes_timing_feedback);
     p.nominal_frequency_steps_s = cpg.frequency_steps_s;
     p.max_offset = rd(c, "max_step_offset", p.max_offset, 0.0, 2.0);
     p.max_offset_rate_per_s =
@@ -298,7 +300,8 @@ int main(int argc, char** argv) {
                 const auto& so =
                     step_follower.update(step_dt, in, cpg.output().phase_rad,
                                          cpg.output().state == gait::CpgState::Walking);
-                fb.frequency_delta_steps_s += so.frequency_delta_steps_s;
+                fb.frequency_delta_steps_s =
+                    step_follower.phaseRateDelta(fb.frequency_delta_steps_s);
                 fb.step_gcv_offset.x = so.step_offset.x();
                 fb.step_gcv_offset.y = so.step_offset.y();
             }

@@ -102,9 +102,21 @@ inline GroupRun runGroup(const std::string& name, const std::string& scenario,
 // e.g. {"walking_control.feedback.timing.enabled", "false"} or {"...gains", "{p_sag: 1}"}. Every
 // section of the path but the last key must exist (a misspelt path fails instead of being
 // ignored by the test and then rejected by the process).
+// For experiments, STRIDE_TEST_SET="a.b.c=yaml;d.e=yaml" adds overrides after the test's own.
 using ConfigOverrides = std::vector<std::pair<std::string, std::string>>;
-inline std::string writeConfig(const std::string& name, const ConfigOverrides& overrides) {
+inline std::string writeConfig(const std::string& name, const ConfigOverrides& test_overrides) {
     YAML::Node root = YAML::LoadFile(sourceDir() + "/config/processes.yaml");
+    ConfigOverrides overrides = test_overrides;
+    if (const char* extra = std::getenv("STRIDE_TEST_SET")) {
+        std::stringstream es(extra);
+        for (std::string item; std::getline(es, item, ';');) {
+            const auto eq = item.find('=');
+            if (item.empty()) continue;
+            if (eq == std::string::npos)
+                throw std::runtime_error("STRIDE_TEST_SET: '" + item + "' is not KEY=VALUE");
+            overrides.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+        }
+    }
     for (const auto& [path, value] : overrides) {
         std::vector<std::string> keys;
         std::stringstream ss(path);

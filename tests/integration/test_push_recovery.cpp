@@ -33,21 +33,16 @@ std::string runDir() {
     return std::string(STRIDE_BINARY_DIR) + "/test-runs";
 }
 
-// config/processes.yaml with walking_control.step_plan.enabled set as given.
+// config/processes.yaml with the gait walking on the step plan (adaptation on) or on the CPG's
+// fixed steps (off); the fused angle feedback stays on either way (issue 6). STRIDE_S8_FEEDBACK=0
+// turns it off for comparison with the open-loop gait.
 std::string configWithStepPlan(bool enabled) {
-    std::string s = readFile(sourceDir() + "/config/processes.yaml");
-    const std::string section = "  step_plan:";
-    const auto at = s.find(section);
-    if (at == std::string::npos) throw std::runtime_error("processes.yaml lacks step_plan:");
-    const std::string key = "    enabled: false";
-    const auto k = s.find(key, at);
-    if (k == std::string::npos) throw std::runtime_error("step_plan lacks 'enabled: false'");
-    if (enabled) s.replace(k, key.size(), "    enabled: true");
-    const std::string path =
-        runDir() + (enabled ? "/processes-step-plan-on.yaml" : "/processes-step-plan-off.yaml");
-    std::filesystem::create_directories(runDir());
-    std::ofstream(path) << s;
-    return path;
+    const char* fb_env = std::getenv("STRIDE_S8_FEEDBACK");
+    const bool feedback = fb_env == nullptr || std::string(fb_env) != "0";
+    return writeConfig(std::string("processes-step-plan-") + (enabled ? "on" : "off") +
+                           (feedback ? "" : "-open-loop"),
+                       {{"walking_control.step_plan.enabled", enabled ? "true" : "false"},
+                        {"walking_control.feedback.enabled", feedback ? "true" : "false"}});
 }
 
 // One trial; true when the robot never fell.

@@ -32,6 +32,14 @@ StepPlanFollower::StepPlanFollower(const StepPlanFollowerParams& params) : param
     validate(params_);
 }
 
+double StepPlanFollower::phaseRateDelta(double timing_feedback_delta_steps_s) const {
+    const bool plan_times_steps = out_.following && params_.timing_enabled;
+    const double feedback = plan_times_steps && params_.supersedes_timing_feedback
+                                ? 0.0
+                                : timing_feedback_delta_steps_s;
+    return feedback + out_.frequency_delta_steps_s;
+}
+
 void StepPlanFollower::reset() {
     out_ = StepPlanFollowerOutput{};
 }

@@ -76,6 +76,36 @@ TEST(StepPlanFollower, StaleInvalidOrMismatchedPlansFadeOut) {
     EXPECT_FALSE(f.output().following);
 }
 
+TEST(StepPlanFollower, PlanTimingSupersedesTheTimingFeedbackOnlyWhileFollowed) {
+    sp::StepPlanFollowerParams p;
+    sp::StepPlanFollower f(p);
+    const Eigen::Vector2d nominal(0.05, 0.15);
+    const double feedback_delta = 0.3;
+    // Nothing followed yet: the timing feedback alone.
+    EXPECT_NEAR(f.phaseRateDelta(feedback_delta), feedback_delta, 1e-12);
+    // Followed (4 steps/s planned, +2): the plan alone.
+    f.update(0.005, plan(sp::Foot::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
+    ASSERT_TRUE(f.output().following);
+    EXPECT_NEAR(f.phaseRateDelta(feedback_delta), 2.0, 1e-9);
+    // Stale: not followed, the feedback takes over again.
+    auto stale = plan(sp::Foot::kRight, 0.125, nominal, nominal);
+    stale.step.plan_age_s = 1.0;
+    f.update(0.005, stale, 0.5 * kPi, true);
+    ASSERT_FALSE(f.output().following);
+    EXPECT_NEAR(f.phaseRateDelta(feedback_delta),
+                feedback_delta + f.output().frequency_delta_steps_s, 1e-12);
+    // Without supersession the two add; with the plan's timing off the feedback is kept.
+    p.supersedes_timing_feedback = false;
+    sp::StepPlanFollower g(p);
+    g.update(0.005, plan(sp::Foot::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
+    EXPECT_NEAR(g.phaseRateDelta(feedback_delta), 2.3, 1e-9);
+    p.supersedes_timing_feedback = true;
+    p.timing_enabled = false;
+    sp::StepPlanFollower h(p);
+    h.update(0.005, plan(sp::Foot::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
+    EXPECT_NEAR(h.phaseRateDelta(feedback_delta), feedback_delta, 1e-12);
+}
+
 TEST(StepPlanFollower, EachAdaptationCanBeSwitchedOff) {
     sp::StepPlanFollowerParams p;
     p.timing_enabled = false;

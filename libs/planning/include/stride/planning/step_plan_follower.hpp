@@ -24,6 +24,9 @@ struct StepPlanFollowerParams {
     double max_offset = 0.6;                 ///< |step offset| per axis, gait-command units
     double max_offset_rate_per_s = 4.0;      ///< slew rate of the step offset
     double max_plan_age_s = 0.05;            ///< older plans are not followed
+    /// While the plan times the steps, the fused angle timing feedback (fused-angle paper eq.
+    /// 15-17) is left out of the phase rate: two timing mechanisms on one rate overreact.
+    bool supersedes_timing_feedback = true;
     GaitCouplingParams coupling;
 };
 
@@ -47,6 +50,11 @@ class StepPlanFollower {
     const StepPlanFollowerOutput& update(double dt_s, const StepPlanInput& plan, double phase_rad,
                                          bool walking);
     const StepPlanFollowerOutput& output() const { return out_; }
+    /// The gait's phase-rate change (steps/s) of this cycle from the plan (output()) and the
+    /// fused angle timing feedback's own change: their sum, or the plan's alone while it times
+    /// the steps and supersedes_timing_feedback is set; the feedback's when the plan is not
+    /// followed (stale, invalid, the other stance).
+    double phaseRateDelta(double timing_feedback_delta_steps_s) const;
     void reset();
 
   private:
