@@ -2,12 +2,15 @@
 // (walking_control.step_plan.enabled: step timing and location adaptation) vs the CPG's fixed
 // steps, in the full lockstep simulator with the real group.
 //
+// The fused angle feedback (walking_control.feedback) is on in every trial, as the fused-angle
+// paper ran it with capture steps: the plan's step timing in place of the feedback's timing term
+// (step_plan.supersedes_timing_feedback), every other mechanism as configured.
 // Every trial: stand 2 s, walk forward at 0.1 m/s, a 0.1 s push of the trunk at t = 6.25 s (the
 // same gait phase in every trial, as the runs are deterministic), stop at 10 s, stand until 12 s;
 // survived = SIM_TRUTH never reports a fall.
-//  - StepPlanner.BackwardPushOnOff (in the suite): 3 N s backwards, survived with adaptation and
+//  - StepPlanner.RightPushOnOff (in the suite): 2.5 N s to the right, survived with adaptation and
 //    not without.
-//  - StepPlanner.S8PushTable (STRIDE_S8_TABLE=1; 48 trials, ~16 min, longer than ctest's timeout:
+//  - StepPlanner.S8PushTable (STRIDE_S8_TABLE=1; ~50 trials, ~14 min, longer than ctest's timeout:
 //    run the binary itself, `tools/netns/stride-netns build/bin/integration_test_push_recovery
 //    --gtest_filter=StepPlanner.S8PushTable`): bisection of the largest survivable impulse in
 //    four directions (STRIDE_S8_DIRS=forward,left,... for some), adaptation on and off, printed
@@ -78,16 +81,18 @@ bool survives(bool adaptation, double dir_x, double dir_y, double impulse_ns) {
 
 }  // namespace
 
-TEST(StepPlanner, BackwardPushOnOff) {
-    const bool on = survives(true, -1, 0, 3.0);
-    const bool off = survives(false, -1, 0, 3.0);
-    std::printf("3 N s backward push while walking: step adaptation on %s, off %s\n",
+TEST(StepPlanner, RightPushOnOff) {
+    // 2.5 N s: in the middle of the S8 table's gap (fused angle feedback on: adaptation on
+    // survives 3.12 N s, off falls at 1.75 N s).
+    const bool on = survives(true, 0, -1, 2.5);
+    const bool off = survives(false, 0, -1, 2.5);
+    std::printf("2.5 N s push to the right while walking: step adaptation on %s, off %s\n",
                 on ? "survived" : "fell", off ? "survived" : "fell");
     EXPECT_TRUE(on);
     EXPECT_FALSE(off);
 
     // Footprints, CoM and DCM (like the step-timing paper's Fig. 2) of the recovered run.
-    drawAndCheckPlots(runDir() + "/s8_on_-1_+0_3.00", {"footsteps", "com_dcm"});
+    drawAndCheckPlots(runDir() + "/s8_on_+0_-1_2.50", {"footsteps", "com_dcm"});
 }
 
 TEST(StepPlanner, S8PushTable) {
