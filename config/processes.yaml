@@ -132,7 +132,8 @@ walking_control:
     max_sideways_m_s: 0.09
     max_turn_rad_s: 0.28
   feedback:
-    enabled: false               # fused angle feedback (§V); tuned in tests/integration/test_feedback.cpp
+    enabled: false               # fused angle feedback (§V), tuned in tests/integration/test_feedback.cpp;
+                                 # on in config/overlays/closed-loop.yaml (the demo)
     limit_cycle:                 # §V-A expected fused angles: offset + magnitude sin(mu + phase)
       roll_offset_rad: 0.0
       roll_magnitude_rad: 0.014  # measured walking on the spot, open loop (roll: +-0.014 at
@@ -203,7 +204,7 @@ walking_control:
                                  # the gait's 1 Hz cycle or its harmonics (in d anyway)
       ramp_in_s: 2.0
   step_plan:                     # walk on step_planner's adapted steps (STEP_PLAN, issue 6)
-    enabled: false
+    enabled: false               # on in config/overlays/step-plan.yaml
     timing: true                 # planned touchdown time -> gait phase rate
     supersedes_timing_feedback: true   # while it does, feedback.timing (eq. 15-17) waits
     location: true               # planned landing - nominal landing -> step size offset

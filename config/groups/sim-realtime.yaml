@@ -10,7 +10,8 @@ vars:
   ROBOT: "${ROOT}/config/robots/kid"
   CLOCK: wall
   SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
-  COMMON: "--config ${CONFIG} --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
+  CONFIG_OVERLAY: ""   # FILE[:FILE...] merged over CONFIG, e.g. ${ROOT}/config/overlays/closed-loop.yaml
+  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
 logger: {enabled: true, channels: ".*"}
 processes:
   - name: sim

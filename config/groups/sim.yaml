@@ -8,7 +8,8 @@ vars:
   ROBOT: "${ROOT}/config/robots/kid"
   CLOCK: sim
   SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
-  COMMON: "--config ${CONFIG} --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
+  CONFIG_OVERLAY: ""   # FILE[:FILE...] merged over CONFIG, e.g. ${ROOT}/config/overlays/closed-loop.yaml
+  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
 # Lockstep waits for every process but not for lcm-logger, which drops datagrams when it falls 30
 # messages behind: as root it runs at niceness -10 so that busy processes do not starve it.
 logger: {enabled: true, channels: ".*", nice: -10}

@@ -164,3 +164,24 @@ TEST(Group, TwoLockstepRunsAreIdentical) {
         EXPECT_LE(missing + (in_b - compared), compared / 100) << ch << ": too many messages lost";
     }
 }
+
+TEST(Group, ConfigOverlaysReachEveryProcess) {
+    const std::string overlays = sourceDir() + "/config/overlays/closed-loop.yaml:" + sourceDir() +
+                                 "/config/overlays/step-plan.yaml";
+    auto run = runGroup("overlay", "stand-short", {"CONFIG_OVERLAY=" + overlays});
+    ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    // Every process names the merged files in its resolved configuration...
+    for (const char* p :
+         {"sim", "servo_driver", "state_estimator", "step_planner", "walking_control"}) {
+        const std::string resolved = readFile(run.dir + "/config/" + p + ".yaml");
+        EXPECT_NE(resolved.find("processes.yaml + " + sourceDir() +
+                                "/config/overlays/closed-loop.yaml + " + sourceDir() +
+                                "/config/overlays/step-plan.yaml"),
+                  std::string::npos)
+            << p << ": " << resolved.substr(0, 300);
+    }
+    // ...and walking_control ran with both switched on.
+    const YAML::Node wc = YAML::LoadFile(run.dir + "/config/walking_control.yaml");
+    EXPECT_TRUE(wc["feedback"]["enabled"].as<bool>());
+    EXPECT_TRUE(wc["step_plan"]["enabled"].as<bool>());
+}

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# run-demo.sh [--out DIR] [--scenario FILE] [--duration S]: the demo. Runs the full simulated
-# group (config/groups/sim.yaml, lockstep, isolated network) with the demo scenario
+# run-demo.sh [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST]: the demo. Runs the
+# full simulated group (config/groups/sim.yaml, lockstep, isolated network), the closed-loop gait
+# (config/overlays/closed-loop.yaml over config/processes.yaml), with the demo scenario
 # (config/scenarios/demo.yaml; config/scenarios/stand.yaml while that does not exist) into
 # runs/<YYYYmmdd-HHMMSS>/ (or DIR), then draws the plots into its plots/ folder and lists what the
 # run folder holds. Exit 0 only if the run and the plots succeeded.
@@ -11,10 +12,13 @@ prog="run-demo"
 
 usage() {
     cat >&2 <<'USAGE'
-usage: run-demo.sh [--out DIR] [--scenario FILE] [--duration S]
+usage: run-demo.sh [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST]
   --out DIR        run folder (default runs/<YYYYmmdd-HHMMSS>)
   --scenario FILE  scenario (default config/scenarios/demo.yaml, else stand.yaml)
   --duration S     stop the group after S wall seconds even if the scenario has not ended
+  --overlay LIST   FILE[:FILE...] merged over config/processes.yaml (default
+                   config/overlays/closed-loop.yaml, the fused angle feedback on; '' for the
+                   open-loop gait; add config/overlays/step-plan.yaml to walk on the step plan)
 Tools are taken from $STRIDE_BUILD_DIR/bin (default <root>/build/bin); $STRIDE_BIN is searched
 first for stride-logexport and stride-truth-csv.
 USAGE
@@ -22,11 +26,13 @@ USAGE
 }
 
 out="" scenario="" duration=""
+overlay="$ROOT/config/overlays/closed-loop.yaml"
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --out) [[ $# -ge 2 ]] || usage; out="$2"; shift 2 ;;
         --scenario) [[ $# -ge 2 ]] || usage; scenario="$2"; shift 2 ;;
         --duration) [[ $# -ge 2 && "$2" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage; duration="$2"; shift 2 ;;
+        --overlay) [[ $# -ge 2 ]] || usage; overlay="$2"; shift 2 ;;
         -h|--help) usage ;;
         *) echo "$prog: unknown argument '$1'" >&2; usage ;;
     esac
@@ -78,8 +84,15 @@ fi
 mkdir -p "$out" || { echo "$prog: cannot create run folder '$out'" >&2; exit 1; }
 out="$(cd "$out" && pwd)"
 
-echo "$prog: group config/groups/sim.yaml, scenario ${scenario#"$ROOT"/}, run folder $out"
-args=(run "$ROOT/config/groups/sim.yaml" --out "$out" --set "SCENARIO=$scenario")
+IFS=: read -ra overlay_files <<<"$overlay"
+for f in "${overlay_files[@]}"; do
+    if [[ -n "$f" && ! -f "$f" ]]; then
+        echo "$prog: overlay file '$f' not found" >&2
+        exit 2
+    fi
+done
+echo "$prog: group config/groups/sim.yaml, scenario ${scenario#"$ROOT"/}, config overlay '${overlay//"$ROOT"\//}', run folder $out"
+args=(run "$ROOT/config/groups/sim.yaml" --out "$out" --set "SCENARIO=$scenario" --set "CONFIG_OVERLAY=$overlay")
 [[ -n "$duration" ]] && args+=(--duration "$duration")
 t_start=$(date +%s.%N)
 # Live: crashes (the first two of each process), failures and the end of the run.

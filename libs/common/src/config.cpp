@@ -18,6 +18,55 @@ Config Config::loadFile(const std::string& path) {
     return fromString(ss.str(), path);
 }
 
+namespace {
+YAML::Node loadYamlFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw ConfigError(path + ": cannot open configuration file (check the path)");
+    try {
+        YAML::Node n = YAML::Load(in);
+        if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
+        if (!n.IsMap()) throw ConfigError(path + ": top level must be a mapping of keys");
+        return n;
+    } catch (const YAML::Exception& e) {
+        throw ConfigError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
+                          ": " + e.msg);
+    }
+}
+
+// Merges `overlay` into `base` (both mappings); `where` is the key path for errors.
+void mergeInto(YAML::Node base, const YAML::Node& overlay, const std::string& where,
+               const std::string& overlay_file) {
+    for (const auto& kv : overlay) {
+        const std::string key = kv.first.as<std::string>();
+        const std::string path = where.empty() ? key : where + "." + key;
+        YAML::Node target = base[key];
+        const bool base_map = target && target.IsMap();
+        if (base_map && kv.second.IsMap()) {
+            mergeInto(target, kv.second, path, overlay_file);
+        } else if (base_map || (target && !target.IsNull() && kv.second.IsMap())) {
+            throw ConfigError(overlay_file + ": key '" + path +
+                              "': a mapping in one file and a value in the other: overlay a "
+                              "section with a section, a value with a value");
+        } else {
+            base[key] = YAML::Clone(kv.second);
+        }
+    }
+}
+}  // namespace
+
+Config Config::loadFiles(const std::string& base, const std::vector<std::string>& overlays) {
+    if (overlays.empty()) return loadFile(base);
+    YAML::Node root = YAML::Clone(loadYamlFile(base));
+    std::string origin = base;
+    for (const auto& o : overlays) {
+        mergeInto(root, loadYamlFile(o), "", o);
+        origin += " + " + o;
+    }
+    auto state = std::make_shared<State>();
+    state->file = origin;
+    return Config(root, state, "");
+}
+
 Config Config::fromString(const std::string& yaml, const std::string& origin) {
     YAML::Node root;
     try {

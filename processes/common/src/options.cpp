@@ -4,11 +4,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace stride::node {
 
 void addProcessOptions(CLI::App& app, ProcessArgs& args) {
     app.add_option("--config", args.config_path, "process configuration YAML")->required();
+    app.add_option("--config-overlay", args.config_overlays,
+                   "FILE[:FILE...]: YAML merged over --config key by key, in order "
+                   "(repeatable; empty entries are ignored), e.g. "
+                   "config/overlays/closed-loop.yaml")
+        ->expected(1)
+        ->take_all();
     app.add_option("--robot", args.robot_dir, "robot folder (robot.urdf, robot.yaml)");
     app.add_option("--clock", args.clock, "wall (real time) or sim (lockstep on SIM_CLOCK)")
         ->check(CLI::IsMember({"wall", "sim"}));
@@ -18,14 +25,21 @@ void addProcessOptions(CLI::App& app, ProcessArgs& args) {
 }
 
 common::Config loadProcessSection(const ProcessArgs& args, const std::string& name) {
-    static const std::vector<std::string> known = {"sim", "scenario", "servo_driver", "state_estimator",
-                                                   "step_planner", "walking_control"};
-    auto root = common::Config::loadFile(args.config_path);
+    static const std::vector<std::string> known = {
+        "sim", "scenario", "servo_driver", "state_estimator", "step_planner", "walking_control"};
+    std::vector<std::string> overlays;
+    for (const auto& list : args.config_overlays) {
+        std::stringstream ss(list);
+        for (std::string o; std::getline(ss, o, ':');)
+            if (!o.empty()) overlays.push_back(o);
+    }
+    auto root = common::Config::loadFiles(args.config_path, overlays);
     for (const auto& kv : root.node()) {
         const auto key = kv.first.as<std::string>();
         if (std::find(known.begin(), known.end(), key) == known.end()) {
-            root.fail(key, "not a process section (known: sim, scenario, servo_driver, state_estimator, "
-                           "step_planner, walking_control)");
+            root.fail(key,
+                      "not a process section (known: sim, scenario, servo_driver, state_estimator, "
+                      "step_planner, walking_control)");
         }
     }
     return root.section(name);

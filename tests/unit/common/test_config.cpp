@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
 #include "stride/common/config.hpp"
 
 using stride::common::Config;
@@ -69,7 +75,8 @@ TEST(Config, ResolvedDumpHoldsDefaultsAndFileValues) {
 }
 
 TEST(Config, SectionListItemsAreChecked) {
-    auto c = Config::fromString("events:\n  - {t: 1, walk: {vx: 1}}\n  - {t: 2, typo: 3}\n", "s.yaml");
+    auto c =
+        Config::fromString("events:\n  - {t: 1, walk: {vx: 1}}\n  - {t: 2, typo: 3}\n", "s.yaml");
     auto items = c.sectionList("events");
     ASSERT_EQ(items.size(), 2u);
     EXPECT_DOUBLE_EQ(items[0].get<double>("t"), 1.0);
@@ -77,4 +84,43 @@ TEST(Config, SectionListItemsAreChecked) {
     items[1].get<double>("t");
     const std::string msg = errorOf([&] { c.finish(); });
     EXPECT_NE(msg.find("events[1].typo"), std::string::npos) << msg;
+}
+
+TEST(Config, OverlaysMergeSectionsAndReplaceValues) {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("stride_config_overlay_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string base = (dir / "base.yaml").string(), over = (dir / "over.yaml").string(),
+                      bad = (dir / "bad.yaml").string();
+    std::ofstream(base) << "p:\n  rate_hz: 200\n  fb: {enabled: false, gain: 1.5}\n"
+                           "  list: [1, 2, 3]\nq: {x: 1}\n";
+    std::ofstream(over) << "p:\n  fb: {enabled: true}\n  list: [4]\n  added: 7\n";
+    std::ofstream(bad) << "p:\n  rate_hz: {hz: 1}\n";
+
+    auto c = Config::loadFiles(base, {over});
+    const auto p = c.section("p");
+    EXPECT_EQ(p.get<int>("rate_hz"), 200);                            // untouched
+    EXPECT_TRUE(p.section("fb").get<bool>("enabled"));                // overlaid
+    EXPECT_DOUBLE_EQ(p.section("fb").get<double>("gain"), 1.5);       // kept beside it
+    EXPECT_EQ(p.getVector("list", 1, {}), std::vector<double>{4.0});  // lists replaced whole
+    EXPECT_EQ(p.get<int>("added"), 7);
+    EXPECT_EQ(c.section("q").get<int>("x"), 1);
+    EXPECT_NO_THROW(c.finish());
+    EXPECT_EQ(c.file(), base + " + " + over);
+
+    // No overlay: the base alone, named as such.
+    EXPECT_EQ(Config::loadFiles(base, {}).file(), base);
+    // A value over a section is refused, naming the overlay and the key.
+    std::string msg = errorOf([&] { Config::loadFiles(base, {bad}); });
+    EXPECT_NE(msg.find("bad.yaml: key 'p.rate_hz'"), std::string::npos) << msg;
+    // A misspelt overlay key fails finish() like any unknown key.
+    std::ofstream(bad) << "p:\n  fb: {enabeld: true}\n";
+    auto typo = Config::loadFiles(base, {bad});
+    typo.section("p").section("fb").get<bool>("enabled");
+    typo.section("p").section("fb").get<double>("gain");
+    msg = errorOf([&] { typo.finish(); });
+    EXPECT_NE(msg.find("fb.enabeld"), std::string::npos) << msg;
+    msg = errorOf([&] { Config::loadFiles(base, {(dir / "missing.yaml").string()}); });
+    EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
+    std::filesystem::remove_all(dir);
 }

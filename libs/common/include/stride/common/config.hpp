@@ -18,16 +18,22 @@
 namespace stride::common {
 
 class ConfigError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 class Config {
-public:
+  public:
     // Loads a YAML file; throws ConfigError naming the file on a missing file or a syntax error.
     static Config loadFile(const std::string& path);
     // Parses YAML text; `origin` names it in errors.
     static Config fromString(const std::string& yaml, const std::string& origin = "<string>");
+    // Loads `base`, then merges each overlay over it in order: mappings key by key (recursively),
+    // any other value (scalar, list) replaced whole. An overlay may add keys the base leaves at
+    // their defaults; a misspelt one is still caught by finish(). Errors name every file
+    // ("base.yaml + overlay.yaml"); a key that is a mapping in one file and a value in the
+    // other is refused.
+    static Config loadFiles(const std::string& base, const std::vector<std::string>& overlays);
 
     // Sub-section; throws if missing (or returns an empty section when optional).
     Config section(const std::string& key) const;
@@ -76,7 +82,7 @@ public:
     const YAML::Node& node() const { return node_; }
     [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
 
-private:
+  private:
     struct State {
         std::string file;
         std::set<std::string> used;    // full key paths

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 #include "stride/common/config.hpp"
 #include "stride/node/node.hpp"
@@ -11,19 +12,21 @@
 namespace stride::node {
 
 struct ProcessArgs {
-    std::string config_path;  // process configuration (sections per process)
-    std::string robot_dir;    // config/robots/<name>/ (robot.urdf + robot.yaml)
+    std::string config_path;                   // process configuration (sections per process)
+    std::vector<std::string> config_overlays;  // FILE[:FILE...] each, merged over it in order
+    std::string robot_dir;                     // config/robots/<name>/ (robot.urdf + robot.yaml)
     std::string clock = "wall";
     std::string lcm_url;
-    std::string run_dir;      // where to save the resolved configuration (optional)
+    std::string run_dir;  // where to save the resolved configuration (optional)
     bool realtime = false;
 };
 
 // Adds the shared options to a CLI11 app.
 void addProcessOptions(CLI::App& app, ProcessArgs& args);
 
-// Loads the process configuration file and returns the section of process `name`. Top-level keys
-// must name known processes, so a misspelt section stops start-up.
+// Loads the process configuration file with its overlays (--config-overlay, common::Config::
+// loadFiles) and returns the section of process `name`. Top-level keys must name known
+// processes, so a misspelt section stops start-up.
 common::Config loadProcessSection(const ProcessArgs& args, const std::string& name);
 
 // Node options from the process's config section (rate_hz) and the command line.
