@@ -11,8 +11,9 @@ vars:
   CONFIG_OVERLAY: ""   # FILE[:FILE...] merged over CONFIG, e.g. ${ROOT}/config/overlays/closed-loop.yaml
   COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
 # Lockstep waits for every process but not for lcm-logger, which drops datagrams when it falls 30
-# messages behind: as root it runs at niceness -10 so that busy processes do not starve it.
-logger: {enabled: true, channels: ".*", nice: -10}
+# messages behind: as root it runs SCHED_FIFO (it blocks on its socket, so it only preempts the
+# busy processes when a message is there), else at niceness -10, so that they do not starve it.
+logger: {enabled: true, channels: ".*", nice: -10, realtime_priority: 5}
 processes:
   - name: sim
     exec: "${BIN}/stride-sim ${COMMON}"

@@ -231,6 +231,30 @@ TEST(Estimation, GyroScaleCalibrations) {
     EXPECT_NEAR(ht.at(0), 45.0, 0.5);
 }
 
+namespace {
+// The first SIM_CLOCK tick (utime) that is missing from the log or whose IMU or JOINT_STATE is
+// (lost by lcm-logger); int64 max when none is.
+int64_t firstLostInputUtime(const LogReader& log) {
+    std::set<int64_t> imu_t, js_t;
+    for (const auto& m : log.decode<stride::imu_t>("IMU")) imu_t.insert(m.utime);
+    for (const auto& m : log.decode<stride::joint_state_t>("JOINT_STATE")) js_t.insert(m.utime);
+    const auto clocks = log.decode<stride::sim_clock_t>("SIM_CLOCK");
+    if (clocks.size() < 2) return 0;
+    int64_t step_us = std::numeric_limits<int64_t>::max();
+    for (std::size_t i = 1; i < clocks.size(); ++i)
+        if (clocks[i].utime > clocks[i - 1].utime)
+            step_us = std::min(step_us, clocks[i].utime - clocks[i - 1].utime);
+    for (std::size_t i = 0; i < clocks.size(); ++i) {
+        const int64_t t = clocks[i].utime;
+        if (i > 0 && t - clocks[i - 1].utime > step_us)
+            return clocks[i - 1].utime + step_us;  // this clock tick was lost
+        if (!imu_t.count(t) || !js_t.count(t)) return t;
+    }
+    return std::numeric_limits<int64_t>::max();
+}
+
+}  // namespace
+
 TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     // A calibrated robot: this test makes its own calibration first (ctest may run the tests in
     // any order and in parallel, so it must not rely on CalibrationsAndTiltAccuracy's file).
@@ -245,6 +269,15 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     ASSERT_TRUE(std::filesystem::exists(calib)) << "no calibration written";
     auto run = runGroup("est-stand", "est_stand", {"CONFIG=" + cfg});
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    // The replay below needs a log that kept every estimator input for a while: one whose
+    // lcm-logger lost one in the first 2 s (rare since the logger runs SCHED_FIFO, see
+    // config/groups/sim.yaml) is run again, at most twice.
+    for (int again = 0; again < 2 && firstLostInputUtime(LogReader(run.logPath())) < 2'000'000;
+         ++again) {
+        std::printf("  lcm-logger lost an estimator input within 2 s: running est_stand again\n");
+        run = runGroup("est-stand", "est_stand", {"CONFIG=" + cfg});
+        ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    }
     LogReader log(run.logPath());
     const auto truth = truthByTime(log);
     const auto est = log.decode<stride::est_state_t>("EST_STATE");
@@ -284,34 +317,12 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
 
     // Replay: IMU, JOINT_STATE, GAIT_STATE and SIM_CLOCK of the live log into a fresh estimator
     // (--clock sim) in another network namespace; its EST_STATE must equal the live stream. A
-    // datagram lcm-logger lost cannot be replayed (LoggerConfig::nice makes that rare, not
-    // impossible): the comparison runs up to the first clock tick that is missing from the live
+    // datagram lcm-logger lost cannot be replayed (LoggerConfig::realtime_priority makes that rare,
+    // not impossible): the comparison runs up to the first clock tick that is missing from the live
     // log or whose IMU or JOINT_STATE is, which must leave at least 1 s (500 ticks). A lost
     // SIM_CLOCK matters as much as a lost input: the replayed estimator then ticks a step late
     // and its kinematic velocity sees another dt (CI once: 7 ticks unmatched, 3e-3 in com_vel).
-    int64_t gap_utime = std::numeric_limits<int64_t>::max();
-    {
-        std::set<int64_t> imu_t, js_t;
-        for (const auto& m : log.decode<stride::imu_t>("IMU")) imu_t.insert(m.utime);
-        for (const auto& m : log.decode<stride::joint_state_t>("JOINT_STATE")) js_t.insert(m.utime);
-        const auto clocks = log.decode<stride::sim_clock_t>("SIM_CLOCK");
-        ASSERT_GE(clocks.size(), 2u);
-        int64_t step_us = std::numeric_limits<int64_t>::max();
-        for (std::size_t i = 1; i < clocks.size(); ++i)
-            if (clocks[i].utime > clocks[i - 1].utime)
-                step_us = std::min(step_us, clocks[i].utime - clocks[i - 1].utime);
-        for (std::size_t i = 0; i < clocks.size(); ++i) {
-            const int64_t t = clocks[i].utime;
-            if (i > 0 && t - clocks[i - 1].utime > step_us) {
-                gap_utime = clocks[i - 1].utime + step_us;  // this clock tick was lost
-                break;
-            }
-            if (!imu_t.count(t) || !js_t.count(t)) {
-                gap_utime = t;
-                break;
-            }
-        }
-    }
+    const int64_t gap_utime = firstLostInputUtime(log);
     if (gap_utime != std::numeric_limits<int64_t>::max())
         std::printf("  live log lacks an input at t = %.3f s: replay compared up to there\n",
                     gap_utime * 1e-6);

@@ -126,10 +126,10 @@ TEST(Group, TwoLockstepRunsAreIdentical) {
     LogReader la(a.logPath()), lb(b.logPath());
     // Messages are matched by their time stamp (utime, the first field: bytes 8..15 after the
     // type fingerprint), not by position: lcm-logger 1.3.1 can still lose a datagram now and then
-    // (LoggerConfig::nice), and one lost message must not shift every later comparison. Every
-    // message present in both logs must be byte-identical; at most 1 % may be missing from one.
-    // After the scenario ends the group shuts down on the wall clock, so only the time span both
-    // runs cover is compared.
+    // (LoggerConfig::realtime_priority), and one lost message must not shift every later
+    // comparison. Every message present in both logs must be byte-identical; at most 1 % may be
+    // missing from one. After the scenario ends the group shuts down on the wall clock, so only the
+    // time span both runs cover is compared.
     auto utimeOf = [](const LogEvent& e) {
         int64_t t = 0;
         for (int k = 8; k < 16 && k < static_cast<int>(e.data.size()); ++k)

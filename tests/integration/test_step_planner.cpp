@@ -96,8 +96,8 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
     for (std::size_t i = 0; i < plans.size(); ++i) {
         const auto& p = plans[i];
         // On the 5 ms grid while walking. A gap of whole ticks is a datagram lcm-logger 1.3.1
-        // lost (it drops when starved, see LoggerConfig::nice); that the planner itself ran
-        // every tick is checked below from its own tick count.
+        // lost (it drops when starved; see LoggerConfig::realtime_priority); that the planner
+        // itself ran every tick is checked below from its own tick count.
         if (i > 0 && p.utime > kWalkStart_us && p.utime <= kWalkStop_us) {
             const int64_t gap = p.utime - plans[i - 1].utime;
             EXPECT_TRUE(gap >= 5000 && gap % 5000 == 0)

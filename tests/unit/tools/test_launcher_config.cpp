@@ -32,10 +32,11 @@ std::string error(const std::string& y, const std::vector<std::string>& sets = {
 const char* kGroup = R"(group: sim
 vars: {CONFIG: "${ROBOT:-kid}.yaml", ROBOT_DIR: "/robots/${ROBOT:-kid}"}
 env: {LCM_DEFAULT_URL: "udpm://239.255.76.67:7667?ttl=0", X: "${BIN}/x"}
-logger: {enabled: true, channels: "^(IMU|EST_STATE)$", nice: -5}
+logger: {enabled: true, channels: "^(IMU|EST_STATE)$", nice: -5, realtime_priority: 5}
 processes:
   - name: walking_control
     nice: 3
+    realtime_priority: 40
     exec: "${BIN}/walking_control --config ${CONFIG} --cost $$5"
     respawn: true
     depends_on: [estimator, sim]
@@ -75,7 +76,10 @@ TEST(LauncherConfig, ParsesExpandsAndOrders) {
     EXPECT_TRUE(g.logger.enabled);
     EXPECT_EQ(g.logger.channels, "^(IMU|EST_STATE)$");
     EXPECT_EQ(g.logger.nice, -5);
+    EXPECT_EQ(g.logger.realtime_priority, 5);
     EXPECT_EQ(wc->nice, 3);
+    EXPECT_EQ(wc->realtime_priority, 40);
+    EXPECT_EQ(g.find("sim")->realtime_priority, 0);
     EXPECT_EQ(g.find("sim")->nice, 0);
     EXPECT_EQ(g.vars.at("CONFIG"), "kid.yaml");
 }
@@ -110,8 +114,10 @@ TEST(LauncherConfig, ResolvedDumpLoadsToTheSameGroup) {
         EXPECT_EQ(h.processes[i].depends_on, g.processes[i].depends_on);
         EXPECT_EQ(h.processes[i].env, g.processes[i].env);
         EXPECT_EQ(h.processes[i].nice, g.processes[i].nice);
+        EXPECT_EQ(h.processes[i].realtime_priority, g.processes[i].realtime_priority);
     }
     EXPECT_EQ(h.logger.nice, g.logger.nice);
+    EXPECT_EQ(h.logger.realtime_priority, g.logger.realtime_priority);
     EXPECT_EQ(h.env, g.env);
     EXPECT_EQ(h.logger.channels, g.logger.channels);
     EXPECT_EQ(dump.find("${"), std::string::npos) << dump;
@@ -155,6 +161,10 @@ TEST(LauncherConfig, ErrorsNameFileLineKeyAndReason) {
          "g.yaml:3: processes[0] (a).nice: value 20 out of range [-20, 19]"},
         {"group: g\nlogger: {nice: 1.5}\nprocesses:\n  - {name: a, exec: x}\n",
          "g.yaml:2: logger.nice: niceness must be a whole number"},
+        {"group: g\nlogger: {realtime_priority: 100}\nprocesses:\n  - {name: a, exec: x}\n",
+         "g.yaml:2: logger.realtime_priority: value 100 out of range [0, 99]"},
+        {"group: g\nprocesses:\n  - {name: a, exec: x, realtime_priority: 2.5}\n",
+         "g.yaml:3: processes[0] (a).realtime_priority: SCHED_FIFO priority must be a whole"},
         {"group: g\nprocesses:\n  - {name: a, exec: x}\nextra: 1\n",
          "g.yaml:4: extra: unknown key"},
     };

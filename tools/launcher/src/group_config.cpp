@@ -202,6 +202,13 @@ double number(const Ctx& ctx, Expander& ex, const YAML::Node& n, const std::stri
     return v;
 }
 
+int realtimePriority(const Ctx& ctx, Expander& ex, const YAML::Node& n, const std::string& key) {
+    const double v = number(ctx, ex, n, key, 0, 99);
+    if (v != std::floor(v))
+        ctx.fail(n, key, "SCHED_FIFO priority must be a whole number (1 .. 99, 0: off)");
+    return static_cast<int>(v);
+}
+
 int niceness(const Ctx& ctx, Expander& ex, const YAML::Node& n, const std::string& key) {
     const double v = number(ctx, ex, n, key, -20, 19);
     if (v != std::floor(v)) ctx.fail(n, key, "niceness must be a whole number (-20 .. 19)");
@@ -356,7 +363,8 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
     if (const YAML::Node l = root["logger"]; l && !l.IsNull()) {
         if (!l.IsMap()) ctx.fail(l, "logger", "must be a mapping (enabled:, channels:, ...)");
         checkKeys(ctx, l, "logger.",
-                  {"enabled", "channels", "file", "quiet_period_s", "stop_timeout_s", "nice"});
+                  {"enabled", "channels", "file", "quiet_period_s", "stop_timeout_s", "nice",
+                   "realtime_priority"});
         if (l["enabled"]) cfg.logger.enabled = boolean(ctx, ex, l["enabled"], "logger.enabled");
         if (l["channels"]) {
             cfg.logger.channels = scalar(ctx, ex, l["channels"], "logger.channels");
@@ -378,6 +386,9 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
             cfg.logger.stop_timeout_s =
                 number(ctx, ex, l["stop_timeout_s"], "logger.stop_timeout_s", 0.01, 600.0);
         if (l["nice"]) cfg.logger.nice = niceness(ctx, ex, l["nice"], "logger.nice");
+        if (l["realtime_priority"])
+            cfg.logger.realtime_priority =
+                realtimePriority(ctx, ex, l["realtime_priority"], "logger.realtime_priority");
     }
 
     const YAML::Node procs = root["processes"];
@@ -393,7 +404,8 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
         if (p["name"] && p["name"].IsScalar()) key += " (" + p["name"].Scalar() + ")";
         checkKeys(ctx, p, key + ".",
                   {"name", "exec", "respawn", "stop_signal", "stop_timeout_s", "depends_on",
-                   "start_delay_s", "env", "cwd", "autostart", "stop_group_on_exit", "nice"});
+                   "start_delay_s", "env", "cwd", "autostart", "stop_group_on_exit", "nice",
+                   "realtime_priority"});
         ProcessConfig pc;
         if (!p["name"]) ctx.fail(p, key + ".name", "missing required key");
         pc.name = scalar(ctx, ex, p["name"], key + ".name");
@@ -443,6 +455,9 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
             pc.stop_group_on_exit =
                 boolean(ctx, ex, p["stop_group_on_exit"], key + ".stop_group_on_exit");
         if (p["nice"]) pc.nice = niceness(ctx, ex, p["nice"], key + ".nice");
+        if (p["realtime_priority"])
+            pc.realtime_priority =
+                realtimePriority(ctx, ex, p["realtime_priority"], key + ".realtime_priority");
         nodes[pc.name] = p;
         list.push_back(pc);
     }
@@ -537,6 +552,7 @@ std::string dumpGroupConfig(const GroupConfig& cfg) {
     e << YAML::Key << "quiet_period_s" << YAML::Value << cfg.logger.quiet_period_s;
     e << YAML::Key << "stop_timeout_s" << YAML::Value << cfg.logger.stop_timeout_s;
     e << YAML::Key << "nice" << YAML::Value << cfg.logger.nice;
+    e << YAML::Key << "realtime_priority" << YAML::Value << cfg.logger.realtime_priority;
     e << YAML::EndMap;
     e << YAML::Key << "processes" << YAML::Value << YAML::BeginSeq;
     for (const auto& p : cfg.processes) {
@@ -554,6 +570,7 @@ std::string dumpGroupConfig(const GroupConfig& cfg) {
         e << YAML::Key << "autostart" << YAML::Value << p.autostart;
         e << YAML::Key << "stop_group_on_exit" << YAML::Value << p.stop_group_on_exit;
         e << YAML::Key << "nice" << YAML::Value << p.nice;
+        e << YAML::Key << "realtime_priority" << YAML::Value << p.realtime_priority;
         e << YAML::EndMap;
     }
     e << YAML::EndSeq << YAML::EndMap;

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -174,6 +175,7 @@ struct Supervisor::Impl {
             l.cfg.stop_signal = SIGINT;
             l.cfg.stop_timeout_s = cfg.logger.stop_timeout_s;
             l.cfg.nice = cfg.logger.nice;
+            l.cfg.realtime_priority = cfg.logger.realtime_priority;
             procs.push_back(l);
             logger_ready = false;
         }
@@ -260,6 +262,7 @@ struct Supervisor::Impl {
         }
         const std::string cwd = p.cfg.cwd;
         const int nice = p.cfg.nice;
+        const int rt_priority = p.cfg.realtime_priority;
         procLog(p, "start #" + std::to_string(p.starts + 1) + ": " + cmd);
         sigset_t none;
         sigemptyset(&none);
@@ -277,6 +280,16 @@ struct Supervisor::Impl {
             dfl.sa_handler = SIG_DFL;
             for (int s : {SIGPIPE, SIGINT, SIGTERM, SIGHUP, SIGCHLD}) sigaction(s, &dfl, nullptr);
             sigprocmask(SIG_SETMASK, &none, nullptr);
+            if (rt_priority > 0) {
+                sched_param sp{};
+                sp.sched_priority = rt_priority;
+                if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+                    const char m[] =
+                        "stride-launch: SCHED_FIFO refused (needs root or CAP_SYS_NICE); "
+                        "running with the niceness instead\n";
+                    (void)!write(2, m, sizeof m - 1);
+                }
+            }
             if (nice != 0 && setpriority(PRIO_PROCESS, 0, nice) != 0) {
                 // Not fatal: without root a process cannot raise its priority; it runs at 0.
                 const char m[] =

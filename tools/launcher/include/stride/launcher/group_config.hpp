@@ -50,6 +50,9 @@ struct ProcessConfig {
     bool autostart = true;
     bool stop_group_on_exit = false;
     int nice = 0;  // scheduling niceness of the process (-20 .. 19; < 0 needs root)
+    // SCHED_FIFO priority (1 .. 99; 0: normal scheduling). Needs root or CAP_SYS_NICE; refused,
+    // the process runs with `nice` and a warning in its log.
+    int realtime_priority = 0;
 };
 
 struct LoggerConfig {
@@ -60,8 +63,12 @@ struct LoggerConfig {
     double stop_timeout_s = 3.0;
     // Niceness of lcm-logger. The logger is the one reader that lockstep does not wait for, and
     // lcm-logger 1.3.1 keeps LCM's default of 30 queued messages per subscription: starved for a
-    // few milliseconds behind busy processes it drops datagrams. < 0 (root) keeps it ahead.
+    // few milliseconds behind busy processes it drops datagrams. < 0 (root) keeps it ahead;
+    // realtime_priority (SCHED_FIFO) keeps it ahead for sure: it blocks on its socket, so it
+    // takes no more CPU than it needs (measured: 3 lockstep groups at once on 2 cores, 2 of 3
+    // logs lost datagrams at nice -10, none of 6 at SCHED_FIFO 5).
     int nice = 0;
+    int realtime_priority = 0;
 };
 
 struct GroupConfig {
