@@ -8,29 +8,27 @@ namespace stride::common {
 Config::Config(YAML::Node node, std::shared_ptr<State> state, std::string prefix)
     : node_(std::move(node)), state_(std::move(state)), prefix_(std::move(prefix)) {}
 
-Config Config::loadFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) {
-        throw ConfigError(path + ": cannot open configuration file (check the path)");
-    }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return fromString(ss.str(), path);
-}
-
 namespace {
-YAML::Node loadYamlFile(const std::string& path) {
+std::string readText(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw ConfigError(path + ": cannot open configuration file (check the path)");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// The top-level mapping of a YAML text (an empty text is an empty mapping).
+YAML::Node parseRoot(const std::string& yaml, const std::string& origin) {
+    YAML::Node root;
     try {
-        YAML::Node n = YAML::Load(in);
-        if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
-        if (!n.IsMap()) throw ConfigError(path + ": top level must be a mapping of keys");
-        return n;
+        root = YAML::Load(yaml);
     } catch (const YAML::Exception& e) {
-        throw ConfigError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                          ": " + e.msg);
+        throw ConfigError(origin + ": YAML syntax error at line " +
+                          std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) throw ConfigError(origin + ": top level must be a mapping of keys");
+    return root;
 }
 
 // Merges `overlay` into `base` (both mappings); `where` is the key path for errors.
@@ -54,32 +52,28 @@ void mergeInto(YAML::Node base, const YAML::Node& overlay, const std::string& wh
 }
 }  // namespace
 
-Config Config::loadFiles(const std::string& base, const std::vector<std::string>& overlays) {
-    if (overlays.empty()) return loadFile(base);
-    YAML::Node root = YAML::Clone(loadYamlFile(base));
-    std::string origin = base;
-    for (const auto& o : overlays) {
-        mergeInto(root, loadYamlFile(o), "", o);
-        origin += " + " + o;
-    }
+Config Config::fromRoot(YAML::Node root, const std::string& origin) {
     auto state = std::make_shared<State>();
     state->file = origin;
-    return Config(root, state, "");
+    return Config(std::move(root), state, "");
+}
+
+Config Config::loadFile(const std::string& path) {
+    return fromString(readText(path), path);
+}
+
+Config Config::loadFiles(const std::string& base, const std::vector<std::string>& overlays) {
+    YAML::Node root = parseRoot(readText(base), base);
+    std::string origin = base;
+    for (const auto& o : overlays) {
+        mergeInto(root, parseRoot(readText(o), o), "", o);
+        origin += " + " + o;
+    }
+    return fromRoot(root, origin);
 }
 
 Config Config::fromString(const std::string& yaml, const std::string& origin) {
-    YAML::Node root;
-    try {
-        root = YAML::Load(yaml);
-    } catch (const YAML::Exception& e) {
-        throw ConfigError(origin + ": YAML syntax error at line " +
-                          std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
-    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap()) throw ConfigError(origin + ": top level must be a mapping of keys");
-    auto state = std::make_shared<State>();
-    state->file = origin;
-    return Config(root, state, "");
+    return fromRoot(parseRoot(yaml, origin), origin);
 }
 
 std::string Config::path(const std::string& key) const {

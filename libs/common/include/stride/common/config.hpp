@@ -94,6 +94,8 @@ class Config {
         state_->resolved[path(key)] = YAML::Node(v);
     }
     Config(YAML::Node node, std::shared_ptr<State> state, std::string prefix);
+    // The whole configuration from its top-level mapping; `origin` names it in errors.
+    static Config fromRoot(YAML::Node root, const std::string& origin);
     void markUsed(const std::string& key) const;
     template <typename T>
     T convert(const std::string& key, const YAML::Node& n) const {
