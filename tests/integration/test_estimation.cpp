@@ -269,16 +269,18 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     ASSERT_TRUE(std::filesystem::exists(calib)) << "no calibration written";
     auto run = runGroup("est-stand", "est_stand", {"CONFIG=" + cfg});
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    LogReader log(run.logPath());
     // The replay below needs a log that kept every estimator input for a while: one whose
     // lcm-logger lost one in the first 2 s (rare since the logger runs SCHED_FIFO, see
     // config/groups/sim.yaml) is run again, at most twice.
-    for (int again = 0; again < 2 && firstLostInputUtime(LogReader(run.logPath())) < 2'000'000;
-         ++again) {
+    int64_t gap_utime = firstLostInputUtime(log);
+    for (int again = 0; again < 2 && gap_utime < 2'000'000; ++again) {
         std::printf("  lcm-logger lost an estimator input within 2 s: running est_stand again\n");
         run = runGroup("est-stand", "est_stand", {"CONFIG=" + cfg});
         ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+        log = LogReader(run.logPath());
+        gap_utime = firstLostInputUtime(log);
     }
-    LogReader log(run.logPath());
     const auto truth = truthByTime(log);
     const auto est = log.decode<stride::est_state_t>("EST_STATE");
     const auto base = log.decode<stride::est_state_t>("EST_STATE_BASELINE");
@@ -319,10 +321,10 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     // (--clock sim) in another network namespace; its EST_STATE must equal the live stream. A
     // datagram lcm-logger lost cannot be replayed (LoggerConfig::realtime_priority makes that rare,
     // not impossible): the comparison runs up to the first clock tick that is missing from the live
-    // log or whose IMU or JOINT_STATE is, which must leave at least 1 s (500 ticks). A lost
-    // SIM_CLOCK matters as much as a lost input: the replayed estimator then ticks a step late
-    // and its kinematic velocity sees another dt (CI once: 7 ticks unmatched, 3e-3 in com_vel).
-    const int64_t gap_utime = firstLostInputUtime(log);
+    // log or whose IMU or JOINT_STATE is (gap_utime, above), which must leave at least 1 s (500
+    // ticks). A lost SIM_CLOCK matters as much as a lost input: the replayed estimator then ticks a
+    // step late and its kinematic velocity sees another dt (CI once: 7 ticks unmatched, 3e-3 in
+    // com_vel).
     if (gap_utime != std::numeric_limits<int64_t>::max())
         std::printf("  live log lacks an input at t = %.3f s: replay compared up to there\n",
                     gap_utime * 1e-6);
