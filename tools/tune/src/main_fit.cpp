@@ -134,13 +134,10 @@ int main(int argc, char** argv) {
             std::cout << stride::tune::formatTuning(stride::tune::tuneModel(m, xm, um));
             return 0;
         }
-        // Only the three columns used: a log's string fields (controller, names) are skipped.
-        const auto table = stride::tune::readCsvFile(
-            file,
-            opt.phase_column.empty()
-                ? std::vector<std::string>{opt.time_column, opt.input_column, opt.output_column}
-                : std::vector<std::string>{opt.time_column, opt.input_column, opt.output_column,
-                                           opt.phase_column});
+        // Only the columns used: a log's string fields (controller, names) are skipped.
+        std::vector<std::string> columns{opt.time_column, opt.input_column, opt.output_column};
+        if (!opt.phase_column.empty()) columns.push_back(opt.phase_column);
+        const auto table = stride::tune::readCsvFile(file, columns);
         const auto res = stride::tune::fitAndTune(table, opt);
         std::cout << "File: " << file << " (t = '" << opt.time_column << "', u = '"
                   << opt.input_column << "', d = '" << opt.output_column << "')\n"
