@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "stride/gait/feedback_virtual_slope.hpp"
+
 namespace stride::gait {
 
 namespace {
@@ -231,7 +233,8 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
         if (fb.virtual_slope_height_m != 0.0) {
             const double swing =
                 legSwing(phi - p_.sag_swing_phase_offset_rad, p_.double_support_rad);
-            inv.foot_pos.z() += b * 0.5 * swing * fb.virtual_slope_height_m;
+            inv.foot_pos.z() += b * VirtualSlope::footHeightOffset(
+                                        VirtualSlopeOutput{fb.virtual_slope_height_m}, swing);
         }
         jl = toJoint(inv, kin);
     };

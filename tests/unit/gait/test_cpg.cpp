@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -318,4 +319,41 @@ TEST(Cpg, LateralHipAngleKeepsBothFeetOnTheGroundWithTheExtensionCompensation) {
         theta, 1e3 * without, 1e3 * with);
     EXPECT_NEAR(std::abs(without), 2 * h * std::sin(theta), 0.002);
     EXPECT_LT(std::abs(with), 0.0005);
+}
+
+TEST(Cpg, VirtualSlopeLiftsTheFeetTowardsTheTouchdownEndOnly) {
+    // Virtual slope (§V-E) h > 0 walking forward: each foot is raised by 0.5 (S + 1) h over the
+    // plain gait (S its sagittal swing, held to [-1, 1] where the Hermite swing overshoots), h at
+    // the touchdown end of the swing, never lowered.
+    CpgParams p;
+    Cpg plain(p, legs().left, legs().right), sloped(p, legs().left, legs().right);
+    CpgFeedbackInput fb;
+    const double h = 0.01;
+    fb.virtual_slope_height_m = h;
+    const double dt = 0.005;
+    const GaitCommand forward{0.5, 0.0, 0.0};
+    for (int i = 0; i < 400; ++i) {  // 2 s: past the start blend
+        plain.update(true, forward, dt);
+        sloped.update(true, forward, dt, fb);
+    }
+    int checked = 0;
+    for (int i = 0; i < 200; ++i) {  // one gait cycle
+        const auto& a = sloped.update(true, forward, dt, fb);
+        const auto& o = plain.update(true, forward, dt);
+        ASSERT_EQ(a.phase_rad, o.phase_rad);
+        ASSERT_EQ(a.blend, 1.0);
+        const double mu = a.phase_rad;
+        const double s_r = std::clamp(legSwing(mu, p.double_support_rad), -1.0, 1.0);
+        const double s_l = std::clamp(legSwing(mu + kPi, p.double_support_rad), -1.0, 1.0);
+        const double dz_r = a.right_foot.foot_pos.z() - o.right_foot.foot_pos.z();
+        const double dz_l = a.left_foot.foot_pos.z() - o.left_foot.foot_pos.z();
+        EXPECT_NEAR(dz_r, 0.5 * (s_r + 1.0) * h, 1e-12) << "mu " << mu;
+        EXPECT_NEAR(dz_l, 0.5 * (s_l + 1.0) * h, 1e-12) << "mu " << mu;
+        EXPECT_GE(std::min(dz_r, dz_l), -1e-12);
+        if (std::abs(mu) < 0.02) {  // right touchdown: right foot raised by h
+            EXPECT_NEAR(dz_r, h, 1e-4);
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 1);
 }

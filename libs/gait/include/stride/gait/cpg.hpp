@@ -98,7 +98,8 @@ struct CpgFeedbackInput {
     double support_fade_left = 0.0, support_fade_right = 0.0;
     double frequency_delta_steps_s = 0.0;  ///< timing feedback
     /// Virtual slope (§V-E): height difference (m) between the front and rear swing extremes;
-    /// each foot is raised by 0.5 S h with S its sagittal swing in [-1, 1].
+    /// each foot is raised by VirtualSlope::footHeightOffset (never lowered: only the end of the
+    /// swing the tilt brings closer to the ground is lifted).
     double virtual_slope_height_m = 0.0;
     /// Step adjustment (capture steps, or the step planner's adapted location): added to the
     /// limited gait command for the swing waveforms only (not the limiter, not the leaning), so
