@@ -55,33 +55,39 @@ struct SimSettings {
 };
 
 class SimAdapter {
-public:
+  public:
     SimAdapter(node::Node& n, sim::World& world, const sim::RobotConfig& robot, SimSettings s)
-        : node_(n), world_(world), robot_(robot), settings_(std::move(s)), barrier_(settings_.lockstep) {
-        n.subscribe<servo_cmd_t>("SERVO_CMD", [this](const servo_cmd_t& m) { onServoCmd(m); },
-                                 [](const servo_cmd_t& m) -> std::string {
-                                     if (!node::allFinite(m.position_rad) || !node::allFinite(m.p_gain)) return "nan";
-                                     for (double g : m.p_gain) {
-                                         if (g < 0.0 || g > 254.0) return "range";
-                                     }
-                                     return "";
-                                 });
-        n.subscribe<sim_control_t>("SIM_CONTROL", [this](const sim_control_t& m) { onControl(m); },
-                                   [](const sim_control_t& m) -> std::string {
-                                       if (!node::allFinite(m.force_n, 3) || !node::allFinite(m.point_m, 3) ||
-                                           !std::isfinite(m.duration_s) || !std::isfinite(m.step_height_m) ||
-                                           !std::isfinite(m.step_x_m) || !std::isfinite(m.slope_rad) ||
-                                           !node::allFinite(m.gyro_bias_rad_s, 3) ||
-                                           !node::allFinite(m.gyro_scale, 3) || !std::isfinite(m.temperature_c) ||
-                                           !node::allFinite(m.hold_pos_m, 3) || !node::allFinite(m.hold_rpy_rad, 3))
-                                           return "nan";
-                                       if (m.duration_s < 0.0 || m.duration_s > 60.0) return "range";
-                                       return "";
-                                   });
+        : node_(n),
+          world_(world),
+          robot_(robot),
+          settings_(std::move(s)),
+          barrier_(settings_.lockstep) {
+        n.subscribe<servo_cmd_t>(
+            "SERVO_CMD", [this](const servo_cmd_t& m) { onServoCmd(m); },
+            [](const servo_cmd_t& m) -> std::string {
+                if (!node::allFinite(m.position_rad) || !node::allFinite(m.p_gain)) return "nan";
+                for (double g : m.p_gain) {
+                    if (g < 0.0 || g > 254.0) return "range";
+                }
+                return "";
+            });
+        n.subscribe<sim_control_t>(
+            "SIM_CONTROL", [this](const sim_control_t& m) { onControl(m); },
+            [](const sim_control_t& m) -> std::string {
+                if (!node::allFinite(m.force_n, 3) || !node::allFinite(m.point_m, 3) ||
+                    !std::isfinite(m.duration_s) || !std::isfinite(m.step_height_m) ||
+                    !std::isfinite(m.step_x_m) || !std::isfinite(m.slope_rad) ||
+                    !node::allFinite(m.gyro_bias_rad_s, 3) || !node::allFinite(m.gyro_scale, 3) ||
+                    !std::isfinite(m.temperature_c) || !node::allFinite(m.hold_pos_m, 3) ||
+                    !node::allFinite(m.hold_rpy_rad, 3))
+                    return "nan";
+                if (m.duration_s < 0.0 || m.duration_s > 60.0) return "range";
+                return "";
+            });
         n.subscribe<sim_sync_t>("SIM_SYNC", [this](const sim_sync_t& m) {
             if (!barrier_.has(m.process)) {
-                std::fprintf(stderr, "sim: lockstep participant '%s' joined at t=%.3f s\n", m.process.c_str(),
-                             world_.time_s());
+                std::fprintf(stderr, "sim: lockstep participant '%s' joined at t=%.3f s\n",
+                             m.process.c_str(), world_.time_s());
             }
             barrier_.onReport(m.process, m.next_due_utime, monoUs());
         });
@@ -114,8 +120,10 @@ public:
         });
     }
 
-private:
-    bool timeUp() const { return settings_.max_time_s > 0.0 && world_.time_s() >= settings_.max_time_s; }
+  private:
+    bool timeUp() const {
+        return settings_.max_time_s > 0.0 && world_.time_s() >= settings_.max_time_s;
+    }
 
     void waitForParticipants() {
         const int64_t start = monoUs();
@@ -148,8 +156,10 @@ private:
                 last_send = now;
             }
             for (const auto& name : barrier_.dropStale(t_us, since, now)) {
-                std::fprintf(stderr, "sim: lockstep participant '%s' silent for %.1f s at t=%.3f s: dropped\n",
-                             name.c_str(), settings_.lockstep.drop_after_s, t_us * 1e-6);
+                std::fprintf(
+                    stderr,
+                    "sim: lockstep participant '%s' silent for %.1f s at t=%.3f s: dropped\n",
+                    name.c_str(), settings_.lockstep.drop_after_s, t_us * 1e-6);
                 node_.counters().increment("lockstep/dropped_" + name);
             }
         }
@@ -231,7 +241,8 @@ private:
             rtf_wall_start_ = wall;
             rtf_sim_start_ = world_.time_s();
         } else if (wall - rtf_wall_start_ >= 1000000) {
-            rtf_ = (world_.time_s() - rtf_sim_start_) / (1e-6 * static_cast<double>(wall - rtf_wall_start_));
+            rtf_ = (world_.time_s() - rtf_sim_start_) /
+                   (1e-6 * static_cast<double>(wall - rtf_wall_start_));
             rtf_wall_start_ = wall;
             rtf_sim_start_ = world_.time_s();
         }
@@ -263,16 +274,22 @@ private:
         try {
             switch (m.command) {
                 case sim_control_t::PUSH:
-                    world_.applyPush(m.link.empty() ? robot_.trunk_link : m.link, v3(m.force_n), v3(m.point_m),
-                                     m.duration_s);
+                    world_.applyPush(m.link.empty() ? robot_.trunk_link : m.link, v3(m.force_n),
+                                     v3(m.point_m), m.duration_s);
                     break;
                 case sim_control_t::RESET:
                     world_.reset(robot_.halt_positions_rad);
                     world_.setServoCommand(robot_.haltCommands());
                     break;
-                case sim_control_t::PAUSE: paused_ = true; break;
-                case sim_control_t::RESUME: paused_ = false; break;
-                case sim_control_t::TERRAIN: world_.setTerrain(m.step_height_m, m.step_x_m, m.slope_rad); break;
+                case sim_control_t::PAUSE:
+                    paused_ = true;
+                    break;
+                case sim_control_t::RESUME:
+                    paused_ = false;
+                    break;
+                case sim_control_t::TERRAIN:
+                    world_.setTerrain(m.step_height_m, m.step_x_m, m.slope_rad);
+                    break;
                 case sim_control_t::IMU_ERRORS:
                     world_.imuModel().setGyroBias(v3(m.gyro_bias_rad_s));
                     world_.imuModel().setGyroScaleOverride(v3(m.gyro_scale));
@@ -285,7 +302,8 @@ private:
                         world_.holdTrunk(m.enable, v3(m.hold_pos_m), v3(m.hold_rpy_rad));
                     }
                     break;
-                default: return node_.reject("SIM_CONTROL", "unknown_command");
+                default:
+                    return node_.reject("SIM_CONTROL", "unknown_command");
             }
         } catch (const std::exception& e) {
             std::fprintf(stderr, "sim: SIM_CONTROL command %d refused: %s\n", m.command, e.what());
@@ -324,7 +342,7 @@ private:
     double rtf_sim_start_ = 0.0;
     double rtf_ = 0.0;
 
-public:
+  public:
     void setBattery(double v) { battery_v_ = v; }
 };
 
@@ -354,12 +372,19 @@ int main(int argc, char** argv) {
         s.startup_timeout_s = ls.getInRange("startup_timeout_s", 30.0, 0.0, 600.0);
         s.lockstep.resend_after_s = ls.getInRange("resend_after_s", 0.1, 0.001, 10.0);
         s.lockstep.drop_after_s = ls.getInRange("drop_after_s", 2.0, 0.01, 600.0);
-        common::Config node_cfg = common::Config::fromString("rate_hz: " + std::to_string(physics_hz));
+        common::Config node_cfg =
+            common::Config::fromString("rate_hz: " + std::to_string(physics_hz));
         auto opts = node::nodeOptions(name, args, node_cfg);
         const auto robot = sim::loadRobotConfig(args.robot_dir + "/robot.yaml");
         auto wp = sim::worldParamsFromRobotConfig(robot);
         wp.solver.time_step_s = 1.0 / physics_hz;
         wp.seed = seed;
+        // Ground contact: Bullet multiplies the ground's and the link's coefficients.
+        auto contact = cfg.optionalSection("contact");
+        wp.contact.ground_friction =
+            contact.getInRange("ground_friction", wp.contact.ground_friction, 0.0, 10.0);
+        wp.contact.restitution =
+            contact.getInRange("restitution", wp.contact.restitution, 0.0, 1.0);
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
 
