@@ -10,6 +10,9 @@ sim:
     startup_timeout_s: 30        # wait this long for every participant's hello
     resend_after_s: 0.1          # re-send SIM_CLOCK if a participant has not answered
     drop_after_s: 2.0            # then stop waiting for it (reported)
+  contact:                       # ground contact (Bullet multiplies ground and link coefficients;
+    ground_friction: 1.0         # the links' are 1.0)
+    restitution: 0.0
 
 servo_driver:
   rate_hz: 1000
@@ -189,11 +192,13 @@ walking_control:
                                  # the other foot (S4, tests/integration/test_feedback.cpp)
       min_frequency_steps_s: 1.0   # never hold a step: tipped out over the edge of the support
       max_frequency_steps_s: 3.2   # foot, a frozen phase only keeps the swing foot in the air
-    virtual_slope:               # §V-E; off: in S5 (continuous forward push) the kid topples
-      enabled: false             # over its fixed step length, not on early foot strikes
-      min_angle_rad: 0.04
-      gain_ascending_m_per_rad: 0.08
-      gain_descending_m_per_rad: 0.08
+    virtual_slope:               # §V-E. Off: in S5 (Feedback.S5ContinuousPushVirtualSlopeOnOff)
+      enabled: false             # it makes the steps reach their full length, but here the early
+                                 # strikes it prevents brake the pushed robot, and with it on the
+                                 # kid falls at smaller continuous pushes (S5PushTable)
+      min_angle_rad: 0.02        # d_theta oscillates +-0.07 walking forward: 0.04 left little
+      gain_ascending_m_per_rad: 0.12   # geometric: the step length per unit v_g.x (2 x 0.4 m leg
+      gain_descending_m_per_rad: 0.12  # x 0.15 rad), so the touchdown end rises by step x theta_v
     excitation:                  # §VI tuning (tools/tune): multisine added to one activation u_a
       enabled: false             # while walking steadily; GAIT_STATE.action_value logs u
       action: arm_angle_sag

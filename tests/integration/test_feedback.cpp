@@ -9,6 +9,10 @@
 //    the left foot lifts on schedule and it falls.
 //  - Feedback.S3FloorStepDownPdOnOff: walking forward down an unexpected 1.5 cm floor step:
 //    with the P and D fused pitch feedback it walks on, open loop it falls.
+//  - Feedback.S5ContinuousPushVirtualSlopeOnOff: walking forward, pushed forward for 3 s: with
+//    the virtual slope (§V-E) the swing feet land later and further ahead than without.
+//  - Feedback.S5PushTable (STRIDE_FEEDBACK_S5_TABLE=1, ~8 min): survival of 3 s forward
+//    pushes of 3-6.5 N, virtual slope on vs off.
 //  - Feedback.IntegralRejectsASteadyPitchError: a steady forward push walking on the spot:
 //    P+D leave a pitch error, with the integral term it is rejected within a few seconds.
 //  - Feedback.TuningIdentifiesTheSagittalModel: walking on the spot with a multisine on the
@@ -149,6 +153,126 @@ TEST(Feedback, S3FloorStepDownPdOnOff) {
     EXPECT_FALSE(on.fell);
     EXPECT_TRUE(off.fell);
     drawAndCheckPlots(on.dir, {"feedback", "fused_angles", "footsteps"});
+}
+
+namespace {
+// Swing foot touchdowns from SIM_TRUTH: a foot's first contact after >= 30 ms in the air (toe
+// scuffs of the rear foot at lift-off are shorter), with the gait phase of the latest GAIT_STATE.
+struct Touchdown {
+    double t_s = 0.0;
+    double early_rad = 0.0;      // nominal touchdown phase (right mu = 0, left pi) minus mu
+    double step_length_m = 0.0;  // landed foot ahead of the other (world x: the robot walks +x)
+};
+std::vector<Touchdown> touchdowns(const std::string& run_dir) {
+    const LogReader log(run_dir + "/log.lcmlog");
+    const auto gait = log.decode<stride::gait_state_t>("GAIT_STATE");
+    std::vector<Touchdown> out;
+    std::size_t gi = 0;
+    int airborne_ms[2] = {0, 0};
+    for (const auto& m : log.decode<stride::sim_truth_t>("SIM_TRUTH")) {
+        while (gi + 1 < gait.size() && gait[gi + 1].utime <= m.utime) ++gi;
+        for (int f = 0; f < 2; ++f) {
+            if (!m.contact[f]) {
+                ++airborne_ms[f];
+                continue;
+            }
+            if (airborne_ms[f] >= 30 && !gait.empty() && gait[gi].walking) {
+                const double nominal = f == 1 ? 0.0 : M_PI;
+                out.push_back({m.utime * 1e-6,
+                               std::remainder(nominal - gait[gi].phase_rad, 2 * M_PI),
+                               m.foot_pos_m[f][0] - m.foot_pos_m[1 - f][0]});
+            }
+            airborne_ms[f] = 0;
+        }
+    }
+    return out;
+}
+struct StepStats {
+    int steps = 0;
+    double early_rad = 0.0, step_length_m = 0.0;  // means
+};
+StepStats stepStats(const std::vector<Touchdown>& tds, double t0_s, double t1_s) {
+    StepStats s;
+    for (const auto& td : tds) {
+        if (td.t_s < t0_s || td.t_s > t1_s) continue;
+        ++s.steps;
+        s.early_rad += td.early_rad;
+        s.step_length_m += td.step_length_m;
+    }
+    if (s.steps) {
+        s.early_rad /= s.steps;
+        s.step_length_m /= s.steps;
+    }
+    return s;
+}
+
+// Walking forward at 0.15 m/s from t = 2 s with the closed loop (every corrective action and
+// the timing feedback), pushed forward with a constant force for duration_s from push_t_s.
+Trial continuousPushForward(const std::string& name, double force_n, double push_t_s,
+                            double duration_s, bool virtual_slope) {
+    char push[160];
+    std::snprintf(push, sizeof push, "{t: %.3f, push: {force_n: [%.3f, 0, 0], duration_s: %.2f}}",
+                  push_t_s, force_n, duration_s);
+    return runTrial(
+        name, 11.0,
+        {"{t: 2.0, walk: {vx_m_s: 0.15, vy_m_s: 0.0, wz_rad_s: 0.0}}", push, "{t: 10.0, stop: {}}"},
+        feedbackWith(true, true, virtual_slope));
+}
+}  // namespace
+
+TEST(Feedback, S5ContinuousPushVirtualSlopeOnOff) {
+    // §V-E / Fig. 5d: walking forward, pushed forward with 5 N for 3 s. The robot tilts forward
+    // (d_theta ~ 0.1 rad), so without the virtual slope its swing foot meets the ground before
+    // the end of the swing; with it the feet are lifted at the front of the swing and the steps
+    // reach further. Both are asserted from the touchdowns. The paper's other half -- without
+    // the virtual slope the robot falls -- does not hold in this simulator: the early strikes
+    // brake the pushed robot, and S5PushTable finds the virtual slope lowering the largest
+    // survivable push instead; survival is printed, and the run with it must walk on.
+    const double push_t_s = 5.0, push_duration_s = 3.0;
+    const auto on = continuousPushForward("s5_slope_on", 5.0, push_t_s, push_duration_s, true);
+    const auto off = continuousPushForward("s5_slope_off", 5.0, push_t_s, push_duration_s, false);
+    const auto s_on = stepStats(touchdowns(on.dir), push_t_s, push_t_s + push_duration_s + 0.5);
+    const auto s_off = stepStats(touchdowns(off.dir), push_t_s, push_t_s + push_duration_s + 0.5);
+    std::printf(
+        "S5: 5 N forward for 3 s while walking forward at 0.15 m/s (closed loop), touchdowns "
+        "during the push:\n"
+        "  virtual slope on:  %s, %d steps, touchdown %.2f rad early, step length %.1f mm\n"
+        "  virtual slope off: %s, %d steps, touchdown %.2f rad early, step length %.1f mm\n",
+        on.fell ? "fell" : "walked on", s_on.steps, s_on.early_rad, 1e3 * s_on.step_length_m,
+        off.fell ? "fell" : "walked on", s_off.steps, s_off.early_rad, 1e3 * s_off.step_length_m);
+    EXPECT_FALSE(on.fell);
+    ASSERT_GE(s_on.steps, 5);
+    ASSERT_GE(s_off.steps, 5);
+    EXPECT_LT(s_on.early_rad, s_off.early_rad - 0.05);           // feet land later in the swing
+    EXPECT_GT(s_on.step_length_m, s_off.step_length_m + 0.005);  // and further ahead
+    drawAndCheckPlots(on.dir, {"feedback", "fused_angles", "footsteps"});
+}
+
+TEST(Feedback, S5PushTable) {
+    if (std::getenv("STRIDE_FEEDBACK_S5_TABLE") == nullptr)
+        GTEST_SKIP() << "set STRIDE_FEEDBACK_S5_TABLE=1";
+    // Constant forward pushes of 3 s while walking forward (as S5), from two gait phases half a
+    // step apart, virtual slope on and off; "yes" = walked on to the stop.
+    const double forces_n[] = {3.0, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5};
+    const double starts_s[] = {5.0, 5.25};
+    std::ostringstream table;
+    table << "S5 push table: 3 s constant forward push, walking forward at 0.15 m/s, closed loop\n"
+          << "force   start   slope on  slope off\n";
+    for (double f : forces_n)
+        for (double t0 : starts_s) {
+            bool walked[2];
+            for (int vs = 1; vs >= 0; --vs) {
+                char name[64];
+                std::snprintf(name, sizeof name, "s5table_%s_%.1f_%.2f", vs ? "on" : "off", f, t0);
+                walked[vs] = !continuousPushForward(name, f, t0, 3.0, vs == 1).fell;
+            }
+            char row[96];
+            std::snprintf(row, sizeof row, "%4.1f N  %5.2f s  %-8s  %s\n", f, t0,
+                          walked[1] ? "yes" : "fell", walked[0] ? "yes" : "fell");
+            table << row;
+        }
+    std::printf("%s", table.str().c_str());
+    std::ofstream(runDir() + "/feedback_s5_table.txt") << table.str();
 }
 
 namespace {
