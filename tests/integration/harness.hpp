@@ -27,6 +27,10 @@ inline std::string sourceDir() {
 inline std::string binDir() {
     return std::string(STRIDE_BINARY_DIR) + "/bin";
 }
+// Where every integration test writes its runs, configs and tables: <build>/test-runs.
+inline std::string runDir() {
+    return std::string(STRIDE_BINARY_DIR) + "/test-runs";
+}
 
 struct GroupRun {
     std::string dir;
@@ -62,7 +66,7 @@ inline std::string launchCommand(const GroupRun& run, const std::string& scenari
 
 inline GroupRun prepareRun(const std::string& name) {
     GroupRun run;
-    run.dir = std::string(STRIDE_BINARY_DIR) + "/test-runs/" + name;
+    run.dir = runDir() + "/" + name;
     std::filesystem::remove_all(run.dir);
     std::filesystem::create_directories(run.dir);
     return run;
@@ -133,7 +137,7 @@ inline std::string writeConfig(const std::string& name, const ConfigOverrides& t
         }
         chain.back()[keys.back()] = YAML::Load(value);
     }
-    const std::string dir = std::string(STRIDE_BINARY_DIR) + "/test-runs";
+    const std::string dir = runDir();
     std::filesystem::create_directories(dir);
     const std::string out = dir + "/" + name + ".processes.yaml";
     std::ofstream(out) << YAML::Dump(root) << "\n";
@@ -178,7 +182,7 @@ inline void pushImpulseTable(const std::string& title, const std::string& mechan
         std::fflush(stdout);
     }
     std::printf("\n%s", table.str().c_str());
-    const std::string dir = std::string(STRIDE_BINARY_DIR) + "/test-runs";
+    const std::string dir = runDir();
     std::filesystem::create_directories(dir);
     std::ofstream(dir + "/" + file_name) << table.str();
 }

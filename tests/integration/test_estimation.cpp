@@ -47,7 +47,7 @@ void fusedPitchRoll(const double* q, double& pitch, double& roll) {
 
 // A processes.yaml copy whose state_estimator writes its calibration to `calib_file`.
 std::string testConfig(const std::string& name, const std::string& calib_file) {
-    const std::string dir = std::string(STRIDE_BINARY_DIR) + "/test-runs/" + name + "-cfg";
+    const std::string dir = runDir() + "/" + name + "-cfg";
     std::filesystem::create_directories(dir);
     std::string cfg = readFile(sourceDir() + "/config/processes.yaml");
     const std::string key = "calibration_file: \"\"";
@@ -61,7 +61,7 @@ std::string testConfig(const std::string& name, const std::string& calib_file) {
 }
 
 std::string calibDir() {
-    return std::string(STRIDE_BINARY_DIR) + "/test-runs/est-calibration";
+    return runDir() + "/est-calibration";
 }
 
 struct Accuracy {
@@ -258,8 +258,7 @@ int64_t firstLostInputUtime(const LogReader& log) {
 TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     // A calibrated robot: this test makes its own calibration first (ctest may run the tests in
     // any order and in parallel, so it must not rely on CalibrationsAndTiltAccuracy's file).
-    const std::string calib_dir =
-        std::string(STRIDE_BINARY_DIR) + "/test-runs/est-stand-calibration";
+    const std::string calib_dir = runDir() + "/est-stand-calibration";
     std::filesystem::create_directories(calib_dir);
     const std::string calib = calib_dir + "/calibration.yaml";
     std::filesystem::remove(calib);

@@ -45,10 +45,6 @@ namespace {
 
 constexpr double kPushDuration_s = 0.1;
 
-std::string runDir() {
-    return std::string(STRIDE_BINARY_DIR) + "/test-runs";
-}
-
 // Feedback on, with every corrective action, the timing feedback and the virtual slope switched
 // as given (the rest of the shipped feedback configuration as it is).
 ConfigOverrides feedbackWith(bool actions, bool timing, bool virtual_slope) {

@@ -32,10 +32,6 @@ namespace {
 
 constexpr double kPushDuration_s = 0.1;
 
-std::string runDir() {
-    return std::string(STRIDE_BINARY_DIR) + "/test-runs";
-}
-
 // config/processes.yaml with the gait walking on the step plan (adaptation on) or on the CPG's
 // fixed steps (off); the fused angle feedback stays on either way (issue 6). STRIDE_S8_FEEDBACK=0
 // turns it off for comparison with the open-loop gait.

@@ -76,7 +76,7 @@ TEST(Robustness, BadInputOnEveryChannelIsCountedAndRobotKeepsStanding) {
 }
 
 TEST(Robustness, BadConfigurationStopsStartUpWithAClearMessage) {
-    const std::string dir = std::string(STRIDE_BINARY_DIR) + "/test-runs/bad-config";
+    const std::string dir = runDir() + "/bad-config";
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir + "/no-urdf");
     std::filesystem::create_directories(dir + "/bad-urdf");

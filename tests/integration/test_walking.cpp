@@ -38,10 +38,6 @@ struct Segment {
     double vx, vy, wz;
 };
 
-std::string runDir() {
-    return std::string(STRIDE_BINARY_DIR) + "/test-runs";
-}
-
 // Run folder name of a scenario; STRIDE_WALK_RUN_TAG keeps those of concurrent invocations apart.
 std::string runName(const std::string& name) {
     const char* tag = std::getenv("STRIDE_WALK_RUN_TAG");

@@ -264,3 +264,10 @@ TEST(LcmSchema, DefaultDirectoryOverrides) {
     unsetenv("STRIDE_LCM_SCHEMA_DIR");
     EXPECT_EQ(ls::defaultSchemaDirectory(), std::filesystem::path(STRIDE_LCM_SCHEMA_DIR));
 }
+
+TEST(LcmSchema, JsonStringEscapesQuotesBackslashesAndControlCharacters) {
+    EXPECT_EQ(ls::jsonString("IMU"), "\"IMU\"");
+    EXPECT_EQ(ls::jsonString("a\"b\\c"), "\"a\\\"b\\\\c\"");
+    EXPECT_EQ(ls::jsonString(std::string("t\ta\n\x01", 5)), "\"t\\u0009a\\u000a\\u0001\"");
+    EXPECT_EQ(ls::jsonString(""), "\"\"");
+}

@@ -6,27 +6,13 @@
 #include <fstream>
 #include <iostream>
 
+#include "stride/lcmschema/codec.hpp"
 #include "stride/lcmschema/schema.hpp"
 #include "stride/logexport/lcmlog.hpp"
 
 namespace {
 
-std::string jsonString(const std::string& s) {
-    std::string o = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            o += '\\';
-            o += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char b[8];
-            std::snprintf(b, sizeof b, "\\u%04x", c);
-            o += b;
-        } else {
-            o += c;
-        }
-    }
-    return o + "\"";
-}
+using stride::lcmschema::jsonString;
 
 void printList(const stride::logexport::LogStats& st, bool json) {
     if (json) {

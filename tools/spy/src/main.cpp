@@ -19,6 +19,8 @@
 
 namespace {
 
+using stride::lcmschema::jsonString;
+
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) {
     g_stop = 1;
@@ -28,23 +30,6 @@ int64_t nowUtime() {
     timeval tv{};
     gettimeofday(&tv, nullptr);  // the clock of LCM's receive timestamps
     return static_cast<int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
-}
-
-std::string jsonString(const std::string& s) {
-    std::string o = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            o += '\\';
-            o += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char b[8];
-            std::snprintf(b, sizeof b, "\\u%04x", c);
-            o += b;
-        } else {
-            o += c;
-        }
-    }
-    return o + "\"";
 }
 
 std::string jsonNumber(double x) {
