@@ -318,10 +318,13 @@ plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "p_feed[1]") with lines t
      '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" "i_feed[0]") with lines title 'e_I lat'
 set ylabel 'activation u_a'
 plot $act_plot
-set ylabel 'timing [Hz], slope [m]'
+set ylabel 'timing feedback [Hz]'
+set y2label 'virtual slope [mm]'
+set y2tics
+set ytics nomirror
 set xlabel 't [s]'
 plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" timing_freq_delta_hz) with lines title 'timing feedback delta f', \
-     '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" virtual_slope_rad) with lines title 'virtual slope height gradient [m]'
+     '$f' every $n::1 using ((\$$u-t0)/1e6):(1e3*\$$(col "$f" virtual_slope_rad)) axes x1y2 with lines title 'virtual slope height gradient (right axis)'
 unset multiplot
 EOF
 else
