@@ -56,8 +56,8 @@ std::vector<uint8_t> encode(const Schema& schema, const StructType& type,
 // Text of a value: integers in decimal, floating point as the shortest text that reads back
 // to the same value (float fields at float precision), strings as they are.
 std::string formatValue(const Field& f);
-// `s` as a JSON string literal: quoted, with '"' and '\\' escaped and control characters as \\uXXXX
-// (the tools' --json outputs).
+// `s` as a JSON string literal: quoted, with double quote and backslash escaped and control
+// characters as six-character unicode escapes (the tools' --json outputs).
 std::string jsonString(const std::string& s);
 // Value as a double (strings: NaN); for plotting and statistics.
 double toDouble(const Value& v);
