@@ -361,7 +361,7 @@ int main(int argc, char** argv) {
                 gs.action_name = action_names;
                 gs.action_value.assign(o.actions.u.begin(), o.actions.u.end());
                 gs.timing_freq_delta_hz = o.timing.frequency_delta_steps_s;
-                gs.virtual_slope_rad = o.virtual_slope.height_gradient_m;  // m (the output's unit)
+                gs.virtual_slope_height_m = o.virtual_slope.height_gradient_m;
             } else {
                 gs.num_actions = 0;
             }

@@ -324,7 +324,7 @@ set y2tics
 set ytics nomirror
 set xlabel 't [s]'
 plot '$f' every $n::1 using ((\$$u-t0)/1e6):$(col "$f" timing_freq_delta_hz) with lines title 'timing feedback delta f', \
-     '$f' every $n::1 using ((\$$u-t0)/1e6):(1e3*\$$(col "$f" virtual_slope_rad)) axes x1y2 with lines title 'virtual slope height gradient (right axis)'
+     '$f' every $n::1 using ((\$$u-t0)/1e6):(1e3*\$$(col "$f" virtual_slope_height_m)) axes x1y2 with lines title 'virtual slope height gradient (right axis)'
 unset multiplot
 EOF
 else
