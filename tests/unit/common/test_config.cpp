@@ -1,11 +1,9 @@
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_dir.hpp"
 #include "stride/common/config.hpp"
 
 using stride::common::Config;
@@ -87,9 +85,8 @@ TEST(Config, SectionListItemsAreChecked) {
 }
 
 TEST(Config, OverlaysMergeSectionsAndReplaceValues) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("stride_config_overlay_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    const stride::test_util::TempDir tmp("config_overlay");
+    const std::filesystem::path dir = tmp.str();
     const std::string base = (dir / "base.yaml").string(), over = (dir / "over.yaml").string(),
                       bad = (dir / "bad.yaml").string();
     std::ofstream(base) << "p:\n  rate_hz: 200\n  fb: {enabled: false, gain: 1.5}\n"
@@ -122,5 +119,4 @@ TEST(Config, OverlaysMergeSectionsAndReplaceValues) {
     EXPECT_NE(msg.find("fb.enabeld"), std::string::npos) << msg;
     msg = errorOf([&] { Config::loadFiles(base, {(dir / "missing.yaml").string()}); });
     EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
-    std::filesystem::remove_all(dir);
 }

@@ -1,19 +1,18 @@
 // The shared process command line: --config with --config-overlay lists, as the groups pass them.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_dir.hpp"
 #include "stride/node/options.hpp"
 
 using namespace stride;
 
 TEST(ProcessOptions, OverlayListsMergeInOrderAndEmptyOnesAreIgnored) {
-    const auto dir =
-        std::filesystem::temp_directory_path() / ("stride_options_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    const stride::test_util::TempDir tmp("options");
+    const std::filesystem::path dir = tmp.str();
     const std::string base = (dir / "p.yaml").string(), a = (dir / "a.yaml").string(),
                       b = (dir / "b.yaml").string();
     std::ofstream(base) << "walking_control:\n  rate_hz: 200\n  feedback: {enabled: false}\n"
@@ -55,5 +54,4 @@ TEST(ProcessOptions, OverlayListsMergeInOrderAndEmptyOnesAreIgnored) {
         EXPECT_NE(std::string(e.what()).find("nope.yaml: cannot open"), std::string::npos)
             << e.what();
     }
-    std::filesystem::remove_all(dir);
 }
