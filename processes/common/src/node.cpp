@@ -104,9 +104,9 @@ void Node::reject(const std::string& channel, const std::string& reason) {
     }
 }
 
-bool Node::checkOrder(const std::string& channel, int64_t utime) {
-    for (auto& [ch, last] : last_utime_) {
-        if (ch == channel) {
+bool Node::checkOrder(const std::string& stream, const std::string& channel, int64_t utime) {
+    for (auto& [key, last] : last_utime_) {
+        if (key == stream) {
             if (utime < last) {
                 reject(channel, "out_of_order");
                 return false;
@@ -115,7 +115,7 @@ bool Node::checkOrder(const std::string& channel, int64_t utime) {
             return true;
         }
     }
-    last_utime_.emplace_back(channel, utime);
+    last_utime_.emplace_back(stream, utime);
     return true;
 }
 

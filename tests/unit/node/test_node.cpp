@@ -4,6 +4,7 @@
 
 #include <stride/imu_t.hpp>
 #include <stride/proc_status_t.hpp>
+#include <stride/sim_sync_t.hpp>
 
 #include <cmath>
 #include <limits>
@@ -26,10 +27,11 @@ node::NodeOptions memqOptions() {
 TEST(Node, RejectsUndecodableInvalidAndOutOfOrderMessages) {
     node::Node n(memqOptions());
     int delivered = 0;
-    n.subscribe<imu_t>("IMU", [&](const imu_t&) { ++delivered; },
-                       [](const imu_t& m) -> std::string {
-                           return node::allFinite(m.gyro_rad_s, 3) ? "" : "nan";
-                       });
+    n.subscribe<imu_t>(
+        "IMU", [&](const imu_t&) { ++delivered; },
+        [](const imu_t& m) -> std::string {
+            return node::allFinite(m.gyro_rad_s, 3) ? "" : "nan";
+        });
     imu_t ok{};
     ok.utime = 10;
     n.publish("IMU", ok);
@@ -50,6 +52,27 @@ TEST(Node, RejectsUndecodableInvalidAndOutOfOrderMessages) {
     EXPECT_EQ(n.counters().get("IMU/nan"), 1);
     EXPECT_EQ(n.counters().get("IMU/undecodable"), 1);
     EXPECT_EQ(n.counters().get("IMU/out_of_order"), 1);
+}
+
+TEST(Node, OrdersTimeStampsPerSenderOnSharedChannels) {
+    // SIM_SYNC: a participant's hello (utime -1) after another's answer to t = 0 is in order;
+    // the same sender going back in time is not.
+    node::Node n(memqOptions());
+    int delivered = 0;
+    n.subscribe<sim_sync_t>("SIM_SYNC", [&](const sim_sync_t&) { ++delivered; });
+    auto sync = [&](const char* process, int64_t utime) {
+        sim_sync_t m{};
+        m.utime = utime;
+        m.process = process;
+        n.publish("SIM_SYNC", m);
+    };
+    sync("walking_control", 0);
+    sync("scenario", -1);
+    sync("scenario", 0);
+    sync("walking_control", -1);
+    n.drain();
+    EXPECT_EQ(delivered, 3);
+    EXPECT_EQ(n.counters().get("SIM_SYNC/out_of_order"), 1);
 }
 
 TEST(Node, PublishesStatusOncePerPeriodOfItsClock) {

@@ -98,7 +98,8 @@ private:
     void publishStatus(int64_t now_us);
     void onSimClock(int64_t utime);
     void sendSync(int64_t clock_utime);
-    bool checkOrder(const std::string& channel, int64_t utime);
+    // False (counted as <channel>/out_of_order) if utime is older than the last on `stream`.
+    bool checkOrder(const std::string& stream, const std::string& channel, int64_t utime);
 
     NodeOptions opts_;
     int64_t period_us_;
@@ -141,7 +142,11 @@ struct Node::Subscription : Node::SubscriptionBase {
             }
         }
         if constexpr (requires { msg.utime; }) {
-            if (!node->checkOrder(channel, msg.utime)) return;
+            // Time stamps are ordered per sender: on a channel every process writes (SIM_SYNC,
+            // PROC_STATUS) one process's late hello is not out of order against another's answer.
+            std::string stream = channel;
+            if constexpr (requires { msg.process; }) stream += "/" + msg.process;
+            if (!node->checkOrder(stream, channel, msg.utime)) return;
         }
         handler(msg);
     }
