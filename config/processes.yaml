@@ -192,10 +192,12 @@ walking_control:
                                  # the other foot (S4, tests/integration/test_feedback.cpp)
       min_frequency_steps_s: 1.0   # never hold a step: tipped out over the edge of the support
       max_frequency_steps_s: 3.2   # foot, a frozen phase only keeps the swing foot in the air
-    virtual_slope:               # §V-E. Off: in S5 (Feedback.S5ContinuousPushVirtualSlopeOnOff)
-      enabled: false             # it makes the steps reach their full length, but here the early
-                                 # strikes it prevents brake the pushed robot, and with it on the
-                                 # kid falls at smaller continuous pushes (S5PushTable)
+    virtual_slope:               # §V-E (S5: Feedback.S5ContinuousPushVirtualSlopeOnOff, S5PushTable)
+      enabled: false             # off here (the open-loop and single-mechanism runs); the
+                                 # closed-loop overlay switches it on
+      swing_leg_only: true       # lift the swinging foot only. The paper's form (false) also moves
+                                 # the support legs, which on level ground tilts the trunk forward by
+                                 # the virtual slope: a positive feedback on d_theta (see the header)
       min_angle_rad: 0.02        # d_theta oscillates +-0.07 walking forward: 0.04 left little
       gain_ascending_m_per_rad: 0.12   # geometric: the step length per unit v_g.x (2 x 0.4 m leg
       gain_descending_m_per_rad: 0.12  # x 0.15 rad), so the touchdown end rises by step x theta_v

@@ -5,3 +5,5 @@
 walking_control:
   feedback:
     enabled: true
+    virtual_slope:             # §V-E on the swing leg (S5: with it the kid walks on under long
+      enabled: true            # forward pushes where it falls without; S5PushTable)

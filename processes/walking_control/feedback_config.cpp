@@ -110,6 +110,7 @@ gait::FusedAngleFeedbackParams feedbackParams(const common::Config& f) {
         rd(vc, "gain_ascending_m_per_rad", V.gain_ascending_m_per_rad, -10.0, 10.0);
     V.gain_descending_m_per_rad =
         rd(vc, "gain_descending_m_per_rad", V.gain_descending_m_per_rad, -10.0, 10.0);
+    V.swing_leg_only = vc.get<bool>("swing_leg_only", V.swing_leg_only);
 
     const auto ec = f.optionalSection("excitation");  // §VI tuning (tools/tune)
     auto& E = p.excitation;

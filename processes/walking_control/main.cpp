@@ -285,7 +285,7 @@ int main(int argc, char** argv) {
                 fb.support_fade_left = o.support_fade_left;
                 fb.support_fade_right = o.support_fade_right;
                 fb.frequency_delta_steps_s = o.timing.frequency_delta_steps_s;
-                fb.virtual_slope_height_m = o.virtual_slope.height_gradient_m;
+                fb.virtual_slope = o.virtual_slope;
             }
             if (step_plan_enabled) {
                 planning::StepPlanInput in;

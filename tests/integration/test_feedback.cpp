@@ -9,10 +9,11 @@
 //    the left foot lifts on schedule and it falls.
 //  - Feedback.S3FloorStepDownPdOnOff: walking forward down an unexpected 1.5 cm floor step:
 //    with the P and D fused pitch feedback it walks on, open loop it falls.
-//  - Feedback.S5ContinuousPushVirtualSlopeOnOff: walking forward, pushed forward for 3 s: with
-//    the virtual slope (§V-E) the swing feet land later and further ahead than without.
-//  - Feedback.S5PushTable (STRIDE_FEEDBACK_S5_TABLE=1, ~8 min): survival of 3 s forward
-//    pushes of 3-6.5 N, virtual slope on vs off.
+//  - Feedback.S5ContinuousPushVirtualSlopeOnOff: walking forward, pushed forward with 6 N for
+//    6 s: with the virtual slope (§V-E, on the swing leg) the steps keep their length and the
+//    robot walks on; without, the steps shorten and it falls.
+//  - Feedback.S5PushTable (STRIDE_FEEDBACK_S5_TABLE=1, ~12 min): survival of 6 s forward
+//    pushes of 5-6 N from four phases, virtual slope on the swing leg / off / on both legs.
 //  - Feedback.IntegralRejectsASteadyPitchError: a steady forward push walking on the spot:
 //    P+D leave a pitch error, with the integral term it is rejected within a few seconds.
 //  - Feedback.TuningIdentifiesTheSagittalModel: walking on the spot with a multisine on the
@@ -30,6 +31,7 @@
 #include <stride/gait_state_t.hpp>
 #include <stride/sim_truth_t.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -202,71 +204,103 @@ StepStats stepStats(const std::vector<Touchdown>& tds, double t0_s, double t1_s)
     return s;
 }
 
+// The virtual slope of an S5 run: off, on the swing leg only (the shipped form), or on both legs
+// as in the paper (the support legs follow the slope too, which tilts the trunk on level ground).
+enum class Slope { Off, SwingLeg, BothLegs };
+
 // Walking forward at 0.15 m/s from t = 2 s with the closed loop (every corrective action and
-// the timing feedback), pushed forward with a constant force for duration_s from push_t_s.
+// the timing feedback), pushed forward with a constant force for duration_s from push_t_s; walks
+// on for 2 s after the push (regaining balance), then stops.
 Trial continuousPushForward(const std::string& name, double force_n, double push_t_s,
-                            double duration_s, bool virtual_slope) {
-    char push[160];
+                            double duration_s, Slope slope) {
+    char push[160], stop[64];
     std::snprintf(push, sizeof push, "{t: %.3f, push: {force_n: [%.3f, 0, 0], duration_s: %.2f}}",
                   push_t_s, force_n, duration_s);
-    return runTrial(
-        name, 11.0,
-        {"{t: 2.0, walk: {vx_m_s: 0.15, vy_m_s: 0.0, wz_rad_s: 0.0}}", push, "{t: 10.0, stop: {}}"},
-        feedbackWith(true, true, virtual_slope));
+    std::snprintf(stop, sizeof stop, "{t: %.3f, stop: {}}", push_t_s + duration_s + 2.0);
+    auto config = feedbackWith(true, true, slope != Slope::Off);
+    config.push_back({"walking_control.feedback.virtual_slope.swing_leg_only",
+                      slope == Slope::BothLegs ? "false" : "true"});
+    return runTrial(name, push_t_s + duration_s + 3.0,
+                    {"{t: 2.0, walk: {vx_m_s: 0.15, vy_m_s: 0.0, wz_rad_s: 0.0}}", push, stop},
+                    config);
 }
 }  // namespace
 
 TEST(Feedback, S5ContinuousPushVirtualSlopeOnOff) {
-    // §V-E / Fig. 5d: walking forward, pushed forward with 5 N for 3 s. The robot tilts forward
-    // (d_theta ~ 0.1 rad), so without the virtual slope its swing foot meets the ground before
-    // the end of the swing; with it the feet are lifted at the front of the swing and the steps
-    // reach further. Both are asserted from the touchdowns. The paper's other half -- without
-    // the virtual slope the robot falls -- does not hold in this simulator: the early strikes
-    // brake the pushed robot, and S5PushTable finds the virtual slope lowering the largest
-    // survivable push instead; survival is printed, and the run with it must walk on.
-    const double push_t_s = 5.0, push_duration_s = 3.0;
-    const auto on = continuousPushForward("s5_slope_on", 5.0, push_t_s, push_duration_s, true);
-    const auto off = continuousPushForward("s5_slope_off", 5.0, push_t_s, push_duration_s, false);
-    const auto s_on = stepStats(touchdowns(on.dir), push_t_s, push_t_s + push_duration_s + 0.5);
-    const auto s_off = stepStats(touchdowns(off.dir), push_t_s, push_t_s + push_duration_s + 0.5);
+    // §V-E / Fig. 5d: walking forward, pushed forward with 6 N for 6 s. The robot tilts forward,
+    // so its swing foot meets the ground before the end of the swing and the steps shorten; with
+    // the virtual slope (on the swing leg) the feet are lifted at the front of the swing, the
+    // steps keep their length and the robot walks on, and regains its gait after the push;
+    // without it falls. Survival under a long push depends on the phase it starts in (a push from
+    // 3/4 step onwards is fatal either way within 1.5 s): S5PushTable has the pushes a quarter
+    // step apart (6 s pushes: walked on 6/12 with, 4/12 without; 3 s pushes: 7/12 both). This
+    // start, 1/4 step in, is one that separates the two.
+    const double push_t_s = 4.125, push_duration_s = 6.0, force_n = 6.0;
+    const auto on =
+        continuousPushForward("s5_slope_on", force_n, push_t_s, push_duration_s, Slope::SwingLeg);
+    const auto off =
+        continuousPushForward("s5_slope_off", force_n, push_t_s, push_duration_s, Slope::Off);
+    // Steps while both still walk: from the push to the first fall (or the end of the push).
+    const double t_end_s = std::min(push_t_s + push_duration_s, off.fell ? off.fall_time_s : 1e9);
+    const auto s_on = stepStats(touchdowns(on.dir), push_t_s, t_end_s);
+    const auto s_off = stepStats(touchdowns(off.dir), push_t_s, t_end_s);
     std::printf(
-        "S5: 5 N forward for 3 s while walking forward at 0.15 m/s (closed loop), touchdowns "
-        "during the push:\n"
+        "S5: %.1f N forward for %.0f s while walking forward at 0.15 m/s (closed loop), "
+        "touchdowns %.2f-%.2f s:\n"
         "  virtual slope on:  %s, %d steps, touchdown %.2f rad early, step length %.1f mm\n"
         "  virtual slope off: %s, %d steps, touchdown %.2f rad early, step length %.1f mm\n",
-        on.fell ? "fell" : "walked on", s_on.steps, s_on.early_rad, 1e3 * s_on.step_length_m,
-        off.fell ? "fell" : "walked on", s_off.steps, s_off.early_rad, 1e3 * s_off.step_length_m);
+        force_n, push_duration_s, push_t_s, t_end_s, on.fell ? "fell" : "walked on", s_on.steps,
+        s_on.early_rad, 1e3 * s_on.step_length_m, off.fell ? "fell" : "walked on", s_off.steps,
+        s_off.early_rad, 1e3 * s_off.step_length_m);
     EXPECT_FALSE(on.fell);
+    EXPECT_TRUE(off.fell);
     ASSERT_GE(s_on.steps, 5);
     ASSERT_GE(s_off.steps, 5);
-    EXPECT_LT(s_on.early_rad, s_off.early_rad - 0.05);           // feet land later in the swing
-    EXPECT_GT(s_on.step_length_m, s_off.step_length_m + 0.005);  // and further ahead
+    EXPECT_LT(s_on.early_rad, s_off.early_rad - 0.05);           // without: earlier strikes
+    EXPECT_GT(s_on.step_length_m, s_off.step_length_m + 0.005);  // with: the feet reach further
     drawAndCheckPlots(on.dir, {"feedback", "fused_angles", "footsteps"});
 }
 
 TEST(Feedback, S5PushTable) {
     if (std::getenv("STRIDE_FEEDBACK_S5_TABLE") == nullptr)
         GTEST_SKIP() << "set STRIDE_FEEDBACK_S5_TABLE=1";
-    // Constant forward pushes of 3 s while walking forward (as S5), from two gait phases half a
-    // step apart, virtual slope on and off; "yes" = walked on to the stop.
-    const double forces_n[] = {3.0, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5};
-    const double starts_s[] = {5.0, 5.25};
+    // Constant forward pushes of 6 s (or STRIDE_FEEDBACK_S5_PUSH_S) while walking forward (as
+    // S5) from four gait phases a quarter step apart, with the virtual slope on the swing leg,
+    // off, and on both legs (the paper's form); "yes" = walked on to the stop 2 s after the push,
+    // else the fall time.
+    const char* push_env = std::getenv("STRIDE_FEEDBACK_S5_PUSH_S");
+    const double given_s = push_env ? std::atof(push_env) : 0.0;
+    const double push_s = given_s > 0.0 ? given_s : 6.0;
+    const double forces_n[] = {5.0, 5.5, 6.0};
+    const double starts_s[] = {4.0, 4.125, 4.25, 4.375};
+    const Slope slopes[] = {Slope::SwingLeg, Slope::Off, Slope::BothLegs};
+    const char* slope_names[] = {"swing", "off", "both"};
+    int survived[3] = {0, 0, 0}, trials = 0;
     std::ostringstream table;
-    table << "S5 push table: 3 s constant forward push, walking forward at 0.15 m/s, closed loop\n"
-          << "force   start   slope on  slope off\n";
+    table << "S5 push table: " << push_s
+          << " s constant forward push, walking forward at 0.15 m/s, closed loop\n"
+          << "force   start    swing leg   off         both legs\n";
     for (double f : forces_n)
         for (double t0 : starts_s) {
-            bool walked[2];
-            for (int vs = 1; vs >= 0; --vs) {
+            char row[128];
+            int n = std::snprintf(row, sizeof row, "%4.1f N  %6.3f s", f, t0);
+            for (int k = 0; k < 3; ++k) {
                 char name[64];
-                std::snprintf(name, sizeof name, "s5table_%s_%.1f_%.2f", vs ? "on" : "off", f, t0);
-                walked[vs] = !continuousPushForward(name, f, t0, 3.0, vs == 1).fell;
+                std::snprintf(name, sizeof name, "s5table_%s_%.1f_%.3f", slope_names[k], f, t0);
+                const auto r = continuousPushForward(name, f, t0, push_s, slopes[k]);
+                survived[k] += r.fell ? 0 : 1;
+                char cell[24];
+                if (r.fell)
+                    std::snprintf(cell, sizeof cell, "fell %.2f", r.fall_time_s);
+                else
+                    std::snprintf(cell, sizeof cell, "yes");
+                n += std::snprintf(row + n, sizeof row - n, "  %-10s", cell);
             }
-            char row[96];
-            std::snprintf(row, sizeof row, "%4.1f N  %5.2f s  %-8s  %s\n", f, t0,
-                          walked[1] ? "yes" : "fell", walked[0] ? "yes" : "fell");
-            table << row;
+            ++trials;
+            table << row << "\n";
         }
+    table << "walked on: swing leg " << survived[0] << "/" << trials << ", off " << survived[1]
+          << "/" << trials << ", both legs " << survived[2] << "/" << trials << "\n";
     std::printf("%s", table.str().c_str());
     std::ofstream(runDir() + "/feedback_s5_table.txt") << table.str();
 }

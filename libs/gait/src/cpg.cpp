@@ -230,11 +230,12 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
         inv = toInverse(al, kin);
         inv.foot_pos.x() += b * fb.offsets.foot_pos_x_m;
         inv.foot_pos.y() += b * fb.offsets.foot_pos_y_m;
-        if (fb.virtual_slope_height_m != 0.0) {
+        if (fb.virtual_slope.height_gradient_m != 0.0) {
             const double swing =
                 legSwing(phi - p_.sag_swing_phase_offset_rad, p_.double_support_rad);
-            inv.foot_pos.z() += b * VirtualSlope::footHeightOffset(
-                                        VirtualSlopeOutput{fb.virtual_slope_height_m}, swing);
+            inv.foot_pos.z() +=
+                b * VirtualSlope::footHeightOffset(fb.virtual_slope, swing,
+                                                   supportWeight(phi, p_.double_support_rad));
         }
         jl = toJoint(inv, kin);
     };

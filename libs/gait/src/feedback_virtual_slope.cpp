@@ -16,19 +16,25 @@ VirtualSlopeOutput VirtualSlope::update(double dev, double gcv_x) {
     // theta_v * v_gx: with the normalised swing measured along the walking direction, the sign of
     // v_gx turns "lift at the touchdown end" into front or back as the tilt requires.
     out_.height_gradient_m = gain * db * gcv_x;
+    out_.swing_leg_only = p_.swing_leg_only;
     return out_;
 }
 
-double VirtualSlope::footHeightOffset(const VirtualSlopeOutput& o, double swing) {
+double VirtualSlope::footHeightOffset(const VirtualSlopeOutput& o, double swing,
+                                      double support_weight) {
     const double s = math::coerce(swing, -1.0, 1.0);
     const double h = o.height_gradient_m;
     // 0.5 (s + 1) h for h > 0 (zero at the lift-off end), 0.5 (s - 1) h for h < 0 (zero at the
     // touchdown end): never below the nominal height.
-    return h >= 0.0 ? 0.5 * (s + 1.0) * h : 0.5 * (s - 1.0) * h;
+    const double slope = h >= 0.0 ? 0.5 * (s + 1.0) * h : 0.5 * (s - 1.0) * h;
+    // The support weight is 0 all through the swing and rises across the double support after
+    // touchdown (h > 0: the lift fades as the foot takes weight) and falls across the one
+    // before lift-off (h < 0: it fades in as the foot unloads), so the offset stays continuous.
+    return o.swing_leg_only ? (1.0 - math::coerce(support_weight, 0.0, 1.0)) * slope : slope;
 }
 
-double VirtualSlope::footHeightOffset(double swing) const {
-    return footHeightOffset(out_, swing);
+double VirtualSlope::footHeightOffset(double swing, double support_weight) const {
+    return footHeightOffset(out_, swing, support_weight);
 }
 
 }  // namespace stride::gait

@@ -321,32 +321,78 @@ TEST(Cpg, LateralHipAngleKeepsBothFeetOnTheGroundWithTheExtensionCompensation) {
     EXPECT_LT(std::abs(with), 0.0005);
 }
 
-TEST(Cpg, VirtualSlopeLiftsTheFeetTowardsTheTouchdownEndOnly) {
-    // Virtual slope (§V-E) h > 0 walking forward: each foot is raised by 0.5 (S + 1) h over the
-    // plain gait (S its sagittal swing, held to [-1, 1] where the Hermite swing overshoots), h at
-    // the touchdown end of the swing, never lowered.
-    CpgParams p;
+namespace {
+// A plain and a virtual-sloped CPG side by side walking forward: 2 s to get past the start
+// blend, then one gait cycle; check(mu, dz_right, dz_left) gets each tick's phase and the sloped
+// minus plain foot heights (m).
+template <class Check>
+void forEachTickOfASlopedCycle(const CpgParams& p, const CpgFeedbackInput& fb, Check check) {
     Cpg plain(p, legs().left, legs().right), sloped(p, legs().left, legs().right);
-    CpgFeedbackInput fb;
-    const double h = 0.01;
-    fb.virtual_slope_height_m = h;
     const double dt = 0.005;
     const GaitCommand forward{0.5, 0.0, 0.0};
-    for (int i = 0; i < 400; ++i) {  // 2 s: past the start blend
+    for (int i = 0; i < 400; ++i) {
         plain.update(true, forward, dt);
         sloped.update(true, forward, dt, fb);
     }
-    int checked = 0;
-    for (int i = 0; i < 200; ++i) {  // one gait cycle
+    for (int i = 0; i < 200; ++i) {
         const auto& a = sloped.update(true, forward, dt, fb);
         const auto& o = plain.update(true, forward, dt);
         ASSERT_EQ(a.phase_rad, o.phase_rad);
         ASSERT_EQ(a.blend, 1.0);
-        const double mu = a.phase_rad;
+        check(a.phase_rad, a.right_foot.foot_pos.z() - o.right_foot.foot_pos.z(),
+              a.left_foot.foot_pos.z() - o.left_foot.foot_pos.z());
+    }
+}
+}  // namespace
+
+TEST(Cpg, VirtualSlopeOnTheSwingLegOnlyKeepsTheSupportLevel) {
+    // swing_leg_only: a foot is raised by (1 - w) 0.5 (S + 1) h (w its support weight), so it
+    // reaches the touchdown end h high, comes down to nominal over the double support as it takes
+    // weight, and the single-support leg is never moved; continuous at every phase.
+    const CpgParams p;
+    CpgFeedbackInput fb;
+    const double h = 0.01;
+    fb.virtual_slope.height_gradient_m = h;
+    fb.virtual_slope.swing_leg_only = true;
+    int single_support_ticks = 0, touchdowns = 0;
+    double prev_dz_r = NAN, max_jump = 0.0;
+    forEachTickOfASlopedCycle(p, fb, [&](double mu, double dz_r, double dz_l) {
+        const double ds = p.double_support_rad;
+        for (int leg = 0; leg < 2; ++leg) {
+            const double phi = leg == 0 ? mu : mu + kPi;
+            const double s = std::clamp(legSwing(phi, ds), -1.0, 1.0);
+            const double w = supportWeight(phi, ds);
+            const double dz = leg == 0 ? dz_r : dz_l;
+            EXPECT_NEAR(dz, (1.0 - w) * 0.5 * (s + 1.0) * h, 1e-12) << "mu " << mu;
+            if (w == 1.0) {
+                EXPECT_NEAR(dz, 0.0, 1e-12);
+                ++single_support_ticks;
+            }
+        }
+        if (std::abs(mu) < 0.02) {  // right touchdown: the right foot still h high
+            EXPECT_NEAR(dz_r, h, 2e-4);
+            ++touchdowns;
+        }
+        if (!std::isnan(prev_dz_r)) max_jump = std::max(max_jump, std::abs(dz_r - prev_dz_r));
+        prev_dz_r = dz_r;
+    });
+    EXPECT_GE(touchdowns, 1);
+    EXPECT_GT(single_support_ticks, 50);
+    EXPECT_LT(max_jump, 0.1 * h);  // 5 ms ticks at 2 steps/s: no step in the offset
+}
+
+TEST(Cpg, VirtualSlopeLiftsTheFeetTowardsTheTouchdownEndOnly) {
+    // Virtual slope (§V-E) h > 0 walking forward: each foot is raised by 0.5 (S + 1) h over the
+    // plain gait (S its sagittal swing, held to [-1, 1] where the Hermite swing overshoots), h at
+    // the touchdown end of the swing, never lowered.
+    const CpgParams p;
+    CpgFeedbackInput fb;
+    const double h = 0.01;
+    fb.virtual_slope.height_gradient_m = h;
+    int checked = 0;
+    forEachTickOfASlopedCycle(p, fb, [&](double mu, double dz_r, double dz_l) {
         const double s_r = std::clamp(legSwing(mu, p.double_support_rad), -1.0, 1.0);
         const double s_l = std::clamp(legSwing(mu + kPi, p.double_support_rad), -1.0, 1.0);
-        const double dz_r = a.right_foot.foot_pos.z() - o.right_foot.foot_pos.z();
-        const double dz_l = a.left_foot.foot_pos.z() - o.left_foot.foot_pos.z();
         EXPECT_NEAR(dz_r, 0.5 * (s_r + 1.0) * h, 1e-12) << "mu " << mu;
         EXPECT_NEAR(dz_l, 0.5 * (s_l + 1.0) * h, 1e-12) << "mu " << mu;
         EXPECT_GE(std::min(dz_r, dz_l), -1e-12);
@@ -354,6 +400,6 @@ TEST(Cpg, VirtualSlopeLiftsTheFeetTowardsTheTouchdownEndOnly) {
             EXPECT_NEAR(dz_r, h, 1e-4);
             ++checked;
         }
-    }
+    });
     EXPECT_GE(checked, 1);
 }

@@ -18,6 +18,7 @@
 #include <array>
 
 #include "stride/gait/feedback_actions.hpp"
+#include "stride/gait/feedback_virtual_slope.hpp"
 #include "stride/gait/gait_command.hpp"
 #include "stride/gait/halt_pose.hpp"
 #include "stride/gait/pose_spaces.hpp"
@@ -100,7 +101,7 @@ struct CpgFeedbackInput {
     /// Virtual slope (§V-E): height difference (m) between the front and rear swing extremes;
     /// each foot is raised by VirtualSlope::footHeightOffset (never lowered: only the end of the
     /// swing the tilt brings closer to the ground is lifted).
-    double virtual_slope_height_m = 0.0;
+    VirtualSlopeOutput virtual_slope;
     /// Step adjustment (capture steps, or the step planner's adapted location): added to the
     /// limited gait command for the swing waveforms only (not the limiter, not the leaning), so
     /// the step size follows it from this tick on. Blended in with the walking blend.
