@@ -231,10 +231,10 @@ TEST(Feedback, S5ContinuousPushVirtualSlopeOnOff) {
     // so its swing foot meets the ground before the end of the swing and the steps shorten; with
     // the virtual slope (on the swing leg) the feet are lifted at the front of the swing, the
     // steps keep their length and the robot walks on, and regains its gait after the push;
-    // without it falls. Survival under a long push depends on the phase it starts in (a push from
-    // 3/4 step onwards is fatal either way within 1.5 s): S5PushTable has the pushes a quarter
-    // step apart (6 s pushes: walked on 6/12 with, 4/12 without; 3 s pushes: 7/12 both). This
-    // start, 1/4 step in, is one that separates the two.
+    // without it falls. Survival under a long push depends on the phase it starts in (t = 4 s is
+    // a right touchdown; a push starting 5/8 to 7/8 of a step later is fatal either way within
+    // ~1.6 s): S5PushTable has the pushes a quarter step apart (6 s pushes: walked on 6/12 with,
+    // 4/12 without; 3 s pushes: 7/12 both). This start, 1/4 step in, is one that separates them.
     const double push_t_s = 4.125, push_duration_s = 6.0, force_n = 6.0;
     const auto on =
         continuousPushForward("s5_slope_on", force_n, push_t_s, push_duration_s, Slope::SwingLeg);
