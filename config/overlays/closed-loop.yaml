@@ -1,6 +1,7 @@
 # Overlay over config/processes.yaml: the closed-loop gait, the direct fused angle feedback of
 # the fused-angle paper §V (P, D, I, timing, virtual slope; tuned in
-# tests/integration/test_feedback.cpp) on the open-loop CPG that processes.yaml calibrates. Used by `tools/stride demo`; on any group:
+# tests/integration/test_feedback.cpp) on the open-loop CPG that processes.yaml calibrates.
+# Used by `tools/stride demo`; on any group:
 #   tools/stride launch sim --set CONFIG_OVERLAY=$PWD/config/overlays/closed-loop.yaml
 walking_control:
   feedback:
