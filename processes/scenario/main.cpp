@@ -2,10 +2,15 @@
 // IMU errors, calibration commands) on the group's clock, then exits, which ends the run. In
 // lockstep it is a participant like any process, so events land on the same simulated instant
 // in every run.
+//
+// Scenario file: name, duration_s, events (a list of {t: s, <kind>: {...}}), and optionally
+// end_after_fall_s: end the run that long after SIM_TRUTH first says the robot fell (an on/off
+// test needs the fall, not the minutes of a robot lying on the floor).
 
 #include <stride/calib_cmd_t.hpp>
 #include <stride/nav_goal_t.hpp>
 #include <stride/sim_control_t.hpp>
+#include <stride/sim_truth_t.hpp>
 #include <stride/walk_cmd_t.hpp>
 
 #include <algorithm>
@@ -167,6 +172,8 @@ int main(int argc, char** argv) {
         auto sc = common::Config::loadFile(scenario_path);
         const auto scenario_name = sc.get<std::string>("name");
         const double duration_s = sc.getInRange("duration_s", 0.001, 1e6);
+        const double end_after_fall_s =
+            sc.has("end_after_fall_s") ? sc.getInRange("end_after_fall_s", 0.0, 1e6) : -1.0;
         std::vector<Event> events;
         for (const auto& item : sc.sectionList("events")) {
             events.push_back(parseEvent(item));
@@ -185,6 +192,11 @@ int main(int argc, char** argv) {
         node::saveResolvedConfig(args, name, cfg);
 
         node::Node n(opts);
+        bool fallen = false;
+        int64_t fall_t_us = -1;
+        if (end_after_fall_s >= 0.0)
+            n.subscribe<sim_truth_t>("SIM_TRUTH",
+                                     [&](const sim_truth_t& m) { fallen |= m.fallen; });
         int64_t start_us = -1;
         std::size_t next = 0;
         walk_cmd_t walk{};
@@ -218,6 +230,16 @@ int main(int argc, char** argv) {
             if (t >= static_cast<int64_t>(duration_s * 1e6)) {
                 std::fprintf(stderr, "scenario %s: done at t=%.3f s\n", scenario_name.c_str(),
                              t * 1e-6);
+                n.stop();
+            }
+            if (fallen && fall_t_us < 0) {
+                fall_t_us = t;
+                std::fprintf(stderr, "scenario %s: robot fell at t=%.3f s, ending in %.2f s\n",
+                             scenario_name.c_str(), t * 1e-6, end_after_fall_s);
+            }
+            if (fall_t_us >= 0 && t >= fall_t_us + static_cast<int64_t>(end_after_fall_s * 1e6)) {
+                std::fprintf(stderr, "scenario %s: ended after the fall at t=%.3f s\n",
+                             scenario_name.c_str(), t * 1e-6);
                 n.stop();
             }
         });

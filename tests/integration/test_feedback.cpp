@@ -63,21 +63,23 @@ struct Trial {
 };
 
 // Runs the group on a scenario given by its events (YAML flow mappings) and reports whether
-// SIM_TRUTH ever said fallen.
+// SIM_TRUTH ever said fallen. The run ends kEndAfterFall_s after a fall (scenario
+// end_after_fall_s): the fall is what these tests compare, not the robot lying on the floor.
+constexpr double kEndAfterFall_s = 1.0;
 Trial runTrial(const std::string& name, double duration_s, const std::vector<std::string>& events,
                const ConfigOverrides& config) {
     const std::string scen = runDir() + "/" + name + ".scenario.yaml";
     {
         std::filesystem::create_directories(runDir());
         std::ofstream f(scen);
-        f << "name: " << name << "\nduration_s: " << duration_s << "\nevents:\n";
+        f << "name: " << name << "\nduration_s: " << duration_s
+          << "\nend_after_fall_s: " << kEndAfterFall_s << "\nevents:\n";
         for (const auto& e : events) f << "  - " << e << "\n";
     }
     const auto run = runGroup(name, scen, {"CONFIG=" + writeConfig(name, config)});
     EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     const LogReader log(run.logPath());
     const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
-    EXPECT_GT(truth.size(), static_cast<std::size_t>(duration_s * 900)) << name;
     Trial t;
     t.dir = run.dir;
     for (const auto& m : truth)
@@ -86,6 +88,13 @@ Trial runTrial(const std::string& name, double duration_s, const std::vector<std
             t.fall_time_s = m.utime * 1e-6;
             break;
         }
+    // The whole scenario was simulated, or up to kEndAfterFall_s after the fall and no further.
+    const double end_s =
+        t.fell ? std::min(duration_s, t.fall_time_s + kEndAfterFall_s) : duration_s;
+    EXPECT_GT(truth.size(), static_cast<std::size_t>(end_s * 900)) << name;
+    if (t.fell && !truth.empty()) {
+        EXPECT_LT(truth.back().utime * 1e-6, end_s + 0.5) << name << ": ran on after the fall";
+    }
     if (t.fell)
         std::printf("  %s: fell at t = %.2f s\n", name.c_str(), t.fall_time_s);
     else
