@@ -92,13 +92,12 @@ Trial runTrial(const std::string& name, double duration_s, const std::vector<std
     const double end_s =
         t.fell ? std::min(duration_s, t.fall_time_s + kEndAfterFall_s) : duration_s;
     EXPECT_GT(truth.size(), static_cast<std::size_t>(end_s * 900)) << name;
-    if (t.fell && !truth.empty()) {
+    if (t.fell) {  // a fall was found, so truth is not empty
         EXPECT_LT(truth.back().utime * 1e-6, end_s + 0.5) << name << ": ran on after the fall";
-    }
-    if (t.fell)
         std::printf("  %s: fell at t = %.2f s\n", name.c_str(), t.fall_time_s);
-    else
+    } else {
         std::printf("  %s: walked on\n", name.c_str());
+    }
     std::fflush(stdout);
     return t;
 }
