@@ -10,6 +10,8 @@ sim:
     startup_timeout_s: 30        # wait this long for every participant's hello
     resend_after_s: 0.1          # re-send SIM_CLOCK if a participant has not answered
     drop_after_s: 2.0            # then stop waiting for it (reported)
+    max_real_time_factor: 0.0    # > 0: simulated time at most this x the wall clock (1.0 in
+                                 # config/overlays/interactive.yaml); 0: as fast as the group runs
   contact:                       # ground contact (Bullet multiplies ground and link coefficients;
     ground_friction: 1.0         # the links' are 1.0)
     restitution: 0.0

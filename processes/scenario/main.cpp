@@ -5,7 +5,9 @@
 //
 // Scenario file: name, duration_s, events (a list of {t: s, <kind>: {...}}), and optionally
 // end_after_fall_s: end the run that long after SIM_TRUTH first says the robot fell (an on/off
-// test needs the fall, not the minutes of a robot lying on the floor).
+// test needs the fall, not the minutes of a robot lying on the floor), and walk_cmd: false, for an
+// operator at the wheel (tools/stride teleop): the player sends no WALK_CMD of its own, which would
+// override the operator's. duration_s: 0 means no end (the run ends with `tools/stride stop`).
 
 #include <stride/calib_cmd_t.hpp>
 #include <stride/nav_goal_t.hpp>
@@ -171,13 +173,17 @@ int main(int argc, char** argv) {
 
         auto sc = common::Config::loadFile(scenario_path);
         const auto scenario_name = sc.get<std::string>("name");
-        const double duration_s = sc.getInRange("duration_s", 0.001, 1e6);
+        const double duration_s = sc.getInRange("duration_s", 0.0, 1e6);
+        const bool endless = duration_s == 0.0;
+        const bool send_walk_cmd = sc.get<bool>("walk_cmd", true);
         const double end_after_fall_s =
             sc.has("end_after_fall_s") ? sc.getInRange("end_after_fall_s", 0.0, 1e6) : -1.0;
         std::vector<Event> events;
         for (const auto& item : sc.sectionList("events")) {
             events.push_back(parseEvent(item));
             const Event& e = events.back();
+            if (e.kind == "walk" && !send_walk_cmd)
+                item.fail("t", "a walk/stop event needs walk_cmd: true (the scenario's WALK_CMD)");
             if (e.kind == "sim" && e.sim.command == sim_control_t::TRUNK_HOLD &&
                 e.sim.duration_s > 0) {
                 Event arrive = e;  // trunk_move: hold still at the target on arrival
@@ -226,8 +232,8 @@ int main(int argc, char** argv) {
                 }
             }
             walk.utime = now;
-            n.publish("WALK_CMD", walk);
-            if (t >= static_cast<int64_t>(duration_s * 1e6)) {
+            if (send_walk_cmd) n.publish("WALK_CMD", walk);
+            if (!endless && t >= static_cast<int64_t>(duration_s * 1e6)) {
                 std::fprintf(stderr, "scenario %s: done at t=%.3f s\n", scenario_name.c_str(),
                              t * 1e-6);
                 n.stop();

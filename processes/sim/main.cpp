@@ -17,6 +17,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 
@@ -52,6 +53,9 @@ struct SimSettings {
     common::LockstepParams lockstep;
     double startup_timeout_s = 30.0;
     double max_time_s = 0.0;  // > 0: exit after this much simulated time
+    // Lockstep pace: > 0 caps simulated time at this multiple of the wall clock (1.0 for an
+    // operator at the wheel: teleop's seconds are the robot's); 0 runs as fast as the group can.
+    double max_real_time_factor = 0.0;
 };
 
 class SimAdapter {
@@ -103,6 +107,7 @@ class SimAdapter {
         while (!node_.stopRequested() && !timeUp()) {
             const int64_t t_us = world_.stepCount() * dt_us;
             if (!paused_) {
+                pace(t_us);
                 node_.runTick([&](int64_t now) { publishOutputs(now); }, t_us, t_us);
             }
             waitForBarrier(t_us);
@@ -121,6 +126,28 @@ class SimAdapter {
     }
 
   private:
+    // Waits until the wall clock allows simulated time t_us (max_real_time_factor). A run that
+    // fell behind by more than kPaceMaxLagUs (load, a pause) starts a new reference instead of
+    // catching up at full speed. Messages wait in the socket meanwhile (< 1 step).
+    void pace(int64_t t_us) {
+        if (settings_.max_real_time_factor <= 0.0) return;
+        constexpr int64_t kPaceMaxLagUs = 100000;
+        const int64_t wall = monoUs();
+        const int64_t due =
+            pace_wall0_us_ + static_cast<int64_t>(static_cast<double>(t_us - pace_sim0_us_) /
+                                                  settings_.max_real_time_factor);
+        if (pace_wall0_us_ < 0 || wall - due > kPaceMaxLagUs) {
+            pace_wall0_us_ = wall;
+            pace_sim0_us_ = t_us;
+            return;
+        }
+        if (due <= wall) return;
+        const timespec ts{static_cast<time_t>(due / 1000000),
+                          static_cast<long>((due % 1000000) * 1000)};
+        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+        }
+    }
+
     bool timeUp() const {
         return settings_.max_time_s > 0.0 && world_.time_s() >= settings_.max_time_s;
     }
@@ -338,6 +365,8 @@ class SimAdapter {
     common::LockstepBarrier barrier_;
     bool paused_ = false;
     double battery_v_ = 0.0;
+    int64_t pace_wall0_us_ = -1;  // pace(): wall and simulated time of the reference
+    int64_t pace_sim0_us_ = 0;
     int64_t rtf_wall_start_ = -1;
     double rtf_sim_start_ = 0.0;
     double rtf_ = 0.0;
@@ -372,6 +401,7 @@ int main(int argc, char** argv) {
         s.startup_timeout_s = ls.getInRange("startup_timeout_s", 30.0, 0.0, 600.0);
         s.lockstep.resend_after_s = ls.getInRange("resend_after_s", 0.1, 0.001, 10.0);
         s.lockstep.drop_after_s = ls.getInRange("drop_after_s", 2.0, 0.01, 600.0);
+        s.max_real_time_factor = ls.getInRange("max_real_time_factor", 0.0, 0.0, 100.0);
         common::Config node_cfg =
             common::Config::fromString("rate_hz: " + std::to_string(physics_hz));
         auto opts = node::nodeOptions(name, args, node_cfg);

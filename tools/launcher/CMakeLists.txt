@@ -4,7 +4,7 @@ add_library(stride_netns STATIC src/netns.cpp)
 target_include_directories(stride_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 add_library(stride_launcher STATIC src/group_config.cpp src/proc_tree.cpp src/supervisor.cpp
-                                   src/control.cpp)
+                                   src/control.cpp src/run_record.cpp)
 target_include_directories(stride_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stride_launcher PUBLIC yaml-cpp stride_lcmtypes stride_netns)
 

@@ -74,8 +74,9 @@ class StatusListener {
 
 class Launcher {
   public:
-    Launcher(const std::string& dir, const std::string& yaml, std::vector<std::string> extra = {})
-        : dir_(dir), run_(dir + "/run") {
+    Launcher(const std::string& dir, const std::string& yaml, std::vector<std::string> extra = {},
+             const std::string& run = "")
+        : dir_(dir), run_(run.empty() ? dir + "/run" : run) {
         {
             std::ofstream f(dir + "/group.yaml");
             f << yaml;
@@ -538,6 +539,106 @@ TEST(Launcher, IsolatedRunsInItsOwnNetworkNamespace) {
     const auto st = stride::logexport::computeLogStats(l.run() + "/log.lcmlog", &schema());
     ASSERT_TRUE(st.channels.count("IMU")) << l.output();
     EXPECT_EQ(st.channels.at("IMU").count, 100);
+}
+
+// tools/stride as a user types it, with this build's binaries and runs/ in `runs_root`.
+tt::Result strideTool(const std::string& args, const std::string& runs_root) {
+    return tt::run("STRIDE_BUILD_DIR=" + std::string(STRIDE_BINARY_DIR) + " STRIDE_RUNS_DIR=" +
+                   runs_root + " " + STRIDE_SOURCE_DIR + "/tools/stride " + args);
+}
+
+std::map<std::string, std::string> runRecord(const std::string& run) {
+    std::map<std::string, std::string> kv;
+    std::istringstream in(tt::readFile(run + "/launcher.state"));
+    for (std::string line; std::getline(in, line);) {
+        const auto tab = line.find('\t');
+        if (tab != std::string::npos) kv[line.substr(0, tab)] = line.substr(tab + 1);
+    }
+    return kv;
+}
+
+// The run record (launcher.state) joins every live tool to its group: an isolated group in its
+// namespace, a group on the host network on the host; without RUN_DIR the newest running group;
+// a stopped or killed group is an error, not an empty bus.
+TEST(Launcher, LiveToolsJoinTheGroupThroughTheRunRecord) {
+    const tt::TempDir tmp("launch_record");
+    const std::string& dir = tmp.str();
+    const std::string runs = dir + "/runs";
+    fs::create_directories(dir + "/iso");
+    fs::create_directories(dir + "/host");
+    const std::string pub = tt::bin("stride_test_publisher");
+    auto iso = std::make_unique<Launcher>(dir + "/iso",
+                                          "group: iso\nprocesses:\n  - {name: pub, exec: \"" + pub +
+                                              " IMU stride.imu_t 200 100000 9 30\"}\n",
+                                          std::vector<std::string>{"--isolated"}, runs + "/iso");
+    ASSERT_TRUE(iso->waitState({"pub"}, "running")) << iso->output();
+    // Started later: the newest running group.
+    auto host =
+        std::make_unique<Launcher>(dir + "/host",
+                                   "group: host\nprocesses:\n  - {name: pub, exec: \"" + pub +
+                                       " WALK_CMD stride.walk_cmd_t 50 100000 9 30\"}\n",
+                                   std::vector<std::string>{"--no-isolated"}, runs + "/host");
+    ASSERT_TRUE(host->waitState({"pub"}, "running")) << host->output();
+
+    const auto rec = runRecord(iso->run());
+    EXPECT_EQ(rec.at("state"), "running");
+    EXPECT_EQ(rec.at("isolated"), "1");
+    EXPECT_EQ(rec.at("launcher_pid"), std::to_string(iso->status().launcher_pid));
+    const std::string mine = fs::read_symlink("/proc/self/ns/net").string();
+    EXPECT_NE(rec.at("net_ns"), mine);
+    EXPECT_EQ(runRecord(host->run()).at("isolated"), "0");
+    EXPECT_EQ(runRecord(host->run()).at("net_ns"), mine);
+
+    // Named runs: the spy hears each group's own traffic, in the group's namespace.
+    auto spy = strideTool("spy " + iso->run() + " --once -d 1 --json", runs);
+    EXPECT_EQ(spy.exit_code, 0) << spy.err;
+    EXPECT_NE(spy.out.find("\"channel\": \"IMU\""), std::string::npos) << spy.out;
+    EXPECT_EQ(spy.out.find("WALK_CMD"), std::string::npos) << spy.out;
+    auto ns = strideTool("exec " + iso->run() + " -- readlink /proc/self/ns/net", runs);
+    EXPECT_EQ(ns.out, rec.at("net_ns") + "\n") << ns.err;
+    spy = strideTool("spy " + host->run() + " --once -d 1 --json", runs);
+    EXPECT_EQ(spy.exit_code, 0) << spy.err;
+    EXPECT_NE(spy.out.find("\"channel\": \"WALK_CMD\""), std::string::npos) << spy.out;
+    ns = strideTool("exec " + host->run() + " -- readlink /proc/self/ns/net", runs);
+    EXPECT_EQ(ns.out, mine + "\n") << ns.err;
+    // The tool gets the group's URL and run folder.
+    const auto env =
+        strideTool("exec " + iso->run() + " -- printenv LCM_DEFAULT_URL STRIDE_RUN_DIR", runs);
+    EXPECT_EQ(env.out, iso->status().lcm_url + "\n" + iso->run() + "\n") << env.err;
+
+    // No RUN_DIR: the newest running group, then the older one once the newest has stopped.
+    const std::string which = "exec -- printenv STRIDE_RUN_DIR";
+    EXPECT_EQ(strideTool(which, runs).out, host->run() + "\n");
+    ASSERT_EQ(strideTool("stop " + host->run(), runs).exit_code, 0);
+    ASSERT_EQ(host->child().wait(15.0), 0) << host->output();
+    EXPECT_EQ(runRecord(host->run()).at("state"), "stopped");
+    EXPECT_EQ(strideTool(which, runs).out, iso->run() + "\n");
+
+    // A named run that has stopped: a clear error and exit 1, for every live tool.
+    for (const std::string tool : {"spy", "teleop", "push", "lcm-spy"}) {
+        const auto r = strideTool(tool + " " + host->run() + " --help", runs);
+        EXPECT_EQ(r.exit_code, 1) << tool << ": " << r.out;
+        EXPECT_NE(r.err.find("run " + host->run() +
+                             " (group 'host') is not running: the group "
+                             "stopped at "),
+                  std::string::npos)
+            << tool << ": " << r.err;
+    }
+    // A launcher killed without stopping: its record still says running, but the pid is gone.
+    const int iso_pid = iso->status().launcher_pid;
+    kill(iso_pid, SIGKILL);
+    iso->child().wait(15.0);
+    const auto r = strideTool("spy " + iso->run() + " --once", runs);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("its launcher (pid " + std::to_string(iso_pid)), std::string::npos)
+        << r.err;
+    // Nothing running at all.
+    const auto none = strideTool("spy --once", runs);
+    EXPECT_EQ(none.exit_code, 1);
+    EXPECT_NE(none.err.find("no running group in " + runs), std::string::npos) << none.err;
+    const auto missing = strideTool("teleop " + dir + "/nope --vx 0.1 --duration 1", runs);
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.err.find("no run folder " + dir + "/nope"), std::string::npos) << missing.err;
 }
 
 TEST(Launcher, IsolatesByDefaultWithoutAMulticastRoute) {

@@ -4,8 +4,6 @@
 //   stride-launch check GROUP.yaml [--set KEY=VALUE]...      validate, print the resolved group
 //   stride-launch status|start|stop|restart|shutdown [NAME|all] [--run RUNDIR]
 //   stride-launch nsexec [--run RUNDIR] -- CMD...            run CMD in the group's network
-#include <fcntl.h>
-#include <sched.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -24,6 +22,7 @@
 #include "stride/launcher/control.hpp"
 #include "stride/launcher/group_config.hpp"
 #include "stride/launcher/netns.hpp"
+#include "stride/launcher/run_record.hpp"
 #include "stride/launcher/supervisor.hpp"
 
 #ifndef STRIDE_LAUNCH_SOURCE_DIR
@@ -60,10 +59,18 @@ fs::path newRunDir() {
     return p;
 }
 
-fs::path clientRunDir(const std::string& flag) {
-    if (!flag.empty()) return flag;
-    if (const char* r = std::getenv("STRIDE_RUN_DIR"); r != nullptr && *r != '\0') return r;
-    return runsRoot() / "latest";
+// The run a client command talks to: --run, else env STRIDE_RUN_DIR, else the newest running
+// group under runs/. Throws std::runtime_error (for the user) when that run is not running.
+fs::path clientRunDir(const std::string& flag, RunRecord* record = nullptr) {
+    fs::path given = flag;
+    if (const char* r = std::getenv("STRIDE_RUN_DIR"); given.empty() && r != nullptr && *r != '\0')
+        given = r;
+    fs::path found;
+    RunRecord rec;
+    std::string why;
+    if (!findRunningGroup(given, runsRoot(), &found, &rec, &why)) throw std::runtime_error(why);
+    if (record != nullptr) *record = rec;
+    return found;
 }
 
 bool isShellWord(const std::string& w) {
@@ -153,6 +160,9 @@ int cmdRun(const std::string& file, std::string out, bool isolated, bool no_isol
         return 2;
     }
 
+    RunRecord record;
+    bool recorded = false;
+    int exit_code = 1;
     try {
         fs::create_directories(run_dir / "logs");
         {
@@ -163,6 +173,9 @@ int cmdRun(const std::string& file, std::string out, bool isolated, bool no_isol
             std::ofstream p(run_dir / "launcher.pid");
             p << getpid() << "\n";
         }
+        record = recordForThisProcess(cfg.group, isolate, url);
+        writeRunRecord(run_dir, record);  // how the tools reach the group (run_record.hpp)
+        recorded = true;
         if (out.empty()) {
             const fs::path latest = runsRoot() / "latest";
             std::error_code ec;
@@ -176,11 +189,20 @@ int cmdRun(const std::string& file, std::string out, bool isolated, bool no_isol
         opt.isolated = isolate;
         if (!logger_prog.empty()) opt.logger_program = logger_prog;
         Supervisor sup(cfg, opt);
-        return sup.run();
+        exit_code = sup.run();
     } catch (const std::exception& e) {
         std::cerr << "stride-launch: " << e.what() << "\n";
-        return 1;
+        exit_code = 1;
     }
+    if (recorded) {
+        markStopped(&record, exit_code);
+        try {
+            writeRunRecord(run_dir, record);
+        } catch (const std::exception& e) {
+            std::cerr << "stride-launch: " << e.what() << "\n";
+        }
+    }
+    return exit_code;
 }
 
 void printStatus(const StatusReply& s) {
@@ -196,8 +218,8 @@ void printStatus(const StatusReply& s) {
 
 int cmdClient(const std::string& verb, const std::string& target, const std::string& run_flag,
               bool wait, double timeout_s) {
-    const fs::path sock = clientRunDir(run_flag) / "control.sock";
     try {
+        const fs::path sock = clientRunDir(run_flag) / "control.sock";
         if (verb == "status") {
             const StatusReply s = parseStatus(controlRequest(sock.string(), "status"));
             if (!s.ok) {
@@ -261,33 +283,23 @@ int cmdClient(const std::string& verb, const std::string& target, const std::str
     }
 }
 
+// Runs CMD as a tool of the running group: in its network (and user) namespace, with its LCM URL
+// (LCM_DEFAULT_URL) and STRIDE_RUN_DIR; a group on the host network is joined on the host.
 int cmdNsexec(const std::string& run_flag, const std::vector<std::string>& cmd) {
-    const fs::path run = clientRunDir(run_flag);
-    std::ifstream pf(run / "launcher.pid");
-    int pid = 0;
-    if (!(pf >> pid) || pid <= 0) {
-        std::cerr << "stride-launch: no launcher.pid in " << run << "\n";
+    RunRecord rec;
+    fs::path run;
+    try {
+        run = clientRunDir(run_flag, &rec);
+    } catch (const std::exception& e) {
+        std::cerr << "stride-launch: " << e.what() << "\n";
         return 1;
     }
-    for (const char* ns : {"user", "net"}) {
-        const std::string mine = fs::read_symlink(std::string("/proc/self/ns/") + ns).string();
-        std::error_code ec;
-        const std::string theirs =
-            fs::read_symlink("/proc/" + std::to_string(pid) + "/ns/" + ns, ec).string();
-        if (ec) {
-            std::cerr << "stride-launch: launcher " << pid << " is not running\n";
-            return 1;
-        }
-        if (mine == theirs) continue;
-        const int fd =
-            ::open(("/proc/" + std::to_string(pid) + "/ns/" + ns).c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0 || setns(fd, 0) != 0) {
-            std::cerr << "stride-launch: cannot join the " << ns << " namespace of launcher " << pid
-                      << ": " << std::strerror(errno) << " (needs root)\n";
-            return 1;
-        }
-        ::close(fd);
+    if (const std::string problem = joinGroupNamespaces(rec); !problem.empty()) {
+        std::cerr << "stride-launch: " << problem << "\n";
+        return 1;
     }
+    if (!rec.lcm_url.empty()) setenv("LCM_DEFAULT_URL", rec.lcm_url.c_str(), 1);
+    setenv("STRIDE_RUN_DIR", fs::absolute(run).c_str(), 1);
     std::vector<char*> argv;
     for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -336,7 +348,8 @@ int main(int argc, char** argv) {
         auto* c = app.add_subcommand(name, help);
         if (needs_target) c->add_option("target", target, "process name or 'all'")->required();
         c->add_option("-r,--run", run_flag,
-                      "run folder of the launcher (default: env STRIDE_RUN_DIR, else runs/latest)");
+                      "run folder of the launcher (default: env STRIDE_RUN_DIR, else the newest "
+                      "running group under runs/)");
         if (std::string(name) != "status") {
             c->add_flag("--no-wait", no_wait, "return once the launcher accepted the request");
             c->add_option("--timeout", timeout, "seconds to wait for the new state")
@@ -351,8 +364,8 @@ int main(int argc, char** argv) {
     auto* shutdown = addClient("shutdown", "stop the whole group and end the launcher", false);
     // nsexec is parsed by hand (below): everything after its options is the command.
     app.add_subcommand("nsexec",
-                       "[-r RUNDIR] [--] CMD...: run CMD in the network namespace of "
-                       "a running (isolated) group, e.g. stride-spy");
+                       "[-r RUNDIR] [--] CMD...: run CMD as a tool of a running group "
+                       "(its network namespace and LCM URL), e.g. stride-spy");
 
     if (argc >= 2 && std::string(argv[1]) == "nsexec") {
         int i = 2;

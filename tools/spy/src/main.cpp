@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
     if (eff_url.rfind("udpm://", 0) == 0 && !stride::launcher::hasMulticastRoute())
         std::cerr << "stride-spy: warning: no multicast route in this network namespace; a group "
                      "started by stride-launch runs in its own namespace: use "
-                     "`stride-launch nsexec stride-spy ...`\n";
+                     "`tools/stride spy [RUN_DIR] ...`\n";
     lcm::LCM lc(url);
     if (!lc.good()) {
         std::cerr << "stride-spy: cannot open LCM" << (url.empty() ? "" : " URL " + url)
