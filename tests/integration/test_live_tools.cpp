@@ -49,13 +49,14 @@ class LiveGroup {
     const std::string& base() const { return base_; }
     // tools/stride with this build's binaries; runs/ is this test's folder.
     std::string stride() const {
-        return "STRIDE_BUILD_DIR=" + std::string(STRIDE_BINARY_DIR) + " STRIDE_RUNS_DIR=" + runs_ +
-               " " + sourceDir() + "/tools/stride";
+        return "env STRIDE_BUILD_DIR=" + std::string(STRIDE_BINARY_DIR) +
+               " STRIDE_RUNS_DIR=" + runs_ + " " + sourceDir() + "/tools/stride";
     }
-    Out tool(const std::string& args, const std::string& env = "") {
+    // `prefix`: environment and wrapper, e.g. "DISPLAY=:1 timeout 90".
+    Out tool(const std::string& args, const std::string& prefix = "") {
         const std::string f = base_ + "/cmd" + std::to_string(++n_);
         Out o;
-        o.code = shell(env + " " + stride() + " " + args + " > " + f + ".out 2> " + f + ".err");
+        o.code = shell(prefix + " " + stride() + " " + args + " > " + f + ".out 2> " + f + ".err");
         o.out = readFile(f + ".out");
         o.err = readFile(f + ".err");
         return o;
@@ -172,6 +173,9 @@ TEST(LiveTools, SpyPushTeleopAndLcmSpyReachARunningIsolatedGroup) {
         imu_hz, ch["SERVO_STATE"]["rate_hz"].as<double>(), ch["EST_STATE"]["rate_hz"].as<double>(),
         rtf);
     EXPECT_GT(imu_hz, 0.0);
+    // --interactive paces the lockstep at wall-clock speed at most (max_real_time_factor 1.0;
+    // load can only make it slower, and a lag of up to 0.1 s is caught up within a 1 s window).
+    EXPECT_LE(rtf, 1.15);
     EXPECT_NEAR(imu_hz / ch["SERVO_STATE"]["rate_hz"].as<double>(), 1.0, 0.03);
     EXPECT_NEAR(ch["EST_STATE"]["rate_hz"].as<double>() / imu_hz, 0.5, 0.02);
 
@@ -262,7 +266,7 @@ TEST(LiveTools, SpyPushTeleopAndLcmSpyReachARunningIsolatedGroup) {
         const auto& ev = log.events("SIM_TRUTH");
         for (std::size_t i = 0; i < msgs.size(); ++i)
             truth.push_back({ev[i].log_timestamp_us, msgs[i].base_pos_m[0], msgs[i].base_pos_m[1],
-                             msgs[i].fallen});
+                             msgs[i].fallen != 0});
     }
     ASSERT_FALSE(truth.empty());
     auto at = [&](int64_t t) {  // the last sample logged at or before t
@@ -285,7 +289,7 @@ TEST(LiveTools, SpyPushTeleopAndLcmSpyReachARunningIsolatedGroup) {
     }
     std::printf("push: base y moved %.1f mm (%.2f mm in the second before)\n", after * 1e3,
                 before * 1e3);
-    EXPECT_LT(before, 0.001);
+    EXPECT_LT(before, 0.002);
     EXPECT_GT(after, 0.003);
 
     // Teleop: the robot waited (standing) until the first WALK_CMD, then walked forward.

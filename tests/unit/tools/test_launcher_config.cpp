@@ -6,6 +6,7 @@
 
 #include "stride/launcher/group_config.hpp"
 #include "stride/launcher/netns.hpp"
+#include "stride/launcher/run_record.hpp"
 #include "subprocess.hpp"
 
 namespace sl = stride::launcher;
@@ -233,4 +234,51 @@ TEST(LauncherConfig, CommandLineRejectsBadGroupFiles) {
     r = tt::run(exe + " status --run " + dir + "/nothing");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("no launcher answers"), std::string::npos) << r.err;
+}
+
+// The run record: written and read back; a reused pid (other start time), a missing or malformed
+// record, and a stopped run are told apart, each with a message for the user.
+TEST(RunRecord, RoundTripAndEveryWayOfNotRunning) {
+    namespace fs = std::filesystem;
+    const tt::TempDir tmp("run_record");
+    const fs::path run = tmp.str();
+    sl::RunRecord r = sl::recordForThisProcess("g", true, "udpm://239.255.76.67:7667?ttl=0");
+    EXPECT_EQ(r.launcher_pid, getpid());
+    EXPECT_GT(r.launcher_start_ticks, 0u);
+    EXPECT_EQ(r.net_ns, fs::read_symlink("/proc/self/ns/net").string());
+    sl::writeRunRecord(run, r);
+    sl::RunRecord back;
+    std::string why;
+    ASSERT_TRUE(sl::readRunRecord(run, &back, &why)) << why;
+    EXPECT_EQ(back.group, "g");
+    EXPECT_TRUE(back.isolated);
+    EXPECT_EQ(back.lcm_url, r.lcm_url);
+    EXPECT_EQ(back.launcher_start_ticks, r.launcher_start_ticks);
+    EXPECT_EQ(sl::notRunningReason(run, back), "");  // this process is "the launcher"
+    fs::path found;
+    ASSERT_TRUE(sl::findRunningGroup(run, "/nonexistent", &found, &back, &why)) << why;
+    EXPECT_EQ(found, run);
+
+    back.launcher_start_ticks += 1;  // the same pid, another process
+    EXPECT_NE(sl::notRunningReason(run, back).find("is gone without stopping the group"),
+              std::string::npos);
+    sl::markStopped(&r, 3);
+    sl::writeRunRecord(run, r);
+    EXPECT_FALSE(sl::findRunningGroup(run, "", &found, &back, &why));
+    EXPECT_NE(why.find("is not running: the group stopped at "), std::string::npos) << why;
+    EXPECT_NE(why.find("(exit code 3)"), std::string::npos) << why;
+
+    std::ofstream(run / sl::kRunRecordFile) << "state\trunning\nlauncher_pid\tpid-of-mine\n";
+    EXPECT_FALSE(sl::readRunRecord(run, &back, &why));
+    EXPECT_NE(why.find("bad value of launcher_pid"), std::string::npos) << why;
+    std::ofstream(run / sl::kRunRecordFile) << "garbage";
+    EXPECT_FALSE(sl::readRunRecord(run, &back, &why));
+    EXPECT_NE(why.find("incomplete record"), std::string::npos) << why;
+    fs::remove(run / sl::kRunRecordFile);
+    EXPECT_FALSE(sl::readRunRecord(run, &back, &why));
+    EXPECT_NE(why.find("not a stride-launch run"), std::string::npos) << why;
+    EXPECT_FALSE(sl::readRunRecord(run / "nope", &back, &why));
+    EXPECT_NE(why.find("no run folder"), std::string::npos) << why;
+    EXPECT_EQ(sl::processStartTicks(0), 0u);
+    EXPECT_EQ(sl::processStartTicks(-5), 0u);
 }
