@@ -567,17 +567,18 @@ TEST(Launcher, LiveToolsJoinTheGroupThroughTheRunRecord) {
     fs::create_directories(dir + "/iso");
     fs::create_directories(dir + "/host");
     const std::string pub = tt::bin("stride_test_publisher");
-    auto iso = std::make_unique<Launcher>(dir + "/iso",
-                                          "group: iso\nprocesses:\n  - {name: pub, exec: \"" + pub +
-                                              " IMU stride.imu_t 200 100000 9 30\"}\n",
-                                          std::vector<std::string>{"--isolated"}, runs + "/iso");
+    auto iso = std::make_unique<Launcher>(
+        dir + "/iso",
+        "group: iso\nlogger: {enabled: true}\nprocesses:\n  - {name: pub, exec: \"" + pub +
+            " IMU stride.imu_t 200 100000 9 30\"}\n",
+        std::vector<std::string>{"--isolated"}, runs + "/iso");
     ASSERT_TRUE(iso->waitState({"pub"}, "running")) << iso->output();
     // Started later: the newest running group.
-    auto host =
-        std::make_unique<Launcher>(dir + "/host",
-                                   "group: host\nprocesses:\n  - {name: pub, exec: \"" + pub +
-                                       " WALK_CMD stride.walk_cmd_t 50 100000 9 30\"}\n",
-                                   std::vector<std::string>{"--no-isolated"}, runs + "/host");
+    auto host = std::make_unique<Launcher>(
+        dir + "/host",
+        "group: host\nlogger: {enabled: true}\nprocesses:\n  - {name: pub, exec: \"" + pub +
+            " WALK_CMD stride.walk_cmd_t 50 100000 9 30\"}\n",
+        std::vector<std::string>{"--no-isolated"}, runs + "/host");
     ASSERT_TRUE(host->waitState({"pub"}, "running")) << host->output();
 
     const auto rec = runRecord(iso->run());
@@ -624,13 +625,29 @@ TEST(Launcher, LiveToolsJoinTheGroupThroughTheRunRecord) {
                   std::string::npos)
             << tool << ": " << r.err;
     }
+    // replay --into: the stopped group's log played into the running one (its logger has it).
+    const auto replay = strideTool(
+        "replay --into " + iso->run() + " " + host->run() + "/log.lcmlog -e '^WALK_CMD$'", runs);
+    EXPECT_EQ(replay.exit_code, 0) << replay.err;
+    ASSERT_EQ(strideTool("stop", runs).exit_code, 0);  // the newest running group: iso
+    ASSERT_EQ(iso->child().wait(15.0), 0) << iso->output();
+    const auto played = stride::logexport::computeLogStats(host->run() + "/log.lcmlog", &schema());
+    const auto got = stride::logexport::computeLogStats(iso->run() + "/log.lcmlog", &schema());
+    ASSERT_TRUE(played.channels.count("WALK_CMD") && got.channels.count("WALK_CMD")) << replay.err;
+    EXPECT_EQ(got.channels.at("WALK_CMD").count, played.channels.at("WALK_CMD").count);
+    EXPECT_GT(got.channels.at("IMU").count, 0);
+
     // A launcher killed without stopping: its record still says running, but the pid is gone.
-    const int iso_pid = iso->status().launcher_pid;
-    kill(iso_pid, SIGKILL);
-    iso->child().wait(15.0);
-    const auto r = strideTool("spy " + iso->run() + " --once", runs);
+    fs::create_directories(dir + "/killed");
+    Launcher killed(dir + "/killed", "group: k\nprocesses:\n  - {name: a, exec: sleep 71}\n",
+                    {"--isolated"}, runs + "/killed");
+    ASSERT_TRUE(killed.waitState({"a"}, "running")) << killed.output();
+    const int killed_pid = killed.status().launcher_pid;
+    kill(killed_pid, SIGKILL);
+    killed.child().wait(15.0);
+    const auto r = strideTool("spy " + killed.run() + " --once", runs);
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("its launcher (pid " + std::to_string(iso_pid)), std::string::npos)
+    EXPECT_NE(r.err.find("its launcher (pid " + std::to_string(killed_pid)), std::string::npos)
         << r.err;
     // Nothing running at all.
     const auto none = strideTool("spy --once", runs);
