@@ -233,7 +233,7 @@ TEST(LauncherConfig, CommandLineRejectsBadGroupFiles) {
     EXPECT_NE(r.out.find("exec: \"sleep 3\""), std::string::npos) << r.out;
     r = tt::run(exe + " status --run " + dir + "/nothing");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("no launcher answers"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no run folder " + dir + "/nothing"), std::string::npos) << r.err;
 }
 
 // The run record: written and read back; a reused pid (other start time), a missing or malformed

@@ -3,7 +3,8 @@
 //                                [--set KEY=VALUE]...
 //   stride-launch check GROUP.yaml [--set KEY=VALUE]...      validate, print the resolved group
 //   stride-launch status|start|stop|restart|shutdown [NAME|all] [--run RUNDIR]
-//   stride-launch nsexec [--run RUNDIR] -- CMD...            run CMD in the group's network
+//   stride-launch nsexec [--run RUNDIR] -- CMD...            run CMD as a member of the running
+//                                                            group (namespace, LCM URL)
 #include <sys/stat.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>

@@ -119,7 +119,6 @@ bool readRunRecord(const fs::path& run_dir, RunRecord* r, std::string* why) {
     }
     RunRecord out;
     out.state.clear();
-    bool have_pid = false;
     for (std::string line; std::getline(f, line);) {
         const auto tab = line.find('\t');
         if (tab == std::string::npos) continue;
@@ -130,7 +129,7 @@ bool readRunRecord(const fs::path& run_dir, RunRecord* r, std::string* why) {
             else if (k == "group")
                 out.group = v;
             else if (k == "launcher_pid")
-                out.launcher_pid = std::stoi(v), have_pid = true;
+                out.launcher_pid = std::stoi(v);
             else if (k == "launcher_start_ticks")
                 out.launcher_start_ticks = std::stoull(v);
             else if (k == "started_unix_us")
@@ -154,7 +153,7 @@ bool readRunRecord(const fs::path& run_dir, RunRecord* r, std::string* why) {
             return false;
         }
     }
-    if (!have_pid || out.launcher_pid <= 0 || (out.state != "running" && out.state != "stopped")) {
+    if (out.launcher_pid <= 0 || (out.state != "running" && out.state != "stopped")) {
         *why = path.string() + ": incomplete record (no launcher_pid or state)";
         return false;
     }
