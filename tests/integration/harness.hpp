@@ -101,26 +101,51 @@ inline GroupRun runGroup(const std::string& name, const std::string& scenario,
     return run;
 }
 
+// STRIDE_TEST_SET="a.b.c=yaml;d.e=yaml", for experiments, adds overrides after the own of every
+// test that writes its configuration with writeConfig (below): the test then runs another system
+// than the one its name and assertions describe. Refused when CI
+// is set (CI=true, as CI services set it: the test fails); otherwise announced on stderr in every
+// test whose configuration it changes and recorded as that test's STRIDE_TEST_SET property (in
+// the gtest XML report).
+using ConfigOverrides = std::vector<std::pair<std::string, std::string>>;
+inline ConfigOverrides experimentOverrides(const std::string& config_name) {
+    const char* extra = std::getenv("STRIDE_TEST_SET");
+    if (extra == nullptr || *extra == '\0') return {};
+    const char* ci = std::getenv("CI");
+    if (ci != nullptr && *ci != '\0' && std::string(ci) != "false" && std::string(ci) != "0")
+        throw std::runtime_error(std::string("STRIDE_TEST_SET='") + extra + "' with CI=" + ci +
+                                 ": refused (it rewrites the configuration the test checks)");
+    ConfigOverrides out;
+    std::stringstream es(extra);
+    for (std::string item; std::getline(es, item, ';');) {
+        const auto eq = item.find('=');
+        if (item.empty()) continue;
+        if (eq == std::string::npos)
+            throw std::runtime_error("STRIDE_TEST_SET: '" + item + "' is not KEY=VALUE");
+        out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    }
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::string test =
+        info ? std::string(info->test_suite_name()) + "." + info->name() : "(no test)";
+    std::fprintf(stderr,
+                 "\n**** STRIDE_TEST_SET='%s' changes the configuration of %s (%s): its result is "
+                 "NOT the shipped system's ****\n\n",
+                 extra, test.c_str(), config_name.c_str());
+    std::fflush(stderr);
+    if (info) ::testing::Test::RecordProperty("STRIDE_TEST_SET", extra);
+    return out;
+}
+
 // config/processes.yaml with some keys set, written to <build>/test-runs/<name>.processes.yaml;
 // returns the path (for --set CONFIG=...). Each override is a dotted key path and a YAML value,
 // e.g. {"walking_control.feedback.timing.enabled", "false"} or {"...gains", "{p_sag: 1}"}. Every
 // section of the path but the last key must exist (a misspelt path fails instead of being
-// ignored by the test and then rejected by the process).
-// For experiments, STRIDE_TEST_SET="a.b.c=yaml;d.e=yaml" adds overrides after the test's own.
-using ConfigOverrides = std::vector<std::pair<std::string, std::string>>;
+// ignored by the test and then rejected by the process). STRIDE_TEST_SET's overrides (above)
+// come after the test's own.
 inline std::string writeConfig(const std::string& name, const ConfigOverrides& test_overrides) {
     YAML::Node root = YAML::LoadFile(sourceDir() + "/config/processes.yaml");
     ConfigOverrides overrides = test_overrides;
-    if (const char* extra = std::getenv("STRIDE_TEST_SET")) {
-        std::stringstream es(extra);
-        for (std::string item; std::getline(es, item, ';');) {
-            const auto eq = item.find('=');
-            if (item.empty()) continue;
-            if (eq == std::string::npos)
-                throw std::runtime_error("STRIDE_TEST_SET: '" + item + "' is not KEY=VALUE");
-            overrides.emplace_back(item.substr(0, eq), item.substr(eq + 1));
-        }
-    }
+    for (auto& o : experimentOverrides(name)) overrides.push_back(std::move(o));
     for (const auto& [path, value] : overrides) {
         std::vector<std::string> keys;
         std::stringstream ss(path);
@@ -148,7 +173,9 @@ inline std::string writeConfig(const std::string& name, const ConfigOverrides& t
 // push impulse (N s) that `survives(on, dir_x, dir_y, impulse_ns)` survives with the mechanism
 // under test on and off, by bisection on [0, 8] N s (8 N s knocks the 6.4 kg robot over either
 // way) to 0.125 N s. Environment variable `dirs_env`, if set, picks directions by name. The table
-// (with the on/off ratios) is printed and written to <build>/test-runs/<file_name>.
+// (with the on/off ratios) is printed and written to <build>/test-runs/<file_name>. The tables'
+// headline claim is asserted: the mechanism never lowers the largest survivable push (on >= off
+// in every direction run, to the bisection's resolution) and raises it in one at least.
 inline void pushImpulseTable(const std::string& title, const std::string& mechanism,
                              const char* dirs_env, const std::string& file_name,
                              const std::function<bool(bool, double, double, double)>& survives) {
@@ -163,6 +190,7 @@ inline void pushImpulseTable(const std::string& title, const std::string& mechan
                   (mechanism + " on").c_str(), "off");
     table << title << " (bisection to 0.125 N s)\n" << head;
     const char* only = std::getenv(dirs_env);
+    double sum_on = 0.0, sum_off = 0.0;
     for (const auto& d : dirs) {
         if (only && std::string(only).find(d.name) == std::string::npos) continue;
         double best[2] = {0, 0};
@@ -180,7 +208,12 @@ inline void pushImpulseTable(const std::string& title, const std::string& mechan
         table << row;
         std::printf("%s", row);
         std::fflush(stdout);
+        EXPECT_GE(best[1], best[0]) << title << ": " << mechanism << " on survives less ("
+                                    << d.name << ")";
+        sum_on += best[1];
+        sum_off += best[0];
     }
+    EXPECT_GT(sum_on, sum_off) << title << ": " << mechanism << " raises no direction's push";
     std::printf("\n%s", table.str().c_str());
     const std::string dir = runDir();
     std::filesystem::create_directories(dir);

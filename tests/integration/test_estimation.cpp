@@ -95,6 +95,31 @@ Accuracy accuracy(const std::vector<stride::est_state_t>& est,
     return a;
 }
 
+// EST_STATE's rate (config/processes.yaml state_estimator.rate_hz): a window of w seconds must
+// match 99 % of its 500 w messages with SIM_TRUTH (zero matched samples would pass every bar).
+constexpr double kEstRate_hz = 500.0;
+void expectSamples(const Accuracy& a, double t0, double t1, const char* what) {
+    EXPECT_GE(static_cast<double>(a.n), 0.99 * kEstRate_hz * (t1 - t0))
+        << what << ": " << a.n << " estimates matched with the truth over " << t0 << " .. " << t1
+        << " s";
+}
+
+// The estimator against the baseline complementary filter over the same samples: at most half
+// the baseline's RMS and worst error on each axis (the estimator's reason to exist: bias
+// estimation, the accelerometer trust band and the kinematic compensation), and within issue 3's
+// absolute bars (0.5 deg RMS, 1.5 deg worst).
+void expectBeatsBaseline(const Accuracy& a, const Accuracy& base) {
+    ASSERT_EQ(a.n, base.n) << "estimator and baseline over different samples";
+    EXPECT_LE(a.rms_pitch, 0.5 * base.rms_pitch);
+    EXPECT_LE(a.rms_roll, 0.5 * base.rms_roll);
+    EXPECT_LE(a.max_pitch, 0.5 * base.max_pitch);
+    EXPECT_LE(a.max_roll, 0.5 * base.max_roll);
+    EXPECT_LE(a.rms_pitch, 0.5);
+    EXPECT_LE(a.rms_roll, 0.5);
+    EXPECT_LE(a.max_pitch, 1.5);
+    EXPECT_LE(a.max_roll, 1.5);
+}
+
 void printAccuracy(const char* what, const Accuracy& a) {
     std::printf(
         "  %-34s pitch RMS %.3f deg max %.3f deg | roll RMS %.3f deg max %.3f deg (%zu samples)\n",
@@ -173,6 +198,8 @@ TEST(Estimation, CalibrationsAndTiltAccuracy) {
     const auto after = accuracy(est, truth, 14.6, 15.0);
     printAccuracy("held upright, before offset calib", before);
     printAccuracy("held upright, after offset calib", after);
+    expectSamples(before, 12.0, 14.0, "held upright, before");
+    expectSamples(after, 14.6, 15.0, "held upright, after");
     EXPECT_LT(after.max_pitch, 0.2);
     EXPECT_LT(after.max_roll, 0.2);
     {
@@ -197,10 +224,8 @@ TEST(Estimation, CalibrationsAndTiltAccuracy) {
         "tilts up to 0.4 rad, gyro bias 0.02 rad/s class, MEMS noise (est_calib 15-36 s):\n");
     printAccuracy("this estimator", a);
     printAccuracy("baseline complementary filter", ab);
-    EXPECT_LE(a.rms_pitch, 0.5);
-    EXPECT_LE(a.rms_roll, 0.5);
-    EXPECT_LE(a.max_pitch, 1.5);
-    EXPECT_LE(a.max_roll, 1.5);
+    expectSamples(a, 15.0, 36.0, "tilts");
+    expectBeatsBaseline(a, ab);
     printCompute(log);
 }
 
@@ -225,8 +250,10 @@ TEST(Estimation, GyroScaleCalibrations) {
                 lt.at(0), 100 * (lo[0] * 1.03 - 1));
     std::printf("  gyro scale high: %.5f at %.2f C (injected 0.98 -> error %.3f %%)\n", hi[0],
                 ht.at(0), 100 * (hi[0] * 0.98 - 1));
-    EXPECT_NEAR(lo[0] * 1.03, 1.0, 0.01);
-    EXPECT_NEAR(hi[0] * 0.98, 1.0, 0.01);
+    // Each calibration removes at least 90 % of the injected error (3 % and 2 %); the 1 % bound
+    // this had passed a calibration that left half of the 2 % at 45 C.
+    EXPECT_NEAR(lo[0] * 1.03, 1.0, 0.1 * 0.03);
+    EXPECT_NEAR(hi[0] * 0.98, 1.0, 0.1 * 0.02);
     EXPECT_NEAR(lt.at(0), 25.0, 0.5);
     EXPECT_NEAR(ht.at(0), 45.0, 0.5);
 }
@@ -289,10 +316,8 @@ TEST(Estimation, StandingAccuracyBiasComAndReplay) {
     const auto ab = accuracy(base, truth, 3.0, 12.0);
     printAccuracy("this estimator", a);
     printAccuracy("baseline complementary filter", ab);
-    EXPECT_LE(a.rms_pitch, 0.5);
-    EXPECT_LE(a.rms_roll, 0.5);
-    EXPECT_LE(a.max_pitch, 1.5);
-    EXPECT_LE(a.max_roll, 1.5);
+    expectSamples(a, 3.0, 12.0, "standing");
+    expectBeatsBaseline(a, ab);
 
     // Gyro bias within 10 % of the truth within 10 s of rest (the robot stands from t = 0).
     for (const auto& e : est) {

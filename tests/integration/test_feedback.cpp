@@ -139,19 +139,29 @@ TEST(Feedback, S4LateralPushTimingOnOff) {
     drawAndCheckPlots(on.dir, {"gait", "fused_angles", "feedback"});
 }
 
+namespace {
+// S3's scenario: walking forward at 0.15 m/s onto a floor 1.5 cm lower from x = 0.4 m (the robot
+// does not know): the late touchdown pitches it forward.
+const std::vector<std::string> kS3Events = {
+    "{t: 0.0, terrain: {step_height_m: -0.015, step_x_m: 0.4}}",
+    "{t: 2.0, walk: {vx_m_s: 0.15, vy_m_s: 0.0, wz_rad_s: 0.0}}", "{t: 12.0, stop: {}}"};
+constexpr double kS3Duration_s = 14.0;
+// The closed loop of S3: the fused pitch feedback on the tuned sagittal hip angle, timing feedback
+// off (so the pair differs in the corrective action alone).
+ConfigOverrides s3ClosedLoop() {
+    return {{"walking_control.feedback.enabled", "true"},
+            {"walking_control.feedback.timing.enabled", "false"}};
+}
+}  // namespace
+
 TEST(Feedback, S3FloorStepDownPdOnOff) {
-    // Walking forward at 0.15 m/s onto a floor 1.5 cm lower from x = 0.4 m (the robot does not
-    // know): the late touchdown pitches it forward. With the P and D fused pitch feedback (the
-    // tuned sagittal hip angle; timing feedback off, so the pair differs in P+D alone) it walks
-    // on; open loop it falls.
-    const std::vector<std::string> events = {
-        "{t: 0.0, terrain: {step_height_m: -0.015, step_x_m: 0.4}}",
-        "{t: 2.0, walk: {vx_m_s: 0.15, vy_m_s: 0.0, wz_rad_s: 0.0}}", "{t: 12.0, stop: {}}"};
-    const auto on = runTrial("s3_pd_on", 14.0, events,
-                             {{"walking_control.feedback.enabled", "true"},
-                              {"walking_control.feedback.timing.enabled", "false"}});
-    const auto off =
-        runTrial("s3_pd_off", 14.0, events, {{"walking_control.feedback.enabled", "false"}});
+    // With the P and D terms alone (the shipped i_sag set to 0: the integral term acts over
+    // seconds, the step down over one step) the robot walks on; open loop it falls.
+    auto pd = s3ClosedLoop();
+    pd.push_back({"walking_control.feedback.actions.gains.hip_angle_sag.i_sag", "0.0"});
+    const auto on = runTrial("s3_pd_on", kS3Duration_s, kS3Events, pd);
+    const auto off = runTrial("s3_pd_off", kS3Duration_s, kS3Events,
+                              {{"walking_control.feedback.enabled", "false"}});
     std::printf(
         "S3: 1.5 cm step down while walking forward at 0.15 m/s: P+D feedback on %s, off "
         "%s\n",
@@ -159,6 +169,15 @@ TEST(Feedback, S3FloorStepDownPdOnOff) {
     EXPECT_FALSE(on.fell);
     EXPECT_TRUE(off.fell);
     drawAndCheckPlots(on.dir, {"feedback", "fused_angles", "footsteps"});
+}
+
+TEST(Feedback, S3FloorStepDownPdiWalksOn) {
+    // The same step down with the shipped P + D + I gains (i_sag 0.2): the integral term must not
+    // spoil what P + D do. Its off arm is S3FloorStepDownPdOnOff's open-loop run (the same
+    // scenario and configuration, asserted to fall there); not run twice.
+    const auto pdi = runTrial("s3_pdi_on", kS3Duration_s, kS3Events, s3ClosedLoop());
+    std::printf("S3: 1.5 cm step down, P+D+I feedback: %s\n", pdi.fell ? "fell" : "walked on");
+    EXPECT_FALSE(pdi.fell);
 }
 
 namespace {
@@ -241,25 +260,48 @@ TEST(Feedback, S5ContinuousPushVirtualSlopeOnOff) {
     // steps keep their length and the robot walks on, and regains its gait after the push;
     // without it falls. Survival under a long push depends on the phase it starts in (t = 4 s is
     // a right touchdown; a push starting 5/8 to 7/8 of a step later is fatal either way within
-    // ~1.6 s): S5PushTable has the pushes a quarter step apart (6 s pushes: walked on 6/12 with,
-    // 4/12 without; 3 s pushes: 7/12 both). This start, 1/4 step in, is one that separates them.
-    const double push_t_s = 4.125, push_duration_s = 6.0, force_n = 6.0;
-    const auto on =
-        continuousPushForward("s5_slope_on", force_n, push_t_s, push_duration_s, Slope::SwingLeg);
-    const auto off =
-        continuousPushForward("s5_slope_off", force_n, push_t_s, push_duration_s, Slope::Off);
-    // Steps while both still walk: from the push to the first fall (or the end of the push).
+    // ~1.6 s): the pushes start at four phases a quarter step apart, both arms at each. Asserted:
+    // the separating start (1/4 step in) walks on with and falls without, and its steps show the
+    // mechanism; over the four phases the virtual slope walks on at least as often as without
+    // (S5PushTable over 5-6 N: 6/12 with, 4/12 without).
+    const double push_duration_s = 6.0, force_n = 6.0;
+    const double separating_t_s = 4.125;
+    const double starts_s[] = {4.0, separating_t_s, 4.25, 4.375};
+    int walked_on[2] = {0, 0};  // [off, on]
+    Trial on, off;
+    for (double t0 : starts_s) {
+        char name_on[48], name_off[48];
+        std::snprintf(name_on, sizeof name_on, "s5_slope_on_%.3f", t0);
+        std::snprintf(name_off, sizeof name_off, "s5_slope_off_%.3f", t0);
+        const auto r_on = continuousPushForward(name_on, force_n, t0, push_duration_s,
+                                                Slope::SwingLeg);
+        const auto r_off = continuousPushForward(name_off, force_n, t0, push_duration_s, Slope::Off);
+        walked_on[1] += !r_on.fell;
+        walked_on[0] += !r_off.fell;
+        if (t0 == separating_t_s) {
+            on = r_on;
+            off = r_off;
+        }
+    }
+    std::printf("S5 over four push phases (4.0-4.375 s): walked on %d/4 with the virtual slope, "
+                "%d/4 without\n",
+                walked_on[1], walked_on[0]);
+    EXPECT_GE(walked_on[1], walked_on[0]);
+
+    // The separating start: steps while both still walk, from the push to the first fall (or the
+    // end of the push).
+    const double push_t_s = separating_t_s;
     const double t_end_s = std::min(push_t_s + push_duration_s, off.fell ? off.fall_time_s : 1e9);
     const auto s_on = stepStats(touchdowns(on.dir), push_t_s, t_end_s);
     const auto s_off = stepStats(touchdowns(off.dir), push_t_s, t_end_s);
     std::printf(
-        "S5: %.1f N forward for %.0f s while walking forward at 0.15 m/s (closed loop), "
-        "touchdowns %.2f-%.2f s:\n"
+        "S5: %.1f N forward for %.0f s from %.3f s while walking forward at 0.15 m/s (closed "
+        "loop), touchdowns %.2f-%.2f s:\n"
         "  virtual slope on:  %s, %d steps, touchdown %.2f rad early, step length %.1f mm\n"
         "  virtual slope off: %s, %d steps, touchdown %.2f rad early, step length %.1f mm\n",
-        force_n, push_duration_s, push_t_s, t_end_s, on.fell ? "fell" : "walked on", s_on.steps,
-        s_on.early_rad, 1e3 * s_on.step_length_m, off.fell ? "fell" : "walked on", s_off.steps,
-        s_off.early_rad, 1e3 * s_off.step_length_m);
+        force_n, push_duration_s, push_t_s, push_t_s, t_end_s, on.fell ? "fell" : "walked on",
+        s_on.steps, s_on.early_rad, 1e3 * s_on.step_length_m, off.fell ? "fell" : "walked on",
+        s_off.steps, s_off.early_rad, 1e3 * s_off.step_length_m);
     EXPECT_FALSE(on.fell);
     EXPECT_TRUE(off.fell);
     ASSERT_GE(s_on.steps, 5);
@@ -311,6 +353,13 @@ TEST(Feedback, S5PushTable) {
           << "/" << trials << ", both legs " << survived[2] << "/" << trials << "\n";
     std::printf("%s", table.str().c_str());
     std::ofstream(runDir() + "/feedback_s5_table.txt") << table.str();
+    // The table's headline (README of walking_control: 6 s pushes 6/12 with, 4/12 without; 3 s
+    // pushes 7/12 either way): the virtual slope never walks on less often, and under the long
+    // pushes it walks on more often.
+    EXPECT_GE(survived[0], survived[1]) << "virtual slope on walks on less often than off";
+    if (push_s >= 6.0) {
+        EXPECT_GT(survived[0], survived[1]) << "virtual slope on: no more pushes survived";
+    }
 }
 
 namespace {
@@ -452,8 +501,10 @@ WalkSpeed walkSpeed(const std::string& run_dir, double t0_s, double t1_s) {
 TEST(Feedback, ClosedLoopForwardSpeed) {
     // 60 s at the gait's full forward command (v_g.x = 1) with longer steps than the shipped
     // gait (sagittal swing gradient 0.17 instead of 0.15 rad per unit command): the closed loop
-    // (the shipped feedback: tuned sagittal hip angle PD, timing feedback) keeps walking; open
-    // loop the same gait is printed for comparison (it fell at 56 s when this was written).
+    // (the shipped feedback: tuned sagittal hip angle PID, timing feedback) keeps walking for the
+    // whole minute at the paper's closed-loop figure, >= 0.21 m/s; the open loop does not keep
+    // walking. Speed alone does not separate the arms (the open loop is as fast while it stands:
+    // 0.225 m/s over the last 30 s up to its fall at 56.5 s, issue 18): survival does.
     const std::vector<std::string> events = {
         "{t: 2.0, walk: {vx_m_s: 1.0, vy_m_s: 0.0, wz_rad_s: 0.0}}", "{t: 62.0, stop: {}}"};
     const std::pair<std::string, std::string> longer_steps = {
@@ -472,6 +523,7 @@ TEST(Feedback, ClosedLoopForwardSpeed) {
         off.fell ? "fell" : "walked on", v_off.path_m_s, v_off.forward_m_s);
     EXPECT_FALSE(on.fell);
     EXPECT_GE(v_on.path_m_s, 0.21);  // the paper's closed-loop figure
+    EXPECT_TRUE(off.fell) << "the open loop walked the minute too: nothing shown by the loop";
     drawAndCheckPlots(on.dir, {"feedback", "footsteps"});
 }
 

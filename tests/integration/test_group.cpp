@@ -17,6 +17,8 @@
 #include <stride/walk_cmd_t.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -118,35 +120,90 @@ TEST(Group, StandsTenSecondsLogsEveryChannelAtRateAndReplays) {
     }
 }
 
+namespace {
+// The determinism scenario: stand 2 s, walk forward at 0.1 m/s, a 1.5 N s push to the right at
+// 4.25 s (while walking: the push tests rely on exactly this, test_push_recovery.cpp), stop at
+// 5.5 s, end at 6.5 s. The fused angle feedback and the step plan are on, so every controller
+// path (feedback terms, timing, the planner's adaptation to the push) feeds the compared channels.
+constexpr double kPushAt_s = 4.25, kPushImpulse_ns = 1.5, kPushDuration_s = 0.1;
+constexpr double kRobotMass_kg = 6.4;  // config/robots/kid (DESIGN.md §4: about 6.5 kg)
+
+GroupRun walkWithPush(const std::string& name) {
+    const std::string scen = runDir() + "/" + name + ".scenario.yaml";
+    std::filesystem::create_directories(runDir());
+    {
+        std::ofstream f(scen);
+        f << "name: " << name << "\nduration_s: 6.5\nevents:\n"
+          << "  - {t: 2.0, walk: {vx_m_s: 0.1, vy_m_s: 0.0, wz_rad_s: 0.0}}\n"
+          << "  - {t: " << kPushAt_s << ", push: {force_n: [0, "
+          << -kPushImpulse_ns / kPushDuration_s << ", 0], duration_s: " << kPushDuration_s
+          << "}}\n"
+          << "  - {t: 5.5, stop: {}}\n";
+    }
+    const std::string cfg = writeConfig(name, {{"walking_control.feedback.enabled", "true"},
+                                               {"walking_control.step_plan.enabled", "true"}});
+    return runGroup(name, scen, {"CONFIG=" + cfg});
+}
+
+// The run walked (GAIT_STATE), was pushed (the CoM's lateral velocity changes by at least half of
+// impulse / mass within the push: the feet's friction takes some) and did not fall.
+void expectWalkedAndPushed(const LogReader& log, const std::string& name) {
+    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
+    ASSERT_GT(truth.size(), 6000u) << name;
+    double vy_before = NAN, vy_after = NAN;
+    for (const auto& t : truth) {
+        ASSERT_FALSE(t.fallen) << name << " fell at t = " << t.utime * 1e-6;
+        if (std::isnan(vy_before) && t.utime >= kPushAt_s * 1e6) vy_before = t.com_vel_m_s[1];
+        if (std::isnan(vy_after) && t.utime >= (kPushAt_s + kPushDuration_s) * 1e6)
+            vy_after = t.com_vel_m_s[1];
+    }
+    const double dv = vy_after - vy_before, full = -kPushImpulse_ns / kRobotMass_kg;
+    std::printf("%s: CoM lateral velocity change over the push %.3f m/s (impulse / mass %.3f)\n",
+                name.c_str(), dv, full);
+    EXPECT_LT(dv, 0.5 * full) << name << ": the push did not reach the robot";
+    std::size_t walking = 0;
+    for (const auto& g : log.decode<stride::gait_state_t>("GAIT_STATE")) walking += g.walking;
+    EXPECT_GT(walking, static_cast<std::size_t>(200 * 3.0)) << name << ": walked under 3 s";
+}
+}  // namespace
+
 TEST(Group, TwoLockstepRunsAreIdentical) {
-    auto a = runGroup("determinism-a", "stand-short");
-    auto b = runGroup("determinism-b", "stand-short");
+    auto a = walkWithPush("determinism-a");
+    auto b = walkWithPush("determinism-b");
     ASSERT_EQ(a.exit_code, 0) << readFile(a.launcherLog());
     ASSERT_EQ(b.exit_code, 0) << readFile(b.launcherLog());
     LogReader la(a.logPath()), lb(b.logPath());
+    expectWalkedAndPushed(la, "run a");
+    expectWalkedAndPushed(lb, "run b");
     // Messages are matched by their time stamp (utime, the first field: bytes 8..15 after the
     // type fingerprint), not by position: lcm-logger 1.3.1 can still lose a datagram now and then
     // (LoggerConfig::realtime_priority), and one lost message must not shift every later
     // comparison. Every message present in both logs must be byte-identical; at most 1 % may be
     // missing from one. After the scenario ends the group shuts down on the wall clock, so only the
-    // time span both runs cover is compared.
+    // time span both runs cover is compared; it must hold 99 % of the messages the channel's rate
+    // gives over it (config/processes.yaml).
     auto utimeOf = [](const LogEvent& e) {
         int64_t t = 0;
         for (int k = 8; k < 16 && k < static_cast<int>(e.data.size()); ++k)
             t = (t << 8) | static_cast<uint8_t>(e.data[static_cast<std::size_t>(k)]);
         return t;
     };
-    for (const char* ch : {"JOINT_CMD", "SERVO_CMD", "EST_STATE", "SIM_TRUTH", "IMU"}) {
+    const std::pair<const char*, double> channels[] = {
+        {"JOINT_CMD", 200},  {"SERVO_CMD", 1000}, {"EST_STATE", 500}, {"STEP_PLAN", 200},
+        {"GAIT_STATE", 200}, {"SIM_TRUTH", 1000}, {"IMU", 1000}};
+    for (const auto& [ch, rate_hz] : channels) {
         const auto& ea = la.events(ch);
         const auto& eb = lb.events(ch);
         ASSERT_GT(ea.size(), 100u) << ch;
         ASSERT_GT(eb.size(), 100u) << ch;
         std::map<int64_t, const LogEvent*> by_time;
         for (const auto& e : eb) by_time[utimeOf(e)] = &e;
+        const int64_t begin = std::max(utimeOf(ea.front()), utimeOf(eb.front()));
         const int64_t end = std::min(utimeOf(ea.back()), utimeOf(eb.back()));
         std::size_t compared = 0, differing = 0, missing = 0;
         for (const auto& e : ea) {
             const int64_t t = utimeOf(e);
+            if (t < begin) continue;
             if (t > end) break;
             auto it = by_time.find(t);
             if (it == by_time.end()) {
@@ -156,10 +213,17 @@ TEST(Group, TwoLockstepRunsAreIdentical) {
             ++compared;
             differing += e.data != it->second->data;
         }
-        const std::size_t in_b = static_cast<std::size_t>(std::count_if(
-            eb.begin(), eb.end(), [&](const LogEvent& e) { return utimeOf(e) <= end; }));
-        std::printf("%s: %zu messages compared, %zu differ, %zu only in run b, %zu only in run a\n",
-                    ch, compared, differing, in_b - compared, missing);
+        const std::size_t in_b = static_cast<std::size_t>(
+            std::count_if(eb.begin(), eb.end(), [&](const LogEvent& e) {
+                return utimeOf(e) >= begin && utimeOf(e) <= end;
+            }));
+        const double span_s = (end - begin) * 1e-6;
+        std::printf(
+            "%s: %zu messages compared over %.2f s (%.0f at %.0f Hz), %zu differ, %zu only in "
+            "run b, %zu only in run a\n",
+            ch, compared, span_s, rate_hz * span_s, rate_hz, differing, in_b - compared, missing);
+        EXPECT_GT(span_s, 6.0) << ch << ": the runs do not cover the scenario";
+        EXPECT_GE(static_cast<double>(compared), 0.99 * rate_hz * span_s) << ch;
         EXPECT_EQ(differing, 0u) << ch << ": payloads differ between two lockstep runs";
         EXPECT_LE(missing + (in_b - compared), compared / 100) << ch << ": too many messages lost";
     }
@@ -184,4 +248,23 @@ TEST(Group, ConfigOverlaysReachEveryProcess) {
     const YAML::Node wc = YAML::LoadFile(run.dir + "/config/walking_control.yaml");
     EXPECT_TRUE(wc["feedback"]["enabled"].as<bool>());
     EXPECT_TRUE(wc["step_plan"]["enabled"].as<bool>());
+}
+
+TEST(Harness, StrideTestSetIsRefusedInCiAndAnnouncedOtherwise) {
+    // STRIDE_TEST_SET rewrites the configuration of every test that calls writeConfig: with CI
+    // set that is refused (the test fails), without it the override lands in the written file.
+    const char* old_ci = std::getenv("CI");
+    const std::string saved_ci = old_ci ? old_ci : "";
+    setenv("STRIDE_TEST_SET", "walking_control.cpg.step_height=0.04", 1);
+    setenv("CI", "true", 1);
+    EXPECT_THROW(writeConfig("harness-test-set-ci", {}), std::runtime_error);
+    unsetenv("CI");
+    const std::string cfg = writeConfig("harness-test-set", {});
+    EXPECT_EQ(YAML::LoadFile(cfg)["walking_control"]["cpg"]["step_height"].as<double>(), 0.04);
+    unsetenv("STRIDE_TEST_SET");
+    EXPECT_NE(YAML::LoadFile(writeConfig("harness-no-test-set", {}))["walking_control"]["cpg"]
+                             ["step_height"]
+                                 .as<double>(),
+              0.04);
+    if (old_ci) setenv("CI", saved_ci.c_str(), 1);
 }

@@ -64,6 +64,14 @@ CalibRun runCalibration(const st::EulerTrajectory& tr, st::ImuSim& imu, double t
     return run;
 }
 
+// A calibration must remove at least 90 % of the scale error the gyro was given: the corrected
+// gain s * g within a tenth of |g - 1| of 1. (A fixed 1 % bound let a calibration that did nothing
+// pass for any gain within 1 %.)
+constexpr double kResidualFraction = 0.1;
+double tolerance(double injected_gain) {
+    return kResidualFraction * std::abs(injected_gain - 1.0);
+}
+
 }  // namespace
 
 TEST(GyroScaleModel, SaturatedLinearInterpolation) {
@@ -109,7 +117,7 @@ TEST(GyroScaleCalibration, ThereAndBackRecoversScaleDespiteBias) {
     std::printf("there-and-back: %s; true scale %.5f, error %.3f %%\n", r.message.c_str(),
                 1.0 / 1.05, 100.0 * (r.scale * 1.05 - 1.0));
     ASSERT_TRUE(r.valid) << r.message;
-    EXPECT_NEAR(r.scale * 1.05, 1.0, 0.01);
+    EXPECT_NEAR(r.scale * 1.05, 1.0, tolerance(1.05));
     EXPECT_NEAR(r.temperature_c, 30.0, 1e-12);
     EXPECT_NEAR(r.duration_s, 22.0, 1e-6);
 }
@@ -135,7 +143,7 @@ TEST(GyroScaleCalibration, OneWayTurnWithAutoCalibratedBias) {
     std::printf("one-way: %s; true scale %.5f, error %.3f %%\n", run.result.message.c_str(),
                 1.0 / 0.97, 100.0 * (run.result.scale * 0.97 - 1.0));
     ASSERT_TRUE(run.result.valid) << run.result.message;
-    EXPECT_NEAR(run.result.scale * 0.97, 1.0, 0.01);
+    EXPECT_NEAR(run.result.scale * 0.97, 1.0, tolerance(0.97));
 }
 
 TEST(GyroScaleCalibration, LowAndHighTemperatureCalibrationsBuildTheModel) {
@@ -144,7 +152,10 @@ TEST(GyroScaleCalibration, LowAndHighTemperatureCalibrationsBuildTheModel) {
     se::GyroScaleModelParams current;
     current.low_temperature_c = 10.0;
     current.high_temperature_c = 60.0;
-    current.low_scale = current.high_scale = 0.99;  // an earlier, slightly wrong calibration
+    // An earlier, wrong calibration, off at both ends by more than the sensor's own error at the
+    // warm end (0.975 x 1.04 = 1.014, 0.975 x 1.01 = 0.985): returning the applied scale passes
+    // neither check below.
+    current.low_scale = current.high_scale = 0.975;
     const se::GyroScaleModel model_old(current);
     const double turn = 4 * 2 * kPi;
     const st::EulerTrajectory tr = turning(turn, 5.0, 8.0, true);
@@ -156,7 +167,9 @@ TEST(GyroScaleCalibration, LowAndHighTemperatureCalibrationsBuildTheModel) {
         st::ImuSim imu(m, static_cast<std::uint64_t>(temp));
         const CalibRun run = runCalibration(tr, imu, 23.0, 4.0, 18.0, 2 * turn, model_old, temp);
         ASSERT_TRUE(run.result.valid) << run.result.message;
-        EXPECT_NEAR(run.result.scale * gain, 1.0, 0.01) << temp;
+        std::printf("at %.0f C: gain %.2f, calibrated scale %.5f, error %.3f %%\n", temp, gain,
+                    run.result.scale, 100.0 * (run.result.scale * gain - 1.0));
+        EXPECT_NEAR(run.result.scale * gain, 1.0, tolerance(gain)) << temp;
         if (temp < 30.0) {
             fitted.low_temperature_c = run.result.temperature_c;
             fitted.low_scale = run.result.scale;
@@ -166,9 +179,12 @@ TEST(GyroScaleCalibration, LowAndHighTemperatureCalibrationsBuildTheModel) {
         }
     }
     const se::GyroScaleModel model(fitted);
-    EXPECT_NEAR(model.scale(0.0) * 1.04, 1.0, 0.01);
-    EXPECT_NEAR(model.scale(80.0) * 1.01, 1.0, 0.01);
-    EXPECT_NEAR(model.scale(35.0), 0.5 * (1 / 1.04 + 1 / 1.01), 0.01);
+    EXPECT_NEAR(model.scale(0.0) * 1.04, 1.0, tolerance(1.04));
+    EXPECT_NEAR(model.scale(80.0) * 1.01, 1.0, tolerance(1.01));
+    // Halfway between the calibration temperatures the model is the mean of its ends, so its
+    // error is at most the mean of theirs.
+    EXPECT_NEAR(model.scale(35.0), 0.5 * (1 / 1.04 + 1 / 1.01),
+                0.5 * (tolerance(1.04) / 1.04 + tolerance(1.01) / 1.01));
 }
 
 TEST(GyroScaleCalibration, InvalidRuns) {

@@ -121,21 +121,53 @@ TEST(KinematicAcceleration, SupportSwitchDoesNotJump) {
 
 TEST(KinematicAcceleration, EncoderQuantizationIsFiltered) {
     // Trunk at rest, the sole position quantized and jittering by one encoder count (1.5 mrad at
-    // 0.45 m = 0.7 mm) at random: the acceleration stays small (a single-stage filter would give
-    // w_c^2 x 0.7 mm = 11 m/s^2 spikes).
+    // 0.45 m = 0.7 mm) at random, independently each tick in x and y: white noise of variance
+    // s^2 = 2/3 (0.7 mm)^2 per axis at dt. The cascade's acceleration output is
+    // H(s) = s^2 w_c^4 / (s^2 + 2 zeta w_c s + w_c^2)^2; for zeta = 1/sqrt(2) (Butterworth) its
+    // noise gain is (1/2pi) int |H(jw)|^2 dw = w_c^5 sqrt(2) / 16, so the output RMS per axis is
+    // s sqrt(dt w_c^5 sqrt(2) / 16) (1.35 m/s^2 at 20 Hz; the semi-implicit Euler discretisation
+    // at w_c dt = 0.25 adds ~15 %). A single stage passes white noise at its high-frequency gain
+    // w_c^2: s w_c^2 = 9 m/s^2 RMS per axis. Asserted: the RMS within 25 % of the cascade's design
+    // figure (above and below: an output stuck at zero is no filter either) and under a quarter
+    // of the single stage's.
+    // Finding (issue 18): the worst |a| of this run is ~5-6.5 m/s^2 depending on the draw, at
+    // the 6 m/s^2 clamp the test used to be bounded by, and ~2.2 m/s^2 RMS: per-tick one-count
+    // jitter is not "small" at the 20 Hz cutoff. It is the attitude filter (Kp = 2.2 /s, a
+    // low-pass over this noise that lies around w_c) that takes it down, to an estimated
+    // ~0.15 deg RMS of tilt for this worst case of a count of jitter on every tick.
     se::KinematicAccelerationParams p;
     se::KinematicAcceleration ka(p);
     std::mt19937 rng(7);
     std::uniform_int_distribution<int> count(-1, 1);
-    double worst = 0;
+    const double count_m = 0.0007;
+    double worst = 0, sum_sq[2] = {0, 0};
+    int n = 0;
     for (int i = 0; i <= 5000; ++i) {
-        const Vector3d sole(0.0007 * count(rng), 0.0007 * count(rng), -0.45);
+        const Vector3d sole(count_m * count(rng), count_m * count(rng), -0.45);
         const Vector3d soles[2] = {sole, Vector3d(0, -0.1, -0.45)};
         const Vector3d a = ka.update(i == 0 ? 0.0 : kDt, soles, 0);
-        if (i > 100) worst = std::max(worst, a.norm());
+        if (i <= 100) continue;  // filter start
+        worst = std::max(worst, a.norm());
+        sum_sq[0] += a.x() * a.x();
+        sum_sq[1] += a.y() * a.y();
+        ++n;
     }
-    std::printf("quantization: worst |a| %.2f m/s^2\n", worst);
-    EXPECT_LT(worst, 6.0);  // below the clamp; white at 500 Hz, far above the 0.35 Hz filter band
+    const double wc = 2 * kPi * p.cutoff_hz;
+    const double sigma_m = count_m * std::sqrt(2.0 / 3.0);
+    const double design_rms = sigma_m * std::sqrt(kDt * std::pow(wc, 5) * std::sqrt(2.0) / 16.0);
+    const double single_stage_rms = sigma_m * wc * wc;
+    for (int k = 0; k < 2; ++k) {
+        const double rms = std::sqrt(sum_sq[k] / n);
+        std::printf("quantization, axis %c: RMS %.2f m/s^2 (cascade design %.2f, single stage "
+                    "%.2f)\n",
+                    "xy"[k], rms, design_rms, single_stage_rms);
+        EXPECT_GT(rms, 0.75 * design_rms);
+        EXPECT_LT(rms, 1.25 * design_rms);
+        EXPECT_LT(rms, 0.25 * single_stage_rms);
+    }
+    std::printf("quantization: worst |a| %.2f m/s^2 (clamp %.1f), %d samples\n", worst,
+                p.max_accel_m_s2, n);
+    ASSERT_EQ(n, 4900);
 }
 
 TEST(KinematicAcceleration, DisabledClampedAndBadInputs) {

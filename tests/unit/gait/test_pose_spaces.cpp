@@ -209,7 +209,7 @@ TEST(PoseSpaces, InverseSpaceEdgeCases) {
 }
 
 TEST(PoseSpaces, KidRobotLegExtensionIsTheLegLength) {
-    if (!std::filesystem::exists(kidUrdf())) GTEST_SKIP() << kidUrdf() << " not there yet";
+    ASSERT_TRUE(std::filesystem::exists(kidUrdf())) << kidUrdf() << ": the committed robot";
     const RobotModel m = RobotModel::fromUrdfFile(kidUrdf(), model::kidJointOrder());
     expectInverseRoundTrips(m, 4);
     // Equal, straight thigh and shank (0.2 m): the hip-ankle distance is 2 L (1 - eta) and the

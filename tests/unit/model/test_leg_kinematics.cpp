@@ -264,7 +264,7 @@ std::string kidUrdf() {
 }
 
 TEST(KidRobot, ModelMatchesTheDesignFigures) {
-    if (!std::filesystem::exists(kidUrdf())) GTEST_SKIP() << kidUrdf() << " not there yet";
+    ASSERT_TRUE(std::filesystem::exists(kidUrdf())) << kidUrdf() << ": the committed robot";
     const RobotModel m = RobotModel::fromUrdfFile(kidUrdf(), kidJointOrder());
     EXPECT_EQ(m.numDofs(), 18);
     EXPECT_EQ(m.link(m.rootLink()).name, "trunk");
@@ -288,7 +288,7 @@ TEST(KidRobot, ModelMatchesTheDesignFigures) {
 }
 
 TEST(KidRobot, LegIkRoundTrips) {
-    if (!std::filesystem::exists(kidUrdf())) GTEST_SKIP() << kidUrdf() << " not there yet";
+    ASSERT_TRUE(std::filesystem::exists(kidUrdf())) << kidUrdf() << ": the committed robot";
     const RobotModel m = RobotModel::fromUrdfFile(kidUrdf(), kidJointOrder());
     expectRoundTrips(m, leg(m, "left"), 7);
     expectRoundTrips(m, leg(m, "right"), 8);
