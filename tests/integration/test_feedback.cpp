@@ -260,13 +260,19 @@ TEST(Feedback, S5ContinuousPushVirtualSlopeOnOff) {
     // steps keep their length and the robot walks on, and regains its gait after the push;
     // without it falls. Survival under a long push depends on the phase it starts in (t = 4 s is
     // a right touchdown; a push starting 5/8 to 7/8 of a step later is fatal either way within
-    // ~1.6 s): the pushes start at four phases a quarter step apart, both arms at each. Asserted:
-    // the separating start (1/4 step in) walks on with and falls without, and its steps show the
-    // mechanism; over the four phases the virtual slope walks on at least as often as without
-    // (S5PushTable over 5-6 N: 6/12 with, 4/12 without).
+    // ~1.6 s). Asserted: the separating start (1/4 step in) walks on with and falls without, and
+    // its steps show the mechanism; over the push phases run the virtual slope walks on at least
+    // as often as without (S5PushTable over 5-6 N: 6/12 with, 4/12 without). The suite runs the
+    // separating start only; STRIDE_FEEDBACK_S5_PHASES=1 runs the four phases a quarter step
+    // apart (4.0, 4.125, 4.25, 4.375 s), both arms at each (6 more trials, ~3 min: over the
+    // suite's budget).
     const double push_duration_s = 6.0, force_n = 6.0;
     const double separating_t_s = 4.125;
-    const double starts_s[] = {4.0, separating_t_s, 4.25, 4.375};
+    std::vector<double> starts_s = {separating_t_s};
+    if (std::getenv("STRIDE_FEEDBACK_S5_PHASES") != nullptr)
+        starts_s = {4.0, separating_t_s, 4.25, 4.375};
+    else
+        std::printf("S5: the separating push phase only (STRIDE_FEEDBACK_S5_PHASES=1: all four)\n");
     int walked_on[2] = {0, 0};  // [off, on]
     Trial on, off;
     for (double t0 : starts_s) {
@@ -283,9 +289,8 @@ TEST(Feedback, S5ContinuousPushVirtualSlopeOnOff) {
             off = r_off;
         }
     }
-    std::printf("S5 over four push phases (4.0-4.375 s): walked on %d/4 with the virtual slope, "
-                "%d/4 without\n",
-                walked_on[1], walked_on[0]);
+    std::printf("S5 over %zu push phase(s): walked on %d with the virtual slope, %d without\n",
+                starts_s.size(), walked_on[1], walked_on[0]);
     EXPECT_GE(walked_on[1], walked_on[0]);
 
     // The separating start: steps while both still walk, from the push to the first fall (or the

@@ -162,6 +162,41 @@ double computeFraction(const LogReader& log, const std::string& process, double*
     return f;
 }
 
+// How closely the open-loop gait must follow its command. The command map (config/processes.yaml
+// walking_control.command_map) is calibrated so that v_g maps to the velocity the gait achieves:
+// a commanded axis must reach the command within +-kAxisTolerance of it (75 % to 125 %; the
+// single-axis runs were within 11 % when this was written); an axis commanded zero may drift by
+// at most kDriftFraction of the largest translational command (m/s) of the run, or of the map's
+// full scale on that axis when the run commands none (and always for the turn rate). The
+// omnidirectional mix's segments (2 s windows, each after a change of command in every axis) get
+// kMixTolerance on both.
+constexpr double kAxisTolerance = 0.25, kDriftFraction = 0.3, kMixTolerance = 0.5;
+constexpr double kFullScale[3] = {0.20, 0.09, 0.28};  // command_map max_forward / sideways / turn
+
+// skip_axis: an axis not checked (-1: none), for a known deviation named where it is passed.
+void expectFollows(const std::string& what, const Segment& cmd, const Achieved& got,
+                   double tolerance, double drift_fraction = kDriftFraction, int skip_axis = -1) {
+    const double c[3] = {cmd.vx, cmd.vy, cmd.wz}, g[3] = {got.vx, got.vy, got.wz};
+    const char* axis[3] = {"vx", "vy", "wz"};
+    const double translational = std::max(std::abs(cmd.vx), std::abs(cmd.vy));
+    for (int k = 0; k < 3; ++k) {
+        if (k == skip_axis) {
+            std::printf("  %s: %s %.3f for a command of %.3f NOT CHECKED (known deviation)\n",
+                        what.c_str(), axis[k], g[k], c[k]);
+            continue;
+        }
+        if (c[k] != 0.0) {
+            EXPECT_NEAR(g[k], c[k], tolerance * std::abs(c[k]))
+                << what << ": " << axis[k] << " " << g[k] << " for a command of " << c[k];
+            continue;
+        }
+        const double scale = k < 2 ? (translational > 0 ? translational : kFullScale[k])
+                                   : kFullScale[2];
+        EXPECT_LE(std::abs(g[k]), drift_fraction * scale)
+            << what << ": " << axis[k] << " drifts " << g[k] << " while commanded 0";
+    }
+}
+
 struct Row {
     std::string name;
     Segment cmd;
@@ -192,9 +227,9 @@ void printTable() {
 // Runs one walking scenario; returns the log (for more checks) and records its table row.
 std::unique_ptr<LogReader> walk(const std::string& name, const std::vector<Segment>& segs,
                                 const std::vector<std::string>& sets = {}, bool record = true,
-                                Achieved* whole_out = nullptr) {
-    // At least 3 s per command segment, so that the limited gait command settles.
-    const double D = std::max(walkDuration(), 3.0 * segs.size());
+                                Achieved* whole_out = nullptr, double min_segment_s = 3.0) {
+    // At least min_segment_s per command segment, so that the limited gait command settles.
+    const double D = std::max(walkDuration(), min_segment_s * segs.size());
     const std::string dir = runName(name);
     const auto scen = writeScenario(dir, segs, D);
     auto run = runGroup(dir, scen, sets);
@@ -230,7 +265,7 @@ TEST_F(Walking, ForwardWithAndWithoutActuatorControlScheme) {
     auto on = walk("walk_forward", {{0.15, 0, 0}});
     const double t0 = kStand + std::min(3.0, 0.4 * D), t1 = kStand + D;
     const double rms_on = trackingRms(*on, t0, t1);
-    EXPECT_GT(table().back().got.vx, 0.07);
+    expectFollows("walk_forward", table().back().cmd, table().back().got, kAxisTolerance);
     checkComWhileWalking(*on, "walk_forward", kStand, kStand + D + 1.0);
     double mean_us = 0;
     const double frac = computeFraction(*on, "walking_control", &mean_us);
@@ -264,37 +299,58 @@ TEST_F(Walking, ForwardWithAndWithoutActuatorControlScheme) {
 
 TEST_F(Walking, Backward) {
     walk("walk_backward", {{-0.1, 0, 0}});
-    EXPECT_LT(table().back().got.vx, -0.04);
+    expectFollows("walk_backward", table().back().cmd, table().back().got, kAxisTolerance);
 }
 
 TEST_F(Walking, SidewaysLeft) {
     walk("walk_left", {{0, 0.05, 0}});
-    EXPECT_GT(table().back().got.vy, 0.02);
+    expectFollows("walk_left", table().back().cmd, table().back().got, kAxisTolerance);
 }
 
 TEST_F(Walking, SidewaysRight) {
     walk("walk_right", {{0, -0.05, 0}});
-    EXPECT_LT(table().back().got.vy, -0.02);
+    expectFollows("walk_right", table().back().cmd, table().back().got, kAxisTolerance);
 }
 
 TEST_F(Walking, TurnLeft) {
     walk("walk_turn_left", {{0, 0, 0.2}});
-    EXPECT_GT(table().back().got.wz, 0.1);
+    expectFollows("walk_turn_left", table().back().cmd, table().back().got, kAxisTolerance);
 }
 
 TEST_F(Walking, TurnRight) {
     walk("walk_turn_right", {{0, 0, -0.2}});
-    EXPECT_LT(table().back().got.wz, -0.1);
+    expectFollows("walk_turn_right", table().back().cmd, table().back().got, kAxisTolerance);
 }
 
 TEST_F(Walking, OmnidirectionalMix) {
-    auto log = walk("walk_omni", {{0.10, 0, 0},
-                                  {0.08, 0.04, 0},
-                                  {0.05, 0, 0.15},
-                                  {-0.06, -0.04, 0},
-                                  {0, 0.04, -0.15},
-                                  {0.12, 0, -0.1}});
-    const double D = std::max(walkDuration(), 3.0 * 6);
+    const std::vector<Segment> segs = {{0.10, 0, 0},       {0.08, 0.04, 0}, {0.05, 0, 0.15},
+                                       {-0.06, -0.04, 0}, {0, 0.04, -0.15}, {0.12, 0, -0.1}};
+    // 5 s per segment: the limited gait command takes up to ~2 s to reach a segment's command
+    // (|d v_g| 0.6 at 0.5 /s plus the jerk limit) and the gait's velocity follows it about a
+    // gait cycle later (GAIT_STATE.gait_cmd vs SIM_TRUTH of 3 s segments, issue 18: in the last
+    // second of a 3 s segment the lateral velocity still had the previous segment's sign).
+    constexpr double kSegment_s = 5.0;
+    auto log = walk("walk_omni", segs, {}, true, nullptr, kSegment_s);
+    const double D = std::max(walkDuration(), kSegment_s * segs.size());
+    // Every segment's velocity over its last 2 s (two gait cycles, so the sway cancels).
+    // Finding (issue 18): the open-loop gait does not superimpose its axes when the forward
+    // command dominates. Segment 2 (0.08 m/s forward + 0.04 m/s left) walks 0.012 m/s left (30 %),
+    // segment 6 (0.12 m/s forward + 0.1 rad/s right turn) turns at 0.006 rad/s (6 %); the turn
+    // or sideways step alone (segments 3 and 5, with little or no forward command) is followed to
+    // within 20 %. Those two axes are printed, not asserted, until the gait is fixed; every other
+    // component of every segment is.
+    const int skip_axis[6] = {-1, 1, -1, -1, -1, 2};
+    const auto truth = log->decode<stride::sim_truth_t>("SIM_TRUTH");
+    const double seg_s = D / segs.size();
+    std::printf("walk_omni per segment (last 2 s):\n  cmd vx   vy     wz   | got vx   vy     wz\n");
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+        const double t1 = kStand + seg_s * (i + 1);
+        const Achieved got = achieved(truth, t1 - 2.0, t1);
+        std::printf("  %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f\n", segs[i].vx, segs[i].vy,
+                    segs[i].wz, got.vx, got.vy, got.wz);
+        expectFollows("walk_omni segment " + std::to_string(i + 1), segs[i], got, kMixTolerance,
+                      kMixTolerance, skip_axis[i]);
+    }
     checkComWhileWalking(*log, "walk_omni", kStand, kStand + D + 1.0);
 
     // The plots of issue 4 from this walking run: gait phase, joint commands vs positions,
