@@ -103,10 +103,9 @@ inline GroupRun runGroup(const std::string& name, const std::string& scenario,
 
 // STRIDE_TEST_SET="a.b.c=yaml;d.e=yaml", for experiments, adds overrides after the own of every
 // test that writes its configuration with writeConfig (below): the test then runs another system
-// than the one its name and assertions describe. Refused when CI
-// is set (CI=true, as CI services set it: the test fails); otherwise announced on stderr in every
-// test whose configuration it changes and recorded as that test's STRIDE_TEST_SET property (in
-// the gtest XML report).
+// than the one its name and assertions describe. Refused when CI is set (CI=true, as CI services
+// set it: the test fails); otherwise announced on stderr in every test whose configuration it
+// changes and recorded as that test's STRIDE_TEST_SET property (in the gtest XML report).
 using ConfigOverrides = std::vector<std::pair<std::string, std::string>>;
 inline ConfigOverrides experimentOverrides(const std::string& config_name) {
     const char* extra = std::getenv("STRIDE_TEST_SET");
@@ -208,8 +207,8 @@ inline void pushImpulseTable(const std::string& title, const std::string& mechan
         table << row;
         std::printf("%s", row);
         std::fflush(stdout);
-        EXPECT_GE(best[1], best[0]) << title << ": " << mechanism << " on survives less ("
-                                    << d.name << ")";
+        EXPECT_GE(best[1], best[0])
+            << title << ": " << mechanism << " on survives less (" << d.name << ")";
         sum_on += best[1];
         sum_off += best[0];
     }

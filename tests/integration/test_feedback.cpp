@@ -8,10 +8,12 @@
 //    feedback (eq. 15-17) the step is held until the robot falls back and it recovers; without,
 //    the left foot lifts on schedule and it falls.
 //  - Feedback.S3FloorStepDownPdOnOff: walking forward down an unexpected 1.5 cm floor step:
-//    with the P and D fused pitch feedback it walks on, open loop it falls.
+//    with the P and D fused pitch feedback alone (i_sag 0) it walks on, open loop it falls;
+//    Feedback.S3FloorStepDownPdiWalksOn: with the shipped P + D + I it walks on too.
 //  - Feedback.S5ContinuousPushVirtualSlopeOnOff: walking forward, pushed forward with 6 N for
 //    6 s: with the virtual slope (§V-E, on the swing leg) the steps keep their length and the
-//    robot walks on; without, the steps shorten and it falls.
+//    robot walks on; without, the steps shorten and it falls (STRIDE_FEEDBACK_S5_PHASES=1: from
+//    four push phases, on walks on at least as often as off).
 //  - Feedback.S5PushTable (STRIDE_FEEDBACK_S5_TABLE=1, ~12 min): survival of 6 s forward
 //    pushes of 5-6 N from four phases, virtual slope on the swing leg / off / on both legs.
 //  - Feedback.IntegralRejectsASteadyPitchError: a steady forward push walking on the spot:
@@ -20,7 +22,7 @@
 //    sagittal hip angle activation (feedback.excitation), stride-tune-fit identifies u -> d_theta
 //    (eq. 18) and designs LQR / PD gains (eq. 23-24).
 //  - Feedback.ClosedLoopForwardSpeed: 60 s at the full forward command with longer steps; the
-//    closed loop keeps walking at >= 0.21 m/s (the paper's figure), the open loop is reported.
+//    closed loop keeps walking at >= 0.21 m/s (the paper's figure), the open loop falls.
 //  - Feedback.PushTable (STRIDE_FEEDBACK_PUSH_TABLE=1, ~25 min: run the binary itself,
 //    `tools/netns/stride-netns build/bin/integration_test_feedback
 //    --gtest_filter=Feedback.PushTable`): bisection of the largest survivable 0.1 s push while
@@ -279,9 +281,10 @@ TEST(Feedback, S5ContinuousPushVirtualSlopeOnOff) {
         char name_on[48], name_off[48];
         std::snprintf(name_on, sizeof name_on, "s5_slope_on_%.3f", t0);
         std::snprintf(name_off, sizeof name_off, "s5_slope_off_%.3f", t0);
-        const auto r_on = continuousPushForward(name_on, force_n, t0, push_duration_s,
-                                                Slope::SwingLeg);
-        const auto r_off = continuousPushForward(name_off, force_n, t0, push_duration_s, Slope::Off);
+        const auto r_on =
+            continuousPushForward(name_on, force_n, t0, push_duration_s, Slope::SwingLeg);
+        const auto r_off =
+            continuousPushForward(name_off, force_n, t0, push_duration_s, Slope::Off);
         walked_on[1] += !r_on.fell;
         walked_on[0] += !r_off.fell;
         if (t0 == separating_t_s) {

@@ -17,11 +17,11 @@
 #include <stride/walk_cmd_t.hpp>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <numeric>
 
@@ -136,8 +136,7 @@ GroupRun walkWithPush(const std::string& name) {
         f << "name: " << name << "\nduration_s: 6.5\nevents:\n"
           << "  - {t: 2.0, walk: {vx_m_s: 0.1, vy_m_s: 0.0, wz_rad_s: 0.0}}\n"
           << "  - {t: " << kPushAt_s << ", push: {force_n: [0, "
-          << -kPushImpulse_ns / kPushDuration_s << ", 0], duration_s: " << kPushDuration_s
-          << "}}\n"
+          << -kPushImpulse_ns / kPushDuration_s << ", 0], duration_s: " << kPushDuration_s << "}}\n"
           << "  - {t: 5.5, stop: {}}\n";
     }
     const std::string cfg = writeConfig(name, {{"walking_control.feedback.enabled", "true"},
@@ -213,8 +212,8 @@ TEST(Group, TwoLockstepRunsAreIdentical) {
             ++compared;
             differing += e.data != it->second->data;
         }
-        const std::size_t in_b = static_cast<std::size_t>(
-            std::count_if(eb.begin(), eb.end(), [&](const LogEvent& e) {
+        const std::size_t in_b =
+            static_cast<std::size_t>(std::count_if(eb.begin(), eb.end(), [&](const LogEvent& e) {
                 return utimeOf(e) >= begin && utimeOf(e) <= end;
             }));
         const double span_s = (end - begin) * 1e-6;
@@ -262,9 +261,9 @@ TEST(Harness, StrideTestSetIsRefusedInCiAndAnnouncedOtherwise) {
     const std::string cfg = writeConfig("harness-test-set", {});
     EXPECT_EQ(YAML::LoadFile(cfg)["walking_control"]["cpg"]["step_height"].as<double>(), 0.04);
     unsetenv("STRIDE_TEST_SET");
-    EXPECT_NE(YAML::LoadFile(writeConfig("harness-no-test-set", {}))["walking_control"]["cpg"]
-                             ["step_height"]
-                                 .as<double>(),
+    EXPECT_NE(YAML::LoadFile(
+                  writeConfig("harness-no-test-set", {}))["walking_control"]["cpg"]["step_height"]
+                  .as<double>(),
               0.04);
     if (old_ci) setenv("CI", saved_ci.c_str(), 1);
 }

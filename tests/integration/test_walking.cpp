@@ -1,6 +1,7 @@
 // Open-loop omnidirectional walking in the lockstep simulator through the real process group
 // (issue 4): forward, backward, sideways both ways, turning both ways and an omnidirectional mix,
-// none falling, with a table of commanded vs achieved velocity (SIM_TRUTH); joint tracking error
+// none falling, each following its command (a stated fraction of it, expectFollows), with a
+// table of commanded vs achieved velocity (SIM_TRUTH); joint tracking error
 // with the actuator control scheme (eq. 3 + feed-forward torques) on vs off.
 //
 // The walking time per scenario is STRIDE_WALK_DURATION_S (default 10 s, to keep the suite within
@@ -190,8 +191,8 @@ void expectFollows(const std::string& what, const Segment& cmd, const Achieved& 
                 << what << ": " << axis[k] << " " << g[k] << " for a command of " << c[k];
             continue;
         }
-        const double scale = k < 2 ? (translational > 0 ? translational : kFullScale[k])
-                                   : kFullScale[2];
+        const double scale =
+            k < 2 ? (translational > 0 ? translational : kFullScale[k]) : kFullScale[2];
         EXPECT_LE(std::abs(g[k]), drift_fraction * scale)
             << what << ": " << axis[k] << " drifts " << g[k] << " while commanded 0";
     }
@@ -323,7 +324,7 @@ TEST_F(Walking, TurnRight) {
 }
 
 TEST_F(Walking, OmnidirectionalMix) {
-    const std::vector<Segment> segs = {{0.10, 0, 0},       {0.08, 0.04, 0}, {0.05, 0, 0.15},
+    const std::vector<Segment> segs = {{0.10, 0, 0},      {0.08, 0.04, 0},  {0.05, 0, 0.15},
                                        {-0.06, -0.04, 0}, {0, 0.04, -0.15}, {0.12, 0, -0.1}};
     // 5 s per segment: the limited gait command takes up to ~2 s to reach a segment's command
     // (|d v_g| 0.6 at 0.5 /s plus the jerk limit) and the gait's velocity follows it about a
@@ -346,8 +347,8 @@ TEST_F(Walking, OmnidirectionalMix) {
     for (std::size_t i = 0; i < segs.size(); ++i) {
         const double t1 = kStand + seg_s * (i + 1);
         const Achieved got = achieved(truth, t1 - 2.0, t1);
-        std::printf("  %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f\n", segs[i].vx, segs[i].vy,
-                    segs[i].wz, got.vx, got.vy, got.wz);
+        std::printf("  %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f\n", segs[i].vx, segs[i].vy, segs[i].wz,
+                    got.vx, got.vy, got.wz);
         expectFollows("walk_omni segment " + std::to_string(i + 1), segs[i], got, kMixTolerance,
                       kMixTolerance, skip_axis[i]);
     }

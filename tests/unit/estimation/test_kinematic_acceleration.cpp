@@ -158,9 +158,10 @@ TEST(KinematicAcceleration, EncoderQuantizationIsFiltered) {
     const double single_stage_rms = sigma_m * wc * wc;
     for (int k = 0; k < 2; ++k) {
         const double rms = std::sqrt(sum_sq[k] / n);
-        std::printf("quantization, axis %c: RMS %.2f m/s^2 (cascade design %.2f, single stage "
-                    "%.2f)\n",
-                    "xy"[k], rms, design_rms, single_stage_rms);
+        std::printf(
+            "quantization, axis %c: RMS %.2f m/s^2 (cascade design %.2f, single stage "
+            "%.2f)\n",
+            "xy"[k], rms, design_rms, single_stage_rms);
         EXPECT_GT(rms, 0.75 * design_rms);
         EXPECT_LT(rms, 1.25 * design_rms);
         EXPECT_LT(rms, 0.25 * single_stage_rms);
