@@ -266,8 +266,9 @@ TEST(Feedback, S5ContinuousPushVirtualSlopeOnOff) {
     // its steps show the mechanism; over the push phases run the virtual slope walks on at least
     // as often as without (S5PushTable over 5-6 N: 6/12 with, 4/12 without). The suite runs the
     // separating start only; STRIDE_FEEDBACK_S5_PHASES=1 runs the four phases a quarter step
-    // apart (4.0, 4.125, 4.25, 4.375 s), both arms at each (6 more trials, ~3 min: over the
-    // suite's budget).
+    // apart (4.0, 4.125, 4.25, 4.375 s), both arms at each (6 more trials, +2.5 min: over the
+    // suite's budget). Measured (issue 18): walked on 1/4 with, 0/4 without; at the three other
+    // starts both fall, with the slope no earlier (5.97 vs 5.76, 7.79 vs 6.66, 5.69 vs 5.68 s).
     const double push_duration_s = 6.0, force_n = 6.0;
     const double separating_t_s = 4.125;
     std::vector<double> starts_s = {separating_t_s};
