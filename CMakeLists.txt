@@ -15,6 +15,14 @@ if(STRIDE_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# AddressSanitizer + UBSan build (`tools/stride sanitize` builds build-asan/ with it and runs the
+# tests labelled `sanitize`): every over-read, overflow or undefined behaviour aborts.
+option(STRIDE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(STRIDE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 # Double precision Bullet: BulletConfig.cmake has relative paths and the FindBullet module is

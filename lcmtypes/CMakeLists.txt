@@ -43,3 +43,18 @@ endif()
 # The .lcm sources are installed beside the build for tools that decode any stride message
 # (spy, log export) from the schema.
 set(STRIDE_LCM_SCHEMA_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
+
+# stride_lcmtypes_checked: the .lcm texts built into a source file (regenerated when a .lcm file
+# changes), parsed once at run time into the structural checker every decoder runs first.
+set(_embed_cpp ${CMAKE_CURRENT_BINARY_DIR}/checked/lcm_sources.cpp)
+add_custom_command(
+  OUTPUT ${_embed_cpp}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${_embed_cpp} -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/checked/embed_sources.cmake
+  DEPENDS ${STRIDE_LCM_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/checked/embed_sources.cmake
+  COMMENT "embed lcmtypes/*.lcm for the structural checker")
+add_library(stride_lcmtypes_checked STATIC ${CMAKE_CURRENT_SOURCE_DIR}/checked/checked.cpp
+                                           ${_embed_cpp})
+target_include_directories(stride_lcmtypes_checked PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/checked/include)
+target_link_libraries(stride_lcmtypes_checked PUBLIC stride_lcmtypes stride_lcmschema)
+set_target_properties(stride_lcmtypes_checked PROPERTIES POSITION_INDEPENDENT_CODE ON)

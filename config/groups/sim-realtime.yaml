@@ -16,7 +16,11 @@ logger: {enabled: true, channels: ".*"}
 processes:
   - name: sim
     exec: "${BIN}/stride-sim ${COMMON}"
+    # The simulator is the robot (and, in lockstep, the clock master): a respawned one would
+    # start a new world from the start pose at t = 0 under processes that remember the old one.
+    # It is not respawned; its death stops the group, with a message naming it.
     respawn: false
+    essential: true
     stop_signal: SIGINT
     stop_timeout_s: 3
   - name: servo_driver

@@ -15,10 +15,12 @@
 #include <stride/sim_truth_t.hpp>
 
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "stride/common/lockstep_barrier.hpp"
 #include "stride/node/options.hpp"
@@ -28,6 +30,13 @@
 namespace {
 
 using namespace stride;
+
+// A non-zero random id for this simulator run.
+int64_t newSession() {
+    std::random_device rd;
+    const uint64_t v = (static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(getpid());
+    return static_cast<int64_t>(v == 0 ? 1 : v);
+}
 
 int64_t monoUs() {
     timespec ts{};
@@ -84,13 +93,21 @@ class SimAdapter {
                 if (m.duration_s < 0.0 || m.duration_s > 60.0) return "range";
                 return "";
             });
-        n.subscribe<sim_sync_t>("SIM_SYNC", [this](const sim_sync_t& m) {
-            if (!barrier_.has(m.process)) {
-                std::fprintf(stderr, "sim: lockstep participant '%s' joined at t=%.3f s\n",
-                             m.process.c_str(), world_.time_s());
-            }
-            barrier_.onReport(m.process, m.next_due_utime, monoUs());
-        });
+        // Clock integrity: only a participant's hello or its answer to a clock already
+        // published moves the barrier (counted SIM_SYNC/not_answer otherwise).
+        n.subscribe<sim_sync_t>(
+            "SIM_SYNC",
+            [this](const sim_sync_t& m) {
+                if (!barrier_.has(m.process)) {
+                    std::fprintf(stderr, "sim: lockstep participant '%s' joined at t=%.3f s\n",
+                                 m.process.c_str(), world_.time_s());
+                }
+                barrier_.onReport(m.process, m.next_due_utime, monoUs(), m.period_us);
+            },
+            [this](const sim_sync_t& m) {
+                return barrier_.checkReport(m.process, m.utime, m.next_due_utime, m.period_us,
+                                            clock_published_us_);
+            });
         // Until the first SERVO_CMD the servos hold the halt pose, as the robot's servos would
         // hold the pose they were powered up in.
         world_.setServoCommand(robot_.haltCommands());
@@ -99,9 +116,8 @@ class SimAdapter {
     // Lockstep: the simulator owns time.
     void runLockstep() {
         waitForParticipants();
-        const int64_t dt_us = static_cast<int64_t>(std::llround(world_.timeStep_s() * 1e6));
         while (!node_.stopRequested() && !timeUp()) {
-            const int64_t t_us = world_.stepCount() * dt_us;
+            const int64_t t_us = world_.stepCount() * step_us_;
             if (!paused_) {
                 node_.runTick([&](int64_t now) { publishOutputs(now); }, t_us, t_us);
             }
@@ -234,6 +250,8 @@ class SimAdapter {
         sim_clock_t c{};
         c.utime = now_us;
         c.step = world_.stepCount();
+        c.step_us = step_us_;
+        c.session = session_;
         c.lockstep = node_.options().clock == node::ClockMode::Sim;
         c.paused = paused_;
         const int64_t wall = monoUs();
@@ -247,6 +265,7 @@ class SimAdapter {
             rtf_sim_start_ = world_.time_s();
         }
         c.real_time_factor = rtf_;
+        clock_published_us_ = now_us;
         node_.publish("SIM_CLOCK", c);
     }
 
@@ -337,6 +356,10 @@ class SimAdapter {
     SimSettings settings_;
     common::LockstepBarrier barrier_;
     bool paused_ = false;
+    // The clock's sender identity: step size and a random non-zero id of this run.
+    const int64_t step_us_ = static_cast<int64_t>(std::llround(world_.timeStep_s() * 1e6));
+    const int64_t session_ = newSession();
+    int64_t clock_published_us_ = -1;  // newest SIM_CLOCK utime published
     double battery_v_ = 0.0;
     int64_t rtf_wall_start_ = -1;
     double rtf_sim_start_ = 0.0;

@@ -8,8 +8,13 @@ target_link_libraries(stride-lcm-count PRIVATE PkgConfig::LCM)
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(_t ${_tests})
   get_filename_component(_n ${_t} NAME_WE)
-  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes PkgConfig::LCM yaml-cpp
-                   LABELS integration TIMEOUT 600)
+  # The fuzz test is also the sanitizer build's test (`tools/stride sanitize`: ctest -L sanitize).
+  set(_labels integration)
+  if(_n STREQUAL "test_fuzz")
+    set(_labels "integration;sanitize")
+  endif()
+  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes stride_lcmtypes_checked PkgConfig::LCM yaml-cpp
+                   LABELS "${_labels}" TIMEOUT 600)
   set_target_properties(integration_${_n} PROPERTIES CROSSCOMPILING_EMULATOR ${_netns})
   # The group's programs must be built before the test runs.
   add_dependencies(integration_${_n} stride-sim stride-servo-driver stride-state-estimator

@@ -3,6 +3,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "stride/lcmtypes/checked.hpp"
+
 #include <cstdint>
 #include <map>
 #include <stdexcept>
@@ -42,17 +44,28 @@ class LogReader {
         return out;
     }
 
+    // The channel's messages that pass the structural and number check every process applies
+    // (stride::lcmtypes::safeDecode); the others (a fuzz test's bad input) are left out and
+    // counted in skipped(channel).
     template <typename Msg>
     std::vector<Msg> decode(const std::string& channel) const {
         std::vector<Msg> out;
+        int64_t skipped = 0;
         for (const auto& e : events(channel)) {
             Msg m;
-            if (m.decode(e.data.data(), 0, static_cast<int>(e.data.size())) < 0) {
-                throw std::runtime_error("undecodable message on " + channel);
+            if (!lcmtypes::safeDecode(e.data.data(), e.data.size(), m).ok()) {
+                ++skipped;
+                continue;
             }
             out.push_back(std::move(m));
         }
+        skipped_[channel] = skipped;
         return out;
+    }
+    // Messages of `channel` the last decode() of it left out.
+    int64_t skipped(const std::string& channel) const {
+        auto it = skipped_.find(channel);
+        return it == skipped_.end() ? 0 : it->second;
     }
 
     // Message rate from the messages' own utime (simulated time in lockstep runs), over
@@ -68,6 +81,7 @@ class LogReader {
 
   private:
     std::map<std::string, std::vector<LogEvent>> channels_;
+    mutable std::map<std::string, int64_t> skipped_;
 };
 
 }  // namespace stride::testing

@@ -7,27 +7,17 @@
 #include <stride/proc_status_t.hpp>
 #include <stride/sim_truth_t.hpp>
 
+#include <stride/sim_clock_t.hpp>
+
 #include <filesystem>
 #include <map>
 
 #include "harness.hpp"
+#include "robustness.hpp"
 
 using namespace stride::testing;
 
 namespace {
-
-void expectNeverFell(const LogReader& log) {
-    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
-    ASSERT_GT(truth.size(), 1000u);
-    for (const auto& t : truth) ASSERT_FALSE(t.fallen) << "fell at t=" << t.utime * 1e-6;
-    EXPECT_GT(truth.back().base_pos_m[2], 0.35);
-}
-
-std::map<std::string, stride::proc_status_t> lastStatus(const LogReader& log) {
-    std::map<std::string, stride::proc_status_t> out;
-    for (auto& s : log.decode<stride::proc_status_t>("PROC_STATUS")) out[s.process] = s;
-    return out;
-}
 
 // Output of a command and its exit code.
 std::pair<int, std::string> capture(const std::string& cmd, const std::string& out_file) {
@@ -60,14 +50,10 @@ TEST(Robustness, BadInputOnEveryChannelIsCountedAndRobotKeepsStanding) {
         std::printf("%-16s rejected %6lld: %s\n", p,
                     static_cast<long long>(status.at(p).rejected_total), counters.c_str());
     }
-    // Each process saw undecodable and NaN messages on its own inputs.
+    // Each process saw malformed and NaN messages on its own inputs.
     const auto& sd = status.at("servo_driver");
-    bool nan = false, undecodable = false;
-    for (int i = 0; i < sd.num_counters; ++i) {
-        nan |= sd.counter_name[i] == "JOINT_CMD/nan" && sd.counter_value[i] > 0;
-        undecodable |= sd.counter_name[i] == "JOINT_CMD/undecodable" && sd.counter_value[i] > 0;
-    }
-    EXPECT_TRUE(nan && undecodable);
+    EXPECT_GT(counter(sd, "JOINT_CMD/nan"), 0);
+    EXPECT_GT(counter(sd, "JOINT_CMD/malformed"), 0);
     // No process died: the launcher reports no restart and every process reported to the end.
     for (const auto& g : log.decode<stride::group_status_t>("GROUP_STATUS")) {
         for (int i = 0; i < g.num_procs; ++i)
@@ -174,4 +160,112 @@ TEST(Robustness, ServoDriverHoldsSafePoseWhenControllerDies) {
     EXPECT_GT(servo.back().log_timestamp_us, cmds.back().log_timestamp_us + 1'000'000)
         << "servo commands stopped with the controller";
     expectNeverFell(log);
+}
+
+TEST(Robustness, ForgedClockMovesNoProcessAndDoesNotEndTheScenario) {
+    // Issue 13's second probe: at t = 4 s of the 10 s standing scenario, a SIM_CLOCK 30 s ahead
+    // (the next step number), one far ahead with a consistent step, one from another simulator,
+    // and a SIM_SYNC for every participant that says it is not due for 30 s.
+    auto run = runGroupWhile(
+        "forged-clock", "stand",
+        "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; "
+        "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode forge-clock --start 4 "
+        "--jump 30");
+    ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    const std::string during = readFile(run.dir + "/during.out");
+    std::printf("%s", during.c_str());
+    ASSERT_NE(during.find("forged at"), std::string::npos);
+    LogReader log(run.logPath());
+    // The scenario ran its 10 s; time moved by one step at a time all the way.
+    const auto clocks = log.decode<stride::sim_clock_t>("SIM_CLOCK");
+    ASSERT_FALSE(clocks.empty());
+    int64_t live_max = 0;
+    for (const auto& c : clocks)
+        if (c.session == clocks.front().session && c.utime < 20'000'000)
+            live_max = std::max(live_max, c.utime);
+    EXPECT_GE(live_max, 9'900'000);
+    const auto status = lastStatus(log);
+    for (const auto& p : kProcesses) {
+        ASSERT_TRUE(status.count(p)) << p;
+        const auto& s = status.at(p);
+        std::printf("%-16s t=%.3f s  %s\n", p.c_str(), s.utime * 1e-6, countersText(s).c_str());
+        // No process jumped: its last report is within the scenario's time.
+        EXPECT_LT(s.utime, 11'000'000) << p;
+        EXPECT_EQ(counter(s, "SIM_CLOCK/not_next"), 2) << p;
+        EXPECT_EQ(counter(s, "SIM_CLOCK/foreign"), 1) << p;
+        EXPECT_EQ(counter(s, "SIM_CLOCK/resync"), 0) << p;
+    }
+    // Each participant's forged answer was refused by the simulator.
+    EXPECT_EQ(counter(status.at("sim"), "SIM_SYNC/not_answer"), 5);
+    // And the processes' PROC_STATUS times never ran ahead of the simulator.
+    for (const auto& s : log.decode<stride::proc_status_t>("PROC_STATUS"))
+        EXPECT_LT(s.utime, 11'000'000) << s.process;
+    expectNoRestart(log);
+    expectNeverFell(log);
+}
+
+TEST(Robustness, SimulatorDeathStopsTheGroupNamingIt) {
+    // The simulator is essential (config/groups/sim.yaml): killed mid-run, the launcher stops
+    // the group with a message naming it instead of waiting for a clock that will not come.
+    auto run =
+        runGroupWhile("sim-dies", walkScenario("sim-dies", 60.0),
+                      "for i in $(seq 300); do $BIN/stride-launch status --run $RUN 2>/dev/null | "
+                      "grep -q '^scenario *running' && break; sleep 0.1; done; sleep 3; "
+                      "P=$($BIN/stride-launch status --run $RUN | awk '$1==\"sim\"{print $3}'); "
+                      "echo killing $P; T0=$(date +%s%N); kill -9 $P; "
+                      "while kill -0 $L 2>/dev/null; do sleep 0.02; done; "
+                      "echo group stopped after $(( ($(date +%s%N) - T0) / 1000000 )) ms",
+                      {closedLoop()});
+    const std::string during = readFile(run.dir + "/during.out");
+    const std::string launcher = readFile(run.launcherLog());
+    std::printf("%s", during.c_str());
+    EXPECT_NE(during.find("killing "), std::string::npos);
+    EXPECT_EQ(run.exit_code, 128 + 9) << launcher;
+    EXPECT_NE(launcher.find("stopping the group: essential process 'sim'"), std::string::npos)
+        << launcher;
+    EXPECT_NE(during.find("group stopped after"), std::string::npos);
+}
+
+TEST(Robustness, EveryRespawnedProcessRejoinsWhileWalking) {
+    // kill -9 of each respawned process in turn while the robot walks (closed loop): each is
+    // respawned, rejoins lockstep, and the robot keeps walking. The scenario is the run's script
+    // (its end ends the run) and the simulator is essential: neither is respawned.
+    const std::vector<std::string> victims = {"walking_control", "state_estimator", "servo_driver",
+                                              "step_planner"};
+    std::string during =
+        "for i in $(seq 300); do $BIN/stride-launch status --run $RUN 2>/dev/null | "
+        "grep -q '^scenario *running' && break; sleep 0.1; done; sleep 3; ";
+    for (const auto& v : victims) {
+        during += "P=$($BIN/stride-launch status --run $RUN | awk '$1==\"" + v +
+                  "\"{print $3}'); echo killing " + v +
+                  " $P; kill -9 $P; sleep 0.5; "
+                  "for i in $(seq 100); do $BIN/stride-launch status --run $RUN | grep -q '^" +
+                  v + " *running' && break; sleep 0.1; done; sleep 3; ";
+    }
+    auto run =
+        runGroupWhile("respawn-walk", walkScenario("respawn-walk", 24.0), during, {closedLoop()});
+    ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    std::printf("%s", readFile(run.dir + "/during.out").c_str());
+    LogReader log(run.logPath());
+    std::map<std::string, int> restarts, exit_code;
+    for (const auto& g : log.decode<stride::group_status_t>("GROUP_STATUS")) {
+        for (int i = 0; i < g.num_procs; ++i) {
+            restarts[g.name[i]] = std::max(restarts[g.name[i]], g.restarts[i]);
+            if (g.last_exit_code[i] != 0) exit_code[g.name[i]] = g.last_exit_code[i];
+        }
+    }
+    for (const auto& v : victims) {
+        EXPECT_EQ(restarts[v], 1) << v;
+        EXPECT_EQ(exit_code[v], -9) << v;
+    }
+    // Every process reported to the end (each respawned one rejoined lockstep).
+    const auto status = lastStatus(log);
+    for (const auto& p : kProcesses) {
+        ASSERT_TRUE(status.count(p)) << p;
+        EXPECT_GE(status.at(p).utime, 25'000'000) << p << " stopped reporting";
+    }
+    expectNeverFell(log);
+    const double walked = walkedM(log);
+    std::printf("walked %.2f m\n", walked);
+    EXPECT_GT(walked, 1.0);
 }

@@ -2,10 +2,27 @@
 
 namespace stride::common {
 
-void LockstepBarrier::onReport(const std::string& name, int64_t next_due_us, int64_t wall_us) {
+void LockstepBarrier::onReport(const std::string& name, int64_t next_due_us, int64_t wall_us,
+                               int64_t period_us) {
     auto& p = parts_[name];
     p.next_due_us = next_due_us;
     p.last_report_wall_us = wall_us;
+    if (period_us > 0) p.period_us = period_us;
+}
+
+std::string LockstepBarrier::checkReport(const std::string& name, int64_t utime_us,
+                                         int64_t next_due_us, int64_t period_us,
+                                         int64_t t_us) const {
+    if (name.empty()) return "no_sender";
+    if (period_us <= 0 || period_us > kMaxPeriodUs) return "range";
+    auto it = parts_.find(name);
+    // A respawned participant keeps its name and period; another period is another sender.
+    if (it != parts_.end() && it->second.period_us > 0 && it->second.period_us != period_us)
+        return "not_answer";
+    if (utime_us == -1 && next_due_us == -1) return "";
+    if (utime_us < 0 || utime_us > t_us) return "not_answer";
+    if (next_due_us <= utime_us || next_due_us - utime_us > period_us) return "not_answer";
+    return "";
 }
 
 bool LockstepBarrier::mayAdvance(int64_t t_us) const {

@@ -21,7 +21,9 @@ namespace stride::node {
 namespace {
 
 volatile std::sig_atomic_t g_signal_stop = 0;
-void onSignal(int) { g_signal_stop = 1; }
+void onSignal(int) {
+    g_signal_stop = 1;
+}
 
 int64_t monoUs() {
     timespec ts{};
@@ -69,9 +71,9 @@ Node::Node(NodeOptions options)
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     if (opts_.clock == ClockMode::Sim) {
-        subscribe<stride::sim_clock_t>(
-            "SIM_CLOCK", [this](const stride::sim_clock_t& m) { onSimClock(m.utime); },
-            [](const stride::sim_clock_t& m) { return m.utime < 0 ? "negative_time" : ""; });
+        subscribe<stride::sim_clock_t>("SIM_CLOCK", [this](const stride::sim_clock_t& m) {
+            onSimClock({m.utime, m.step, m.step_us, m.session});
+        });
     }
     if (opts_.realtime) {
         sched_param sp{};
@@ -94,14 +96,27 @@ int64_t Node::nowUs() const {
     return realUs();
 }
 
-void Node::reject(const std::string& channel, const std::string& reason) {
-    const std::string key = channel + "/" + reason;
-    counters_.increment(key);
-    const int64_t n = counters_.get(key);
-    if (n <= 3 || (n & (n - 1)) == 0) {  // first few, then at powers of two
-        std::fprintf(stderr, "%s: rejected %s message (%s), %lld so far\n", opts_.name.c_str(),
-                     channel.c_str(), reason.c_str(), static_cast<long long>(n));
+void Node::reject(const std::string& channel, const std::string& reason,
+                  const std::string& detail) noexcept {
+    try {
+        const std::string key = channel + "/" + reason;
+        counters_.increment(key);
+        const int64_t n = counters_.get(key);
+        if (n <= 3 || (n & (n - 1)) == 0) {  // first few, then at powers of two
+            std::fprintf(stderr, "%s: rejected %s message (%s%s%s), %lld so far\n",
+                         opts_.name.c_str(), channel.c_str(), reason.c_str(),
+                         detail.empty() ? "" : ": ", detail.c_str(), static_cast<long long>(n));
+        }
+    } catch (...) {
+        // Out of memory while counting: the message is dropped all the same.
     }
+}
+
+bool Node::checkNotFuture(const std::string& channel, int64_t utime) {
+    if (opts_.clock != ClockMode::Sim || !clock_filter_.locked()) return true;
+    if (utime <= sim_clock_us_ + clock_filter_.stepUs()) return true;
+    reject(channel, "future");
+    return false;
 }
 
 bool Node::checkOrder(const std::string& stream, const std::string& channel, int64_t utime) {
@@ -132,9 +147,13 @@ void Node::run(const std::function<void(int64_t)>& tick) {
     }
 }
 
-bool shouldStop(bool requested) { return requested || g_signal_stop != 0; }
+bool shouldStop(bool requested) {
+    return requested || g_signal_stop != 0;
+}
 
-bool Node::stopRequested() const { return shouldStop(stop_requested_); }
+bool Node::stopRequested() const {
+    return shouldStop(stop_requested_);
+}
 
 void Node::doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us) {
     if (window_start_us_ < 0) window_start_us_ = now_us;
@@ -193,7 +212,8 @@ void Node::runWall(const std::function<void(int64_t)>& tick) {
             const int64_t left = deadline - now;
             if (left <= 0) break;
             pollfd pfd{fd, POLLIN, 0};
-            timespec ts{static_cast<time_t>(left / 1000000), static_cast<long>(left % 1000000) * 1000};
+            timespec ts{static_cast<time_t>(left / 1000000),
+                        static_cast<long>(left % 1000000) * 1000};
             const int r = ppoll(&pfd, 1, &ts, nullptr);
             if (r > 0 && (pfd.revents & POLLIN)) lcm_->handle();
             if (shouldStop(stop_requested_)) return;
@@ -207,15 +227,30 @@ void Node::runWall(const std::function<void(int64_t)>& tick) {
     }
 }
 
-void Node::onSimClock(int64_t utime) {
-    if (utime > sim_clock_us_) {
-        sim_clock_us_ = utime;
-        sim_clock_pending_ = true;
-    } else if (utime == sim_clock_us_) {
-        sim_clock_repeat_ = true;
+void Node::onSimClock(const common::SimClockFilter::Input& clock) {
+    using Status = common::SimClockFilter::Status;
+    const auto out = clock_filter_.step(clock);
+    switch (out.status) {
+        case Status::Advance:
+            sim_clock_us_ = clock.utime;
+            sim_clock_pending_ = true;
+            return;
+        case Status::Repeat:
+            sim_clock_repeat_ = true;
+            return;
+        case Status::Resync:
+            // Following another simulator stream (the first clock followed was not the live
+            // one): start the schedule and the time stamp order afresh.
+            reject("SIM_CLOCK", "resync");
+            sim_clock_us_ = clock.utime;
+            sim_clock_pending_ = true;
+            next_due_us_ = -1;
+            last_utime_.clear();
+            return;
+        default:
+            reject("SIM_CLOCK", common::SimClockFilter::reason(out.status));
+            return;
     }
-    // Older clocks (a restarted simulator) are ignored until time passes the newest seen; the
-    // simulator is expected to restart the whole group.
 }
 
 void Node::sendSync(int64_t clock_utime) {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <stride/imu_t.hpp>
+#include <stride/joint_state_t.hpp>
 #include <stride/proc_status_t.hpp>
+#include <stride/sim_clock_t.hpp>
 #include <stride/sim_sync_t.hpp>
 
 #include <cmath>
@@ -50,8 +52,109 @@ TEST(Node, RejectsUndecodableInvalidAndOutOfOrderMessages) {
     n.drain();
     EXPECT_EQ(delivered, 2);
     EXPECT_EQ(n.counters().get("IMU/nan"), 1);
-    EXPECT_EQ(n.counters().get("IMU/undecodable"), 1);
+    EXPECT_EQ(n.counters().get("IMU/malformed"), 1);
     EXPECT_EQ(n.counters().get("IMU/out_of_order"), 1);
+}
+
+TEST(Node, MalformedLengthsAreCountedNeverDecodedNorThrown) {
+    // The decode crashes of issue 13, through a real subscription: each is counted as
+    // JOINT_STATE/malformed and the handler never runs; nothing escapes into LCM.
+    node::Node n(memqOptions());
+    int delivered = 0;
+    n.subscribe<joint_state_t>("JOINT_STATE", [&](const joint_state_t&) { ++delivered; });
+    joint_state_t m{};
+    m.utime = 1;
+    m.num_joints = 2;
+    m.name = {"a", "b"};
+    m.position_rad = m.velocity_rad_s = m.torque_nm = {0.0, 0.0};
+    std::vector<uint8_t> good(m.getEncodedSize());
+    m.encode(good.data(), 0, static_cast<int>(good.size()));
+    auto put32 = [](std::vector<uint8_t>& b, std::size_t at, uint32_t v) {
+        for (int i = 0; i < 4; ++i) b[at + i] = static_cast<uint8_t>(v >> (24 - 8 * i));
+    };
+    // num_joints at byte 16, name[0]'s length at 20.
+    const std::vector<std::pair<std::size_t, uint32_t>> cases = {
+        {20, 0},           {20, 0xffffffffu}, {20, 0x7fffffffu}, {20, 1}, {20, 3},
+        {16, 0xffffffffu}, {16, 0x7fffffffu}, {16, 1},           {16, 3}};
+    for (const auto& [at, v] : cases) {
+        auto b = good;
+        put32(b, at, v);
+        n.lcm().publish("JOINT_STATE", b.data(), static_cast<unsigned>(b.size()));
+    }
+    auto longer = good;
+    longer.push_back(0);
+    n.lcm().publish("JOINT_STATE", longer.data(), static_cast<unsigned>(longer.size()));
+    n.lcm().publish("JOINT_STATE", good.data(), static_cast<unsigned>(good.size()));
+    n.drain();
+    EXPECT_EQ(delivered, 1);
+    EXPECT_EQ(n.counters().get("JOINT_STATE/malformed"), static_cast<int64_t>(cases.size()) + 1);
+}
+
+TEST(Node, NumbersAreCheckedOnEveryFieldAndHandlerExceptionsAreCaught) {
+    node::Node n(memqOptions());
+    int delivered = 0;
+    // No validator: the built-in check still refuses NaN and huge values in any field.
+    n.subscribe<imu_t>("IMU", [&](const imu_t& m) {
+        ++delivered;
+        if (m.seq == 7) throw std::runtime_error("handler bug");
+    });
+    imu_t m{};
+    m.utime = 1;
+    m.temperature_c = std::numeric_limits<double>::infinity();
+    n.publish("IMU", m);
+    m.temperature_c = 1e300;
+    n.publish("IMU", m);
+    m.temperature_c = 30.0;
+    m.seq = 7;
+    n.publish("IMU", m);
+    m.seq = 8;
+    n.publish("IMU", m);
+    n.drain();
+    EXPECT_EQ(n.counters().get("IMU/nan"), 1);
+    EXPECT_EQ(n.counters().get("IMU/huge"), 1);
+    EXPECT_EQ(n.counters().get("IMU/exception"), 1);
+    EXPECT_EQ(delivered, 2);
+}
+
+TEST(Node, LockstepClockOnlyMovesByTheSimulatorsNextStep) {
+    auto o = memqOptions();
+    o.clock = node::ClockMode::Sim;
+    node::Node n(o);
+    int imu = 0;
+    n.subscribe<imu_t>("IMU", [&](const imu_t&) { ++imu; });
+    auto clock = [&](int64_t step, int64_t utime, int64_t session = 77) {
+        sim_clock_t c{};
+        c.step = step;
+        c.utime = utime;
+        c.step_us = 1000;
+        c.session = session;
+        c.lockstep = true;
+        n.publish("SIM_CLOCK", c);
+        n.drain();
+    };
+    for (int64_t k = 0; k <= 3; ++k) clock(k, k * 1000);
+    EXPECT_EQ(n.nowUs(), 3000);
+    clock(8000, 8'000'000);  // the forged clock of issue 13: a large time
+    clock(4, 9'000'000);     // the next step, but not its time
+    clock(4, 4000, 78);      // another sender
+    EXPECT_EQ(n.nowUs(), 3000);
+    EXPECT_EQ(n.counters().get("SIM_CLOCK/not_next"), 1);
+    EXPECT_EQ(n.counters().get("SIM_CLOCK/inconsistent"), 1);
+    EXPECT_EQ(n.counters().get("SIM_CLOCK/foreign"), 1);
+    clock(4, 4000);
+    EXPECT_EQ(n.nowUs(), 4000);
+    // Stamped up to the simulator's next step: accepted (its sensors come before its clock);
+    // beyond: refused as from the future, and the channel's order is not poisoned by it.
+    imu_t m{};
+    m.utime = 5000;
+    n.publish("IMU", m);
+    m.utime = 9'000'000;
+    n.publish("IMU", m);
+    m.utime = 5000;
+    n.publish("IMU", m);
+    n.drain();
+    EXPECT_EQ(imu, 2);
+    EXPECT_EQ(n.counters().get("IMU/future"), 1);
 }
 
 TEST(Node, OrdersTimeStampsPerSenderOnSharedChannels) {

@@ -78,3 +78,11 @@ if(Java_FOUND)
                    $<TARGET_FILE:stride-logexport>)
   set_tests_properties(lcmspy.ScriptAndTypesJar PROPERTIES TIMEOUT 120 LABELS unit)
 endif()
+
+stride_add_gtest(NAME test_lcmcheck SOURCES test_lcmcheck.cpp
+                 DEPS stride_lcmtypes_checked stride_lcmschema stride_lcmtypes LABELS "unit;sanitize")
+add_dependencies(test_lcmcheck stride_test_lcmtypes_gen)
+target_include_directories(test_lcmcheck SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
+target_compile_definitions(test_lcmcheck PRIVATE
+  STRIDE_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm"
+  STRIDE_LCM_SCHEMA_DIR="${STRIDE_LCM_SCHEMA_DIR}")

@@ -174,6 +174,29 @@ TEST(LauncherConfig, ErrorsNameFileLineKeyAndReason) {
     }
 }
 
+TEST(LauncherConfig, EssentialProcessesAreNotRespawned) {
+    const auto g =
+        parse("group: g\nprocesses:\n  - name: sim\n    exec: sleep 1\n    essential: true\n");
+    EXPECT_TRUE(g.processes.at(0).essential);
+    EXPECT_FALSE(g.processes.at(0).respawn);
+    EXPECT_NE(sl::dumpGroupConfig(g).find("essential: true"), std::string::npos);
+    EXPECT_NE(
+        error("group: g\nprocesses:\n  - name: sim\n    exec: sleep 1\n    respawn: true\n"
+              "    essential: true\n")
+            .find("g.yaml:5: processes[0] (sim).essential: an essential process is not respawned"),
+        std::string::npos);
+    // The simulator of the shipped groups is essential.
+    for (const char* group : {"sim", "sim-realtime"}) {
+        const auto r = tt::run(tt::bin("stride-launch") + " check " + STRIDE_SOURCE_DIR +
+                               "/config/groups/" + group + ".yaml");
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        const auto sim = r.out.find("name: sim\n");
+        ASSERT_NE(sim, std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("essential: true", sim), std::string::npos) << r.out;
+        EXPECT_LT(r.out.find("essential: true", sim), r.out.find("name: servo_driver")) << r.out;
+    }
+}
+
 TEST(LauncherConfig, ExampleGroupIsValid) {
     const auto r = tt::run(tt::bin("stride-launch") + " check " + STRIDE_SOURCE_DIR +
                            "/tools/launcher/examples/dummy.yaml --set PERIOD=0.1");

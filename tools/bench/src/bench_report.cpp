@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "stride/lcmtypes/checked.hpp"
 #include "stride/logexport/lcmlog.hpp"
 
 namespace {
@@ -46,7 +47,7 @@ struct Latency {
 
 template <class T>
 bool decode(const stride::logexport::LogEvent& ev, T& m) {
-    return m.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) >= 0;
+    return stride::lcmtypes::safeDecode(ev.data.data(), ev.data.size(), m).ok();
 }
 
 void addLatency(Latency& l, int64_t utime, int64_t source_utime) {

@@ -404,8 +404,8 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
         if (p["name"] && p["name"].IsScalar()) key += " (" + p["name"].Scalar() + ")";
         checkKeys(ctx, p, key + ".",
                   {"name", "exec", "respawn", "stop_signal", "stop_timeout_s", "depends_on",
-                   "start_delay_s", "env", "cwd", "autostart", "stop_group_on_exit", "nice",
-                   "realtime_priority"});
+                   "start_delay_s", "env", "cwd", "autostart", "stop_group_on_exit", "essential",
+                   "nice", "realtime_priority"});
         ProcessConfig pc;
         if (!p["name"]) ctx.fail(p, key + ".name", "missing required key");
         pc.name = scalar(ctx, ex, p["name"], key + ".name");
@@ -454,6 +454,13 @@ GroupConfig parseGroupConfig(const std::string& text, const std::string& origin,
         if (p["stop_group_on_exit"])
             pc.stop_group_on_exit =
                 boolean(ctx, ex, p["stop_group_on_exit"], key + ".stop_group_on_exit");
+        if (p["essential"]) {
+            pc.essential = boolean(ctx, ex, p["essential"], key + ".essential");
+            if (pc.essential && pc.respawn)
+                ctx.fail(p["essential"], key + ".essential",
+                         "an essential process is not respawned: its exit stops the group (set "
+                         "respawn: false)");
+        }
         if (p["nice"]) pc.nice = niceness(ctx, ex, p["nice"], key + ".nice");
         if (p["realtime_priority"])
             pc.realtime_priority =
@@ -569,6 +576,7 @@ std::string dumpGroupConfig(const GroupConfig& cfg) {
         if (!p.cwd.empty()) e << YAML::Key << "cwd" << YAML::Value << esc(p.cwd);
         e << YAML::Key << "autostart" << YAML::Value << p.autostart;
         e << YAML::Key << "stop_group_on_exit" << YAML::Value << p.stop_group_on_exit;
+        e << YAML::Key << "essential" << YAML::Value << p.essential;
         e << YAML::Key << "nice" << YAML::Value << p.nice;
         e << YAML::Key << "realtime_priority" << YAML::Value << p.realtime_priority;
         e << YAML::EndMap;

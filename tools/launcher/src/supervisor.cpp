@@ -408,7 +408,12 @@ struct Supervisor::Impl {
                 (p.cfg.respawn ? "" : "; not respawned (respawn: false)"));
             procLog(p, what);
         }
-        if (p.cfg.stop_group_on_exit && !shutting_down) {
+        if (p.cfg.essential && !shutting_down) {
+            exit_code = code >= 0 ? code : 128 - code;
+            log("[" + p.cfg.name + "] ESSENTIAL process " + what +
+                ": the group cannot run without it; stopping the group");
+            beginShutdown("essential process '" + p.cfg.name + "' " + exitText(code));
+        } else if (p.cfg.stop_group_on_exit && !shutting_down) {
             exit_code = code >= 0 ? code : 128 - code;
             beginShutdown("'" + p.cfg.name + "' exited (stop_group_on_exit)");
         }

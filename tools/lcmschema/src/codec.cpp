@@ -1,5 +1,7 @@
 #include "stride/lcmschema/codec.hpp"
 
+#include "stride/lcmschema/check.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -61,28 +63,6 @@ class Writer {
     std::vector<uint8_t> out;
 };
 
-std::size_t primitiveSize(Kind k) {
-    switch (k) {
-        case Kind::Int8:
-        case Kind::Boolean:
-        case Kind::Byte:
-            return 1;
-        case Kind::Int16:
-            return 2;
-        case Kind::Int32:
-        case Kind::Float:
-            return 4;
-        case Kind::Int64:
-        case Kind::Double:
-            return 8;
-        case Kind::String:
-            return 5;  // minimum: length + NUL
-        case Kind::Struct:
-            return 0;
-    }
-    return 0;
-}
-
 // Calls fn(suffix) for every element of an array with sizes `sizes` in row-major order, where
 // suffix is "[i][j]...".
 template <typename Fn>
@@ -130,7 +110,7 @@ class Decoder {
                             : (count > (uint64_t{1} << 40) / un ? (uint64_t{1} << 40) : count * un);
             }
             // Reject sizes that cannot fit in the bytes left before looping (untrusted input).
-            const uint64_t min_size = primitiveSize(m.kind);
+            const uint64_t min_size = wireSize(m.kind);
             if (min_size > 0 && count > r_.remaining() / min_size)
                 throw DecodeError("array " + prefix + m.name + " of " + std::to_string(count) +
                                   " elements does not fit in the " +
@@ -323,6 +303,11 @@ Decoded decodeAs(const Schema& schema, const StructType& type, const void* data,
     if (fp != type.fingerprint)
         throw DecodeError("fingerprint " + hex64(fp) + " is not that of " + type.fullName() + " (" +
                           hex64(type.fingerprint) + ")");
+    // The same structural check as every process's subscriptions (numbers are not judged here:
+    // tools show NaN and Inf as they were sent).
+    const CheckResult check = schema.checker().check(type.fingerprint, data, len);
+    if (check.verdict == Verdict::Malformed)
+        throw DecodeError(type.fullName() + ": " + check.describe());
     Decoded d;
     d.type = &type;
     Reader r(static_cast<const uint8_t*>(data), len);

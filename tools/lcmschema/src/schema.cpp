@@ -1,5 +1,7 @@
 #include "stride/lcmschema/schema.hpp"
 
+#include "stride/lcmschema/check.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -367,6 +369,12 @@ void Schema::resolve() {
         // Same member layout under two names: decoding cannot tell them apart; the first wins.
         by_fingerprint_.emplace(types_[i].fingerprint, i);
     }
+    checker_ = std::make_shared<const Checker>(*this);
+}
+
+const Checker& Schema::checker() const {
+    if (!checker_) throw SchemaError("schema used before resolve()");
+    return *checker_;
 }
 
 const StructType* Schema::find(const std::string& name) const {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "stride/lcmtypes/checked.hpp"
 #include "stride/logexport/lcmlog.hpp"
 #include "stride/math/fused_angles.hpp"
 
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
         stride::sim_truth_t m{};
         while (reader.next(ev)) {
             if (ev.channel != channel) continue;
-            if (m.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) < 0) {
+            if (!stride::lcmtypes::safeDecode(ev.data.data(), ev.data.size(), m).ok()) {
                 ++bad;
                 continue;
             }

@@ -10,20 +10,33 @@
 //    tick runs as soon as its SIM_CLOCK message is handled, so a tick sees exactly the messages
 //    published before that clock message: runs are deterministic.
 //
-// Inputs are untrusted: subscribe() decodes itself and counts undecodable messages, messages the
-// validator rejects (NaN, out of range, wrong size), and out-of-order time stamps, per channel, in
-// PROC_STATUS. A rejected message never reaches the handler.
+// Inputs are untrusted: subscribe() decodes itself, through stride::lcmtypes::safeDecode (the
+// schema's structural check, then the generated decoder), and counts per channel in PROC_STATUS:
+//   CHANNEL/malformed     wrong fingerprint, a string or array length that does not fit the
+//                         datagram, truncation, trailing bytes (nothing is read past the datagram)
+//   CHANNEL/nan, /huge    a float or double that is not finite, or beyond 1e9 in magnitude
+//   CHANNEL/<reason>      the subscriber's own validator (range, size, ...)
+//   CHANNEL/future        lockstep: stamped later than the simulator's next step
+//   CHANNEL/out_of_order  older than the last message of the same sender
+//   CHANNEL/exception     the handler threw (caught: nothing unwinds through LCM's C code)
+//   SIM_CLOCK/inconsistent, /not_next, /foreign, /resync   lockstep clock integrity
+//                         (stride::common::SimClockFilter)
+// A rejected message never reaches the handler.
 
 #include <lcm/lcm-cpp.hpp>
+#include <stride/sim_clock_t.hpp>
 
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "stride/common/counters.hpp"
 #include "stride/common/loop_stats.hpp"
+#include "stride/common/sim_clock_filter.hpp"
+#include "stride/lcmtypes/checked.hpp"
 
 namespace stride::node {
 
@@ -33,8 +46,8 @@ struct NodeOptions {
     std::string name;
     double rate_hz = 100.0;
     ClockMode clock = ClockMode::Wall;
-    std::string lcm_url;           // empty: LCM_DEFAULT_URL or LCM's default (ttl=0)
-    bool realtime = false;         // SCHED_FIFO + mlockall (needs privileges; warns if refused)
+    std::string lcm_url;    // empty: LCM_DEFAULT_URL or LCM's default (ttl=0)
+    bool realtime = false;  // SCHED_FIFO + mlockall (needs privileges; warns if refused)
     int realtime_priority = 40;
     double status_period_s = 1.0;  // PROC_STATUS period, in the loop's clock
 };
@@ -44,7 +57,7 @@ template <typename Msg>
 using Validator = std::function<std::string(const Msg&)>;
 
 class Node {
-public:
+  public:
     explicit Node(NodeOptions options);
     ~Node();
     Node(const Node&) = delete;
@@ -82,10 +95,12 @@ public:
     }
     // True once SIGINT/SIGTERM arrived or stop() was called.
     bool stopRequested() const;
-    // Counts a rejected input and prints the first few occurrences of each kind.
-    void reject(const std::string& channel, const std::string& reason);
+    // Counts a rejected input and prints the first few occurrences of each kind (with `detail`,
+    // what and where, when given).
+    void reject(const std::string& channel, const std::string& reason,
+                const std::string& detail = "") noexcept;
 
-private:
+  private:
     struct SubscriptionBase {
         virtual ~SubscriptionBase() = default;
     };
@@ -96,7 +111,11 @@ private:
     void runSim(const std::function<void(int64_t)>& tick);
     void doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us);
     void publishStatus(int64_t now_us);
-    void onSimClock(int64_t utime);
+    void onSimClock(const common::SimClockFilter::Input& clock);
+    // False (counted as <channel>/future) if, in lockstep, utime is later than the simulator's
+    // next step: nothing legitimate is stamped beyond it (the simulator publishes step k's
+    // sensors just before SIM_CLOCK k).
+    bool checkNotFuture(const std::string& channel, int64_t utime);
     void sendSync(int64_t clock_utime);
     // False (counted as <channel>/out_of_order) if utime is older than the last on `stream`.
     bool checkOrder(const std::string& stream, const std::string& channel, int64_t utime);
@@ -113,7 +132,8 @@ private:
     int64_t window_start_us_ = -1;
     std::vector<std::pair<std::string, int64_t>> last_utime_;
     // Lockstep state.
-    int64_t sim_clock_us_ = -1;       // newest SIM_CLOCK seen
+    common::SimClockFilter clock_filter_;
+    int64_t sim_clock_us_ = -1;       // newest SIM_CLOCK accepted
     bool sim_clock_pending_ = false;  // a new clock arrived and has not been acted on
     bool sim_clock_repeat_ = false;   // the simulator re-sent a clock: re-send our SYNC
     int64_t next_due_us_ = -1;
@@ -128,33 +148,45 @@ struct Node::Subscription : Node::SubscriptionBase {
     Validator<Msg> validate;
     lcm::Subscription* sub = nullptr;
 
-    void onMessage(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-        Msg msg;
-        if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
-            node->reject(channel, "undecodable");
-            return;
-        }
-        if (validate) {
-            const std::string why = validate(msg);
-            if (!why.empty()) {
-                node->reject(channel, why);
+    // Called from LCM's C code: nothing may leave it.
+    void onMessage(const lcm::ReceiveBuffer* rbuf, const std::string&) noexcept {
+        try {
+            Msg msg;
+            const auto st = lcmtypes::safeDecode(rbuf->data, rbuf->data_size, msg);
+            if (!st.ok()) {
+                node->reject(channel, st.reason, st.detail);
                 return;
             }
+            if (validate) {
+                const std::string why = validate(msg);
+                if (!why.empty()) {
+                    node->reject(channel, why);
+                    return;
+                }
+            }
+            // The lockstep clock is judged by its own filter (onSimClock), not by its stamp.
+            if constexpr (requires { msg.utime; } && !std::is_same_v<Msg, stride::sim_clock_t>) {
+                if (!node->checkNotFuture(channel, msg.utime)) return;
+                // Time stamps are ordered per sender: on a channel every process writes
+                // (SIM_SYNC, PROC_STATUS) one process's late hello is not out of order against
+                // another's answer.
+                std::string stream = channel;
+                if constexpr (requires { msg.process; }) stream += "/" + msg.process;
+                if (!node->checkOrder(stream, channel, msg.utime)) return;
+            }
+            handler(msg);
+        } catch (const std::exception& e) {
+            node->reject(channel, "exception", e.what());
+        } catch (...) {
+            node->reject(channel, "exception", "unknown exception");
         }
-        if constexpr (requires { msg.utime; }) {
-            // Time stamps are ordered per sender: on a channel every process writes (SIM_SYNC,
-            // PROC_STATUS) one process's late hello is not out of order against another's answer.
-            std::string stream = channel;
-            if constexpr (requires { msg.process; }) stream += "/" + msg.process;
-            if (!node->checkOrder(stream, channel, msg.utime)) return;
-        }
-        handler(msg);
     }
 };
 
 template <typename Msg>
 void Node::subscribe(const std::string& channel, std::function<void(const Msg&)> handler,
                      Validator<Msg> validate) {
+    lcmtypes::checkedFingerprint<Msg>();  // a type missing from the schema fails here
     auto s = std::make_unique<Subscription<Msg>>();
     s->node = this;
     s->channel = channel;

@@ -24,6 +24,10 @@
 //       cwd: DIR
 //       autostart: true               false: only by `stride-launch start NAME`
 //       stop_group_on_exit: false     true: when it exits, stop the group (exit code = its code)
+//       essential: false              true: the group cannot run without it: any exit the
+//                                     launcher did not ask for stops the group, with a message
+//                                     naming it (exit code: its code, 128+signal; 0 stays 0);
+//                                     not respawned (respawn: true with it is an error)
 
 #include <map>
 #include <stdexcept>
@@ -49,6 +53,7 @@ struct ProcessConfig {
     std::string cwd;
     bool autostart = true;
     bool stop_group_on_exit = false;
+    bool essential = false;
     int nice = 0;  // scheduling niceness of the process (-20 .. 19; < 0 needs root)
     // SCHED_FIFO priority (1 .. 99; 0: normal scheduling). Needs root or CAP_SYS_NICE; refused,
     // the process runs with `nice` and a warning in its log.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -63,6 +64,8 @@ struct StructType {
     std::string fullName() const { return package.empty() ? name : package + "." + name; }
 };
 
+class Checker;
+
 class Schema {
   public:
     // Parses every *.lcm file of `dir` (sorted by name) and resolves the types.
@@ -81,12 +84,15 @@ class Schema {
     // By fully qualified name ("stride.imu_t"); a short name is accepted when it is unique.
     const StructType* find(const std::string& name) const;
     const StructType* findByFingerprint(uint64_t fingerprint) const;
+    // The structural check of every type (stride/lcmschema/check.hpp), compiled by resolve().
+    const Checker& checker() const;
 
   private:
     uint64_t computeHash(const StructType& t, std::vector<const StructType*>& parents) const;
     std::vector<StructType> types_;
     std::map<std::string, std::size_t> by_name_;
     std::map<uint64_t, std::size_t> by_fingerprint_;
+    std::shared_ptr<const Checker> checker_;
 };
 
 // lcm-gen's hash of one struct's members (names, primitive type names, dimensions), before the
