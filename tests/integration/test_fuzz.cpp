@@ -18,16 +18,18 @@ TEST(Fuzz, MutatedInputOnEveryChannelWhileWalkingIsCountedWhereItBelongs) {
     // Issue 13: stride-fuzz --mode mutate sends structure-aware mutations of the real messages
     // (string lengths, array sizes, numbers, bit flips, cuts, junk appended, random bodies; the
     // fingerprint kept, stamped with the current simulated time) on every channel a process
-    // reads, 1,500 per simulated second over 22 s of closed-loop walking. Every one of them must
+    // reads, 1,500 per simulated second (and at least 1,000 per wall-clock second) over 20.5 s
+    // of closed-loop walking. Every one of them must
     // be refused by every reader, counted as CHANNEL/<reason> exactly as the fuzzer's own
     // classification says, with no process exit and the robot walking on.
-    const double walk_end_s = 26.0;
-    auto run = runGroupWhile(
-        "fuzz-walk", walkScenario("fuzz-walk", walk_end_s),
-        "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; "
-        "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode mutate --start 4 --end 26 "
-        "--rate 1500 --seed 13 --report $RUN/fuzz.txt",
-        {closedLoop()});
+    const double walk_end_s = 24.5;
+    auto run =
+        runGroupWhile("fuzz-walk", walkScenario("fuzz-walk", walk_end_s),
+                      "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; "
+                      "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode mutate "
+                      "--start 3.5 --end 24 "
+                      "--rate 1500 --min-wall-rate 1000 --seed 13 --report $RUN/fuzz.txt",
+                      {closedLoop()});
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     std::printf("%s", readFile(run.dir + "/during.out").c_str());
     // The fuzzer's report: what it sent, per channel and reason.
@@ -60,6 +62,7 @@ TEST(Fuzz, MutatedInputOnEveryChannelWhileWalkingIsCountedWhereItBelongs) {
         static_cast<long long>(total), sim_s, total / std::max(sim_s, 1e-9), wall_s,
         total / std::max(wall_s, 1e-9));
     EXPECT_GE(sim_s, 20.0);
+    // At least 1,000 per simulated second (the wall-clock rate is printed: no timing asserts).
     EXPECT_GE(static_cast<double>(total), 1000.0 * sim_s);
     // Every channel a process reads was fuzzed, with structural and number mutations.
     for (const auto& [ch, procs] : readers()) {

@@ -191,7 +191,9 @@ TEST(Robustness, ForgedClockMovesNoProcessAndDoesNotEndTheScenario) {
         std::printf("%-16s t=%.3f s  %s\n", p.c_str(), s.utime * 1e-6, countersText(s).c_str());
         // No process jumped: its last report is within the scenario's time.
         EXPECT_LT(s.utime, 11'000'000) << p;
-        EXPECT_EQ(counter(s, "SIM_CLOCK/not_next"), 2) << p;
+        // The next step's number with a far time; a consistent far step; another simulator.
+        EXPECT_EQ(counter(s, "SIM_CLOCK/inconsistent"), 1) << p;
+        EXPECT_EQ(counter(s, "SIM_CLOCK/not_next"), 1) << p;
         EXPECT_EQ(counter(s, "SIM_CLOCK/foreign"), 1) << p;
         EXPECT_EQ(counter(s, "SIM_CLOCK/resync"), 0) << p;
     }
@@ -209,8 +211,9 @@ TEST(Robustness, SimulatorDeathStopsTheGroupNamingIt) {
     // the group with a message naming it instead of waiting for a clock that will not come.
     auto run =
         runGroupWhile("sim-dies", walkScenario("sim-dies", 60.0),
-                      "for i in $(seq 300); do $BIN/stride-launch status --run $RUN 2>/dev/null | "
-                      "grep -q '^scenario *running' && break; sleep 0.1; done; sleep 3; "
+                      "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; "
+                      "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode wait "
+                      "--start 4; "
                       "P=$($BIN/stride-launch status --run $RUN | awk '$1==\"sim\"{print $3}'); "
                       "echo killing $P; T0=$(date +%s%N); kill -9 $P; "
                       "while kill -0 $L 2>/dev/null; do sleep 0.02; done; "
@@ -232,15 +235,15 @@ TEST(Robustness, EveryRespawnedProcessRejoinsWhileWalking) {
     // (its end ends the run) and the simulator is essential: neither is respawned.
     const std::vector<std::string> victims = {"walking_control", "state_estimator", "servo_driver",
                                               "step_planner"};
+    // One kill every 4 s of simulated time from t = 4 s, while walking (2 s .. 24 s).
     std::string during =
-        "for i in $(seq 300); do $BIN/stride-launch status --run $RUN 2>/dev/null | "
-        "grep -q '^scenario *running' && break; sleep 0.1; done; sleep 3; ";
+        "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; ";
+    double t_kill = 4.0;
     for (const auto& v : victims) {
-        during += "P=$($BIN/stride-launch status --run $RUN | awk '$1==\"" + v +
-                  "\"{print $3}'); echo killing " + v +
-                  " $P; kill -9 $P; sleep 0.5; "
-                  "for i in $(seq 100); do $BIN/stride-launch status --run $RUN | grep -q '^" +
-                  v + " *running' && break; sleep 0.1; done; sleep 3; ";
+        during += "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode wait --start " +
+                  std::to_string(t_kill) + "; P=$($BIN/stride-launch status --run $RUN | awk " +
+                  "'$1==\"" + v + "\"{print $3}'); echo killing " + v + " $P; kill -9 $P; ";
+        t_kill += 4.0;
     }
     auto run =
         runGroupWhile("respawn-walk", walkScenario("respawn-walk", 24.0), during, {closedLoop()});

@@ -10,6 +10,8 @@
 //    structural check the processes run (malformed / nan / huge); one that passes (a flip
 //    inside a value) is not sent: a plausible wrong value is not bad input. --report FILE
 //    writes what was sent per channel and reason, for the test to compare with PROC_STATUS.
+//  --mode wait: returns once the simulated time reaches --start (test scripts that act at a
+//    simulated time, whatever the real-time factor).
 //  --mode forge-clock: at simulated time --start, forged lockstep clock messages, once each: a
 //    SIM_CLOCK of the live simulator --jump seconds ahead (the next step number but not its
 //    time; and a consistent one far ahead), one of another session, and for every participant
@@ -279,13 +281,15 @@ class MutateRun {
         lc_.subscribe(".*", &MutateRun::onMessage, this);
     }
 
-    int run(double start_s, double end_s, double rate_per_sim_s, const std::string& report) {
+    int run(double start_s, double end_s, double rate_per_sim_s, double min_wall_rate,
+            const std::string& report) {
         const auto wall0 = std::chrono::steady_clock::now();
         std::chrono::steady_clock::time_point fuzz_wall0{}, fuzz_wall1{};
         int64_t start_us = static_cast<int64_t>(start_s * 1e6);
         const int64_t end_us = static_cast<int64_t>(end_s * 1e6);
         double owed = 0.0;  // messages due and not yet sent
         int64_t last_clock = -1;
+        auto last_wall = wall0;
         std::size_t next_target = 0;
         int kind = 0;
         bool started = false;
@@ -298,10 +302,17 @@ class MutateRun {
                 started = true;
                 fuzz_wall0 = std::chrono::steady_clock::now();
                 last_clock = clock_us_;
+                last_wall = fuzz_wall0;
                 std::fprintf(stderr, "stride-fuzz: mutating from t=%.3f s\n", clock_us_ * 1e-6);
             }
-            owed += rate_per_sim_s * 1e-6 * static_cast<double>(clock_us_ - last_clock);
+            // Per simulated second, and at least min_wall_rate per wall second when the group
+            // runs slower than real time.
+            const auto now = std::chrono::steady_clock::now();
+            owed +=
+                std::max(rate_per_sim_s * 1e-6 * static_cast<double>(clock_us_ - last_clock),
+                         min_wall_rate * std::chrono::duration<double>(now - last_wall).count());
             last_clock = clock_us_;
+            last_wall = now;
             int tries = 0;
             while (owed >= 1.0 && tries < 100000) {
                 ++tries;
@@ -374,6 +385,12 @@ class MutateRun {
     }
 
   public:
+    // wait mode.
+    int waitFor(double start_s) {
+        while (clock_us_ < static_cast<int64_t>(start_s * 1e6)) lc_.handleTimeout(20);
+        return 0;
+    }
+
     // forge-clock mode.
     int forgeClock(double start_s, double jump_s) {
         const auto start_us = static_cast<int64_t>(start_s * 1e6);
@@ -433,13 +450,16 @@ int main(int argc, char** argv) {
     double start_s = 0.0, end_s = 10.0;
     std::string report;
     double jump_s = 30.0;
-    app.add_option("--mode", mode, "junk, mutate or forge-clock")
-        ->check(CLI::IsMember({"junk", "mutate", "forge-clock"}));
+    app.add_option("--mode", mode, "junk, mutate, forge-clock or wait")
+        ->check(CLI::IsMember({"junk", "mutate", "forge-clock", "wait"}));
     app.add_option("--jump", jump_s, "forge-clock: how far ahead the forged time is (s)");
     app.add_option("--duration", duration_s, "junk: wall-clock seconds");
     app.add_option("--rate", rate_hz,
                    "junk: rounds per second (one of each kind per channel per round); mutate: "
                    "mutated messages per simulated second, over all channels");
+    double min_wall_rate = 0.0;
+    app.add_option("--min-wall-rate", min_wall_rate,
+                   "mutate: at least this many per wall-clock second too (slow groups)");
     app.add_option("--start", start_s, "mutate: simulated time to start at (s)");
     app.add_option("--end", end_s, "mutate: simulated time to stop at (s)");
     app.add_option("--report", report, "mutate: write the counts sent to this file");
@@ -455,7 +475,8 @@ int main(int argc, char** argv) {
     try {
         MutateRun run(lc, stride::lcmtypes::schema(), seed);
         if (mode == "forge-clock") return run.forgeClock(start_s, jump_s);
-        return run.run(start_s, end_s, rate_hz, report);
+        if (mode == "wait") return run.waitFor(start_s);
+        return run.run(start_s, end_s, rate_hz, min_wall_rate, report);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "stride-fuzz: %s\n", e.what());
         return 1;

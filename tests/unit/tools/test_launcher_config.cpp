@@ -183,7 +183,7 @@ TEST(LauncherConfig, EssentialProcessesAreNotRespawned) {
     EXPECT_NE(
         error("group: g\nprocesses:\n  - name: sim\n    exec: sleep 1\n    respawn: true\n"
               "    essential: true\n")
-            .find("g.yaml:5: processes[0] (sim).essential: an essential process is not respawned"),
+            .find("g.yaml:6: processes[0] (sim).essential: an essential process is not respawned"),
         std::string::npos);
     // The simulator of the shipped groups is essential.
     for (const char* group : {"sim", "sim-realtime"}) {
