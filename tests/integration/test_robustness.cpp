@@ -198,7 +198,11 @@ TEST(Robustness, ForgedClockMovesNoProcessAndDoesNotEndTheScenario) {
         EXPECT_EQ(counter(s, "SIM_CLOCK/resync"), 0) << p;
     }
     // Each participant's forged answer was refused by the simulator.
-    EXPECT_EQ(counter(status.at("sim"), "SIM_SYNC/not_answer"), 5);
+    int forged_syncs = 0;
+    std::sscanf(during.substr(during.find("SIM_CLOCK, ") + 11).c_str(), "%d", &forged_syncs);
+    EXPECT_EQ(forged_syncs, 5);  // servo_driver, state_estimator, step_planner, walking_control,
+                                 // scenario
+    EXPECT_EQ(counter(status.at("sim"), "SIM_SYNC/not_answer"), forged_syncs);
     // And the processes' PROC_STATUS times never ran ahead of the simulator.
     for (const auto& s : log.decode<stride::proc_status_t>("PROC_STATUS"))
         EXPECT_LT(s.utime, 11'000'000) << s.process;

@@ -394,7 +394,10 @@ class MutateRun {
     // forge-clock mode.
     int forgeClock(double start_s, double jump_s) {
         const auto start_us = static_cast<int64_t>(start_s * 1e6);
-        while (clock_us_ < start_us || syncs_.empty()) lc_.handleTimeout(20);
+        // Listen for 0.1 s of simulated time at least: every participant answers within it.
+        while (clock_us_ < 0) lc_.handleTimeout(20);
+        const int64_t listen_from = clock_us_;
+        while (clock_us_ < start_us || clock_us_ - listen_from < 100000) lc_.handleTimeout(20);
         const int64_t jump_us = static_cast<int64_t>(jump_s * 1e6);
         stride::sim_clock_t c = last_clock_;
         const stride::sim_clock_t live = c;

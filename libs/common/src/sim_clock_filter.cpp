@@ -19,7 +19,9 @@ SimClockFilter::Output SimClockFilter::step(const Input& in) {
     }
     Status status = Status::Foreign;
     if (in.session == cur_.session && in.step_us == cur_.step_us) {
-        if (in.step == cur_.step + 1) {
+        const bool within_gap =
+            in.step > cur_.step && (in.step - cur_.step - 1) * in.step_us <= params_.max_gap_us;
+        if (within_gap) {
             cur_ = in;
             have_candidate_ = false;
             return {Status::Advance};

@@ -45,6 +45,17 @@ TEST(SimClockFilter, ForgedClocksDoNotMoveTime) {
     EXPECT_STREQ(SimClockFilter::reason(Status::NotNext), "not_next");
 }
 
+TEST(SimClockFilter, LostClocksWithinOnePeriodAreAGapNotAForgery) {
+    // A 100 Hz participant: the simulator never runs more than 10 ms ahead of its last answer.
+    SimClockFilter f(SimClockFilterParams{5, 10 * kStepUs});
+    f.step(clockAt(100));
+    EXPECT_EQ(f.step(clockAt(103)).status, Status::Advance);  // 101, 102 lost
+    EXPECT_EQ(f.step(clockAt(113)).status, Status::Advance);  // 10 steps on: one period
+    EXPECT_EQ(f.step(clockAt(125)).status, Status::NotNext);  // more than a period
+    EXPECT_EQ(f.step(clockAt(112)).status, Status::NotNext);  // backwards
+    EXPECT_EQ(f.timeUs(), 113 * kStepUs);
+}
+
 TEST(SimClockFilter, ResyncsToTheLiveStreamAfterAForgedFirstClock) {
     SimClockFilter f(SimClockFilterParams{5});
     EXPECT_EQ(f.step(clockAt(9'000'000, 0x999)).status, Status::Advance);  // forged, first

@@ -1,7 +1,8 @@
 #pragma once
 // Lockstep clock integrity, the process side: a SIM_CLOCK is accepted only as the next step of
-// the simulator the process follows (same session, same step size, step + 1, utime = step x
-// step size) or as a re-send of the current one. Anything else (a forged or corrupted clock, a
+// the simulator the process follows (same session, same step size, step + 1 or at most
+// max_gap_us further when datagrams were lost, utime = step x step size) or as a re-send of the
+// current one. Anything else (a forged or corrupted clock, a
 // second simulator) is refused with a reason and does not move the process's time.
 //
 // The first consistent clock seen is followed. If that was not the live simulator (a forged
@@ -17,6 +18,10 @@ struct SimClockFilterParams {
     // Consecutive steps of another consistent clock stream before it is followed instead. A
     // forged single message never makes a run; a live simulator makes one every step.
     int resync_after_steps = 5;
+    // A forward gap in the followed stream accepted as lost datagrams, us: the simulator never
+    // runs more than one of a participant's periods ahead of its last answer, so a participant
+    // sets its period here (0: only the very next step).
+    int64_t max_gap_us = 0;
 };
 
 class SimClockFilter {
@@ -28,7 +33,7 @@ class SimClockFilter {
         int64_t session = 0;  // the simulator's id for this run (its sender identity)
     };
     enum class Status {
-        Advance,       // the next step: time moved on
+        Advance,       // the next step (or a few on, datagrams lost): time moved on
         Repeat,        // the current step sent again (the simulator waits for an answer)
         Resync,        // now following another stream (time may have moved either way)
         Inconsistent,  // utime != step x step_us, or negative / zero fields: refused

@@ -113,8 +113,8 @@ class Node {
     void publishStatus(int64_t now_us);
     void onSimClock(const common::SimClockFilter::Input& clock);
     // False (counted as <channel>/future) if, in lockstep, utime is later than the simulator's
-    // next step: nothing legitimate is stamped beyond it (the simulator publishes step k's
-    // sensors just before SIM_CLOCK k).
+    // next step (the simulator publishes step k's sensors just before SIM_CLOCK k) plus one
+    // period of this process (clocks it may have lost): nothing legitimate is stamped beyond.
     bool checkNotFuture(const std::string& channel, int64_t utime);
     void sendSync(int64_t clock_utime);
     // False (counted as <channel>/out_of_order) if utime is older than the last on `stream`.
