@@ -24,7 +24,7 @@ usage: run-bench.sh [--kernels-only | --system-only] [--repetitions N] [--filter
 Tools are taken from $STRIDE_BUILD_DIR/bin (default <root>/build/bin); $STRIDE_BIN is searched
 first for stride-bench-report.
 USAGE
-    exit 2
+    exit "${1:-2}"  # --help: 0; a usage error: 2
 }
 
 kernels=1 system=1 reps=5 filter="" rt_s=15 out=""
@@ -36,7 +36,7 @@ while [[ $# -gt 0 ]]; do
         --filter) [[ $# -ge 2 ]] || usage; filter="$2"; shift 2 ;;
         --rt-duration) [[ $# -ge 2 && "$2" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage; rt_s="$2"; shift 2 ;;
         --out) [[ $# -ge 2 ]] || usage; out="$2"; shift 2 ;;
-        -h|--help) usage ;;
+        -h|--help) usage 0 ;;
         *) echo "$prog: unknown argument '$1'" >&2; usage ;;
     esac
 done

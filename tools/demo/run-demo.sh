@@ -22,7 +22,7 @@ usage: run-demo.sh [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST]
 Tools are taken from $STRIDE_BUILD_DIR/bin (default <root>/build/bin); $STRIDE_BIN is searched
 first for stride-logexport and stride-truth-csv.
 USAGE
-    exit 2
+    exit "${1:-2}"  # --help: 0; a usage error: 2
 }
 
 out="" scenario="" duration=""
@@ -33,7 +33,7 @@ while [[ $# -gt 0 ]]; do
         --scenario) [[ $# -ge 2 ]] || usage; scenario="$2"; shift 2 ;;
         --duration) [[ $# -ge 2 && "$2" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage; duration="$2"; shift 2 ;;
         --overlay) [[ $# -ge 2 ]] || usage; overlay="$2"; shift 2 ;;
-        -h|--help) usage ;;
+        -h|--help) usage 0 ;;
         *) echo "$prog: unknown argument '$1'" >&2; usage ;;
     esac
 done

@@ -14,7 +14,7 @@ prog="stride-plot"
 
 usage() {
     echo "usage: stride-plot.sh RUN_DIR|LOG [--out DIR] [--keep-csv]" >&2
-    exit 2
+    exit "${1:-2}"  # --help: 0; a usage error: 2
 }
 
 src="" out="" keep_csv=0
@@ -22,7 +22,7 @@ while [[ $# -gt 0 ]]; do
     case "$1" in
         --out) [[ $# -ge 2 ]] || usage; out="$2"; shift 2 ;;
         --keep-csv) keep_csv=1; shift ;;
-        -h|--help) usage ;;
+        -h|--help) usage 0 ;;
         -*) echo "$prog: unknown option '$1'" >&2; usage ;;
         *) [[ -z "$src" ]] || usage; src="$1"; shift ;;
     esac
