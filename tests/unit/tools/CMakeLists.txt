@@ -78,3 +78,12 @@ if(Java_FOUND)
                    $<TARGET_FILE:stride-logexport>)
   set_tests_properties(lcmspy.ScriptAndTypesJar PROPERTIES TIMEOUT 120 LABELS unit)
 endif()
+
+# The docs name only what exists: every command README.md, tools/*/README.md and docs/*.md name
+# runs with --help (exit 0, no file written), every row of docs/architecture.md's process table is
+# a built binary with channels its source subscribes/publishes and an LCM type, every published
+# channel is in the table; the checker itself on fixtures with known mistakes.
+add_test(NAME docs.CommandsAndArchitectureTable
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs.sh ${STRIDE_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:stride-launch>)
+set_tests_properties(docs.CommandsAndArchitectureTable PROPERTIES TIMEOUT 120 LABELS unit)
