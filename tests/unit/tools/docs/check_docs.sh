@@ -13,6 +13,7 @@
 # Scripts whose --help starts a JVM are only checked to exist (STRIDE_DOCS_NO_RUN, a regex; their
 # --help is run by lcmspy.ScriptAndTypesJar).
 set -euo pipefail
+export LC_ALL=C  # sort order
 
 # `tools/stride A\|B` (a Markdown table cell) names A and B; `build/bin/X SUB` a subcommand SUB.
 commands() {
@@ -75,11 +76,12 @@ fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 # Runs a named command with --help in the empty folder $work (its runs/ there too) and checks the
-# exit code, that it printed something and that it wrote nothing.
+# exit code, that it printed something and that it wrote nothing. Its output: $help_out.
 run_help() {
     local what=$1; shift
     local out rc=0
     out=$(cd "$work" && STRIDE_RUNS_DIR="$work/runs" timeout 20 "$@" --help 2>&1) || rc=$?
+    help_out=$out
     local wrote=("$work"/* "$work"/.[!.]*)
     if ((rc != 0)); then
         fail "'$what --help' exits $rc: ${out:0:300}"
@@ -108,7 +110,10 @@ check() {
             build/bin/*)
                 local exe=$bin/${cmd#build/bin/}
                 if [[ ! -x $exe ]]; then fail "'$cmd' is not in $bin"; continue; fi
-                run_help "$cmd${sub:+ $sub}" "$exe" ${sub:+"$sub"} ;;
+                run_help "$cmd${sub:+ $sub}" "$exe" ${sub:+"$sub"}
+                # A program's --help after an unknown subcommand is its own: not "PROGRAM SUB".
+                [[ -z $sub || $help_out == *"${cmd##*/} $sub"* ]] ||
+                    fail "'$cmd $sub': no such subcommand (its --help does not say '${cmd##*/} $sub')" ;;
             tools/*)
                 local f=$root/$cmd
                 if [[ ! -e $f ]]; then fail "'$cmd' does not exist"

@@ -4,6 +4,7 @@
 # docs/*.md and docs/architecture.md's process table against this build and tree.
 #   test_docs.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
+export LC_ALL=C  # sort order
 src=$1
 bin=$2
 here=$src/tests/unit/tools/docs
@@ -13,8 +14,8 @@ check=$here/check_docs.sh
 export STRIDE_DOCS_NO_RUN='lcm-spy\.sh$|lcm-logplayer-gui\.sh$'
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-expect_eq() {  # what expected got
-    [[ $2 == "$3" ]] || fail "$1:"$'\n'"--- expected"$'\n'"$2"$'\n'"--- got"$'\n'"$3"
+expect_eq() {  # what got expected
+    [[ $2 == "$3" ]] || fail "$1:"$'\n'"--- expected"$'\n'"$3"$'\n'"--- got"$'\n'"$2"
 }
 # The lines of a check's output that name a problem, without the free text after the name.
 problems() { grep '^FAIL' | sed -E "s/^(FAIL: '[^']*').*/\1/; s/, but no .*//" | sort || true; }
@@ -58,7 +59,7 @@ done
 out=$("$check" check "$src" "$bin" "$src/docs/architecture.md" "$fx/README.md") &&
     fail "check passes a README with wrong commands: $out"
 expect_eq "problems of fixtures/README.md" "$(problems <<<"$out")" "\
-FAIL: 'build/bin/stride-launch nosuchsub --help'
+FAIL: 'build/bin/stride-launch nosuchsub'
 FAIL: 'build/bin/stride-nosuch'
 FAIL: 'tools/nowhere/missing.sh'
 FAIL: 'tools/stride nosuchcmd --help'"
@@ -67,10 +68,10 @@ FAIL: 'tools/stride nosuchcmd --help'"
 out=$("$check" check "$fx/tree" "$bin" "$fx/README-scripts.md" "$fx/README-scripts.md") &&
     fail "check passes misbehaving --help: $out"
 expect_eq "problems of fixtures/README-scripts.md" "$(problems <<<"$out")" "\
-FAIL: $fx/README-scripts.md: no table under '## Processes and channels'
 FAIL: 'tools/fake/fails.sh --help'
 FAIL: 'tools/fake/silent.sh --help'
-FAIL: 'tools/fake/writes-file.sh --help'"
+FAIL: 'tools/fake/writes-file.sh --help'
+FAIL: $fx/README-scripts.md: no table under '## Processes and channels'"
 
 # --- a table with wrong rows: wrong binary, channels nobody reads or writes, missing types; and
 # the channels the code publishes that it leaves out (STEP_PLAN among them; not those it lists).
