@@ -377,9 +377,10 @@ int main(int argc, char** argv) {
             } else if (a.rfind("--run=", 0) == 0) {
                 run_flag = a.substr(6);
             } else if (a == "-h" || a == "--help") {
-                std::cout << "usage: stride-launch nsexec [-r RUNDIR] [--] CMD [ARGS...]\n"
-                             "  run CMD as a tool of a running group: its network namespace and LCM URL\n"
-                             "  (RUNDIR, else the newest running group in $STRIDE_RUNS_DIR)\n";
+                std::cout
+                    << "usage: stride-launch nsexec [-r RUNDIR] [--] CMD [ARGS...]\n"
+                       "  run CMD as a tool of a running group: its network namespace and LCM URL\n"
+                       "  (RUNDIR, else the newest running group in $STRIDE_RUNS_DIR)\n";
                 return 0;
             } else if (a == "--") {
                 ++i;
