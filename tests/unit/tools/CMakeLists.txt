@@ -1,4 +1,5 @@
-# Tests of the user-facing tools (tools/lcmschema, spy, logexport, launcher, lcmspy, netns).
+# Tests of the user-facing tools (tools/lcmschema, spy, logexport, launcher, lcmspy, netns) and of the
+# docs that name them (docs/test_docs.sh).
 # Tests that use the network run each test case inside a fresh private network namespace
 # (tools/netns/stride-netns): loopback multicast only, nothing reaches an external interface.
 set(_netns ${STRIDE_SOURCE_DIR}/tools/netns/stride-netns)
