@@ -1,4 +1,5 @@
-# Tests of the user-facing tools (tools/lcmschema, spy, logexport, launcher, lcmspy, netns).
+# Tests of the user-facing tools (tools/lcmschema, spy, logexport, launcher, lcmspy, netns) and of the
+# docs that name them (docs/test_docs.sh).
 # Tests that use the network run each test case inside a fresh private network namespace
 # (tools/netns/stride-netns): loopback multicast only, nothing reaches an external interface.
 set(_netns ${STRIDE_SOURCE_DIR}/tools/netns/stride-netns)
@@ -86,3 +87,11 @@ target_include_directories(test_lcmcheck SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_D
 target_compile_definitions(test_lcmcheck PRIVATE
   STRIDE_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm"
   STRIDE_LCM_SCHEMA_DIR="${STRIDE_LCM_SCHEMA_DIR}")
+# The docs name only what exists: every command README.md, tools/*/README.md and docs/*.md name
+# runs with --help (exit 0, no file written), every row of docs/architecture.md's process table is
+# a built binary with channels its source subscribes/publishes and an LCM type, every published
+# channel is in the table; the checker itself on fixtures with known mistakes.
+add_test(NAME docs.CommandsAndArchitectureTable
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs.sh ${STRIDE_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:stride-launch>)
+set_tests_properties(docs.CommandsAndArchitectureTable PROPERTIES TIMEOUT 120 LABELS unit)
