@@ -1,2 +1,2 @@
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-stride_add_gtest(NAME test_model SOURCES ${_tests} DEPS stride_model PkgConfig::BULLET)
+stride_add_gtest(NAME test_model SOURCES ${_tests} DEPS stride_model stride_common PkgConfig::BULLET)
