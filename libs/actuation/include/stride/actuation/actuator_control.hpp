@@ -12,14 +12,14 @@
 namespace stride::actuation {
 
 struct ActuatorParams {
-    double a0_rad_per_nm_v = 0.0;      // 1 / K_c: torque term (includes the motor constant)
-    double a1_rad_s_per_rad_v = 0.0;   // viscous friction term
-    double a2_rad_v = 0.0;             // Coulomb friction term
-    double a3_rad_v = 0.0;             // static (Stribeck) friction term
+    double a0_rad_per_nm_v = 0.0;     // 1 / K_c: torque term (includes the motor constant)
+    double a1_rad_s_per_rad_v = 0.0;  // viscous friction term
+    double a2_rad_v = 0.0;            // Coulomb friction term
+    double a3_rad_v = 0.0;            // static (Stribeck) friction term
     double stribeck_velocity_rad_s = 0.1;
-    double full_p_gain = 32.0;         // K_p at compliance 1 (servo firmware units)
-    double min_p_gain = 2.0;           // never command a gain below this (servo goes limp)
-    double max_offset_rad = 0.5;       // bound on the feed-forward offset |q_d - q|
+    double full_p_gain = 32.0;    // K_p at compliance 1 (servo firmware units)
+    double min_p_gain = 2.0;      // never command a gain below this (servo goes limp)
+    double max_offset_rad = 0.5;  // bound on the feed-forward offset |q_d - q|
 };
 
 struct JointSetpoint {
@@ -27,6 +27,10 @@ struct JointSetpoint {
     double velocity_rad_s = 0.0;
     double feedforward_torque_nm = 0.0;
     double compliance = 1.0;  // effort in [0, 1]: fraction of the full P gain
+    // Torque robots (CommandMode::kTorque, torque_command.hpp): joint PD about position_rad /
+    // velocity_rad_s on top of feedforward_torque_nm. kDamping: damping only.
+    double stiffness_nm_rad = 0.0;
+    double damping_nm_s_rad = 0.0;
 };
 
 struct ServoSetpoint {
