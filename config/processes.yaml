@@ -13,12 +13,19 @@ sim:
   contact:                       # ground contact (Bullet multiplies ground and link coefficients;
     ground_friction: 1.0         # the links' are 1.0)
     restitution: 0.0
+    ground_model: rigid          # rigid | soft at start-up; a scenario's ground event switches it
+    soft:                        # compliant ground (steering paper §6.3), per contact point:
+      stiffness_n_m: 4.0e4       # normal force = k * penetration + c * its rate
+      damping_n_s_m: 800.0
 
 servo_driver:
   rate_hz: 1000
   command_timeout_s: 0.1
   safe_compliance: 0.8
   max_step_rad: 0.35
+  torque:                        # torque robots (robot.yaml servo.control_mode: torque): JOINT_CMD
+    max_stiffness_nm_rad: 1.0e4  # joint PD gains beyond these are rejected ("range")
+    max_damping_nm_s_rad: 1.0e3
   actuator:                      # the driver's estimate of the servo model, eq. (3); the simulator
                                  # has its own truth (config/robots/kid/robot.yaml servo:). Leg servos
                                  # (MX-106 class), the joints that carry the robot:
@@ -66,6 +73,8 @@ state_estimator:
     max_acc_std_m_s2: 0.3        # per axis; MEMS accelerometer noise at 1 kHz is ~0.13
     min_rest_duration_s: 1.0
     apply_after_averaged_s: 1.0  # rest averaged before the estimator takes the bias
+  stance_frame:                  # EST_STATE joint state, stance-foot frame, odometry and theta (eq. 8
+    enabled: true                # of the steering paper) for torque controllers (StanceFrame)
   kinematics:
     com_height_m: 0.0            # z0 of omega0 = sqrt(g / z0); 0: CoM height of the halt pose
     support_hysteresis_m: 0.005

@@ -3,11 +3,15 @@
 // lockstep it is a participant like any process, so events land on the same simulated instant
 // in every run.
 //
-// Scenario file: name, duration_s, events (a list of {t: s, <kind>: {...}}), and optionally
+// Scenario file: name, duration_s, events (a list of {t: s, <kind>: {...}}; kinds: walk, stop,
+// push, terrain, ground {model: rigid|soft}, estop {stop: bool}, imu_errors, trunk_hold,
+// trunk_move, calibrate, nav),
+// and optionally
 // end_after_fall_s: end the run that long after SIM_TRUTH first says the robot fell (an on/off
 // test needs the fall, not the minutes of a robot lying on the floor).
 
 #include <stride/calib_cmd_t.hpp>
+#include <stride/estop_t.hpp>
 #include <stride/nav_goal_t.hpp>
 #include <stride/sim_control_t.hpp>
 #include <stride/sim_truth_t.hpp>
@@ -29,6 +33,7 @@ struct Event {
     sim_control_t sim{};
     calib_cmd_t calib{};
     nav_goal_t nav{};
+    estop_t estop{};
 };
 
 void copy3(const std::vector<double>& v, double* out) {
@@ -72,6 +77,25 @@ Event parseEvent(const common::Config& c) {
         e.sim.step_height_m = p.getInRange("step_height_m", 0.0, -0.2, 0.2);
         e.sim.step_x_m = p.getInRange("step_x_m", 0.0, -100.0, 100.0);
         e.sim.slope_rad = p.getInRange("slope_rad", 0.0, -0.5, 0.5);
+    }
+    if (c.has("ground")) {
+        // The simulator's ground contact model from here on (steering paper §6.2 rigid, §6.3
+        // soft; the soft ground's stiffness and damping are sim.contact.soft).
+        ++kinds;
+        auto p = c.section("ground");
+        e.kind = "sim";
+        e.sim.command = sim_control_t::GROUND;
+        const auto m = p.get<std::string>("model");
+        if (m != "rigid" && m != "soft") p.fail("model", "must be 'rigid' or 'soft'");
+        e.sim.ground_model = m == "soft" ? sim_control_t::GROUND_SOFT : sim_control_t::GROUND_RIGID;
+    }
+    if (c.has("estop")) {
+        // ESTOP: servo_driver's safe state (position servos hold, torque drives damp) until a
+        // release ({stop: false}).
+        ++kinds;
+        auto p = c.section("estop");
+        e.kind = "estop";
+        e.estop.stop = p.get<bool>("stop", true);
     }
     if (c.has("imu_errors")) {
         ++kinds;
@@ -147,8 +171,8 @@ Event parseEvent(const common::Config& c) {
     }
     if (kinds != 1) {
         c.fail("t",
-               "each event needs exactly one of walk, stop, push, terrain, imu_errors, "
-               "trunk_hold, trunk_move, calibrate, nav");
+               "each event needs exactly one of walk, stop, push, terrain, ground, estop, "
+               "imu_errors, trunk_hold, trunk_move, calibrate, nav");
     }
     return e;
 }
@@ -223,6 +247,10 @@ int main(int argc, char** argv) {
                 } else if (e.kind == "nav") {
                     e.nav.utime = now;
                     n.publish("NAV_GOAL", e.nav);
+                } else if (e.kind == "estop") {
+                    e.estop.utime = now;
+                    e.estop.source = "scenario:" + scenario_name;
+                    n.publish("ESTOP", e.estop);
                 }
             }
             walk.utime = now;

@@ -65,9 +65,18 @@ class SimAdapter {
         n.subscribe<servo_cmd_t>(
             "SERVO_CMD", [this](const servo_cmd_t& m) { onServoCmd(m); },
             [](const servo_cmd_t& m) -> std::string {
-                if (!node::allFinite(m.position_rad) || !node::allFinite(m.p_gain)) return "nan";
+                if (!node::allFinite(m.position_rad) || !node::allFinite(m.p_gain) ||
+                    !node::allFinite(m.torque_nm) || !node::allFinite(m.damping_nm_s_rad))
+                    return "nan";
                 for (double g : m.p_gain) {
                     if (g < 0.0 || g > 254.0) return "range";
+                }
+                for (int8_t mode : m.mode) {
+                    if (mode < servo_cmd_t::MODE_POSITION || mode > servo_cmd_t::MODE_DAMPING)
+                        return "mode";
+                }
+                for (double d : m.damping_nm_s_rad) {
+                    if (d < 0.0) return "range";
                 }
                 return "";
             });
@@ -82,6 +91,10 @@ class SimAdapter {
                     !node::allFinite(m.hold_rpy_rad, 3))
                     return "nan";
                 if (m.duration_s < 0.0 || m.duration_s > 60.0) return "range";
+                if (m.command == sim_control_t::GROUND &&
+                    m.ground_model != sim_control_t::GROUND_RIGID &&
+                    m.ground_model != sim_control_t::GROUND_SOFT)
+                    return "range";
                 return "";
             });
         n.subscribe<sim_sync_t>("SIM_SYNC", [this](const sim_sync_t& m) {
@@ -227,6 +240,17 @@ class SimAdapter {
         m.imu_temperature_c = t.imu_temperature_c;
         m.fallen = t.fallen;
         m.ground_height_m = t.ground_height_m;
+        for (int f = 0; f < 2; ++f) {
+            for (int c = 0; c < 4; ++c) m.foot_corner_height_m[f][c] = t.feet[f].corner_height_m[c];
+            m.foot_contact_points[f] = static_cast<int8_t>(std::min(t.feet[f].contact_points, 127));
+        }
+        m.ground_model = world_.groundModel() == sim::GroundModel::kSoft
+                             ? sim_control_t::GROUND_SOFT
+                             : sim_control_t::GROUND_RIGID;
+        m.num_joints = static_cast<int32_t>(t.joint_pos_rad.size());
+        m.joint_name = world_.jointNames();
+        m.joint_pos_rad = t.joint_pos_rad;
+        m.joint_vel_rad_s = t.joint_vel_rad_s;
         node_.publish("SIM_TRUTH", m);
     }
 
@@ -260,7 +284,14 @@ class SimAdapter {
             } catch (const std::exception&) {
                 return node_.reject("SERVO_CMD", "unknown_joint");
             }
-            cmds[j] = {m.position_rad[k], m.p_gain[k], m.torque_enabled != 0};
+            cmds[j].position_rad = m.position_rad[k];
+            cmds[j].p_gain = m.p_gain[k];
+            cmds[j].torque_enabled = m.torque_enabled != 0;
+            cmds[j].mode = m.mode[k] == servo_cmd_t::MODE_TORQUE    ? sim::ServoMode::kTorque
+                           : m.mode[k] == servo_cmd_t::MODE_DAMPING ? sim::ServoMode::kDamping
+                                                                    : sim::ServoMode::kPosition;
+            cmds[j].torque_nm = m.torque_nm[k];
+            cmds[j].damping_nm_s_rad = m.damping_nm_s_rad[k];
             seen[j] = true;
         }
         for (bool s : seen) {
@@ -289,6 +320,13 @@ class SimAdapter {
                     break;
                 case sim_control_t::TERRAIN:
                     world_.setTerrain(m.step_height_m, m.step_x_m, m.slope_rad);
+                    break;
+                case sim_control_t::GROUND:
+                    world_.setGroundModel(m.ground_model == sim_control_t::GROUND_SOFT
+                                              ? sim::GroundModel::kSoft
+                                              : sim::GroundModel::kRigid);
+                    std::fprintf(stderr, "sim: ground contact model %s at t=%.3f s\n",
+                                 sim::toString(world_.groundModel()), world_.time_s());
                     break;
                 case sim_control_t::IMU_ERRORS:
                     world_.imuModel().setGyroBias(v3(m.gyro_bias_rad_s));
@@ -385,6 +423,18 @@ int main(int argc, char** argv) {
             contact.getInRange("ground_friction", wp.contact.ground_friction, 0.0, 10.0);
         wp.contact.restitution =
             contact.getInRange("restitution", wp.contact.restitution, 0.0, 1.0);
+        // Ground model at start-up (a scenario's ground event switches it) and the soft ground's
+        // spring-damper per contact point (steering paper §6.3).
+        const auto ground = contact.get<std::string>("ground_model", "rigid");
+        if (ground != "rigid" && ground != "soft")
+            contact.fail("ground_model", "must be 'rigid' or 'soft'");
+        wp.contact.ground_model =
+            ground == "soft" ? sim::GroundModel::kSoft : sim::GroundModel::kRigid;
+        auto soft = contact.optionalSection("soft");
+        wp.contact.soft_stiffness_n_m =
+            soft.getInRange("stiffness_n_m", wp.contact.soft_stiffness_n_m, 1e2, 1e8);
+        wp.contact.soft_damping_n_s_m =
+            soft.getInRange("damping_n_s_m", wp.contact.soft_damping_n_s_m, 0.0, 1e6);
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
 

@@ -38,6 +38,7 @@
 #include "stride/estimation/imu_offset_calibration.hpp"
 #include "stride/estimation/kinematic_acceleration.hpp"
 #include "stride/estimation/kinematic_state.hpp"
+#include "stride/estimation/stance_frame.hpp"
 #include "stride/math/fused_angles.hpp"
 #include "stride/model/robot_model.hpp"
 #include "stride/node/options.hpp"
@@ -227,6 +228,7 @@ int main(int argc, char** argv) {
         const bool compensate_only_walking = ac.get<bool>("only_while_walking", true);
         const int64_t gait_state_timeout_us =
             static_cast<int64_t>(1e6 * ac.getInRange("gait_state_timeout_s", 0.2, 0.001, 10.0));
+        const bool stance_enabled = cfg.optionalSection("stance_frame").get<bool>("enabled", true);
         std::string calib_path = cfg.get<std::string>("calibration_file", "");
         auto robot = node::loadRobotInfo(args.robot_dir);
         if (calib_path.empty()) calib_path = robot.dir + "/calibration.yaml";
@@ -250,6 +252,11 @@ int main(int argc, char** argv) {
             robot.halt_positions_rad.data(),
             static_cast<Eigen::Index>(robot.halt_positions_rad.size()));
         estimation::KinematicState kinematics(model, kin_params, halt);
+        estimation::StanceFrameParams stance_params;
+        stance_params.trunk_link =
+            robot_yaml.section("robot").get<std::string>("trunk_link", "trunk");
+        stance_params.sole_below_ankle_m = kin_params.sole_below_ankle_m;
+        estimation::StanceFrame stance_frame(model, stance_params);
 
         Calibration calib = loadCalibration(calib_path, nominal_offset);
         estimation::GyroScaleModel scale_model(calib.scale);
@@ -276,6 +283,7 @@ int main(int argc, char** argv) {
         n.subscribe<imu_t>(
             "IMU", [&](const imu_t& m) { imu_queue.push_back(m); }, checkImu);
         Eigen::VectorXd q = halt;
+        Eigen::VectorXd qd = Eigen::VectorXd::Zero(halt.size());
         bool have_joints = false;
         // Joint states are applied by their utime, not by arrival: a tick uses the newest one
         // stamped before it. servo_driver publishes the state of the same instant in answer to
@@ -293,7 +301,9 @@ int main(int argc, char** argv) {
                 const auto& m = joint_queue[used];
                 const auto idx = node::mapJoints(robot, m.name);
                 for (std::size_t k = 0; k < idx.size(); ++k) {
-                    if (idx[k] >= 0) q[idx[k]] = m.position_rad[k];
+                    if (idx[k] < 0) continue;
+                    q[idx[k]] = m.position_rad[k];
+                    qd[idx[k]] = m.velocity_rad_s[k];
                 }
                 have_joints = true;
             }
@@ -477,6 +487,28 @@ int main(int argc, char** argv) {
                 est.support_foot = k.support_foot == estimation::Foot::kLeft ? 0 : 1;
                 est.contact_left = k.contact_left;
                 est.contact_right = k.contact_right;
+                // Joint state: only once measured (no joints before the first JOINT_STATE).
+                est.num_joints = static_cast<int32_t>(robot.joint_names.size());
+                est.joint_name = robot.joint_names;
+                est.joint_pos_rad.assign(q.data(), q.data() + q.size());
+                est.joint_vel_rad_s.assign(qd.data(), qd.data() + qd.size());
+                if (stance_enabled) {
+                    estimation::StanceFrameInput si;
+                    si.q = q;
+                    si.qd = qd;
+                    si.odom_from_trunk = qt;
+                    si.stance = k.support_foot;
+                    const auto& s = stance_frame.update(si);
+                    put3(s.stance_pos_odom_m, est.stance_foot_pos_m);
+                    putQ(s.stance_quat_odom, est.stance_foot_quat_wxyz);
+                    put3(s.base_pos_stance_m, est.base_pos_stance_m);
+                    putQ(s.base_quat_stance, est.base_quat_stance_wxyz);
+                    put3(s.base_vel_stance_m_s, est.base_vel_stance_m_s);
+                    put3(s.base_ang_vel_stance_rad_s, est.base_ang_vel_stance_rad_s);
+                    est.theta_rad = s.theta_rad;
+                    est.theta_rate_rad_s = s.theta_rate_rad_s;
+                    est.support_switches = s.support_switches;
+                }
             }
             est.omega0_rad_s = kinematics.omega0();
             est.estimator_converged = attitude.converged();

@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "feedback_config.hpp"
+#include "pd_gravity.hpp"
 #include "stride/gait/cpg.hpp"
 #include "stride/gait/feedback_pipeline.hpp"
 #include "stride/model/feed_forward_torques.hpp"
@@ -160,9 +161,9 @@ int main(int argc, char** argv) {
         auto opts = node::nodeOptions(name, args, cfg);
         auto robot = node::loadRobotInfo(args.robot_dir);
         const std::string controller = cfg.get<std::string>("controller", "cpg");
-        if (controller != "cpg" && controller != "halt")
+        if (controller != "cpg" && controller != "halt" && controller != "pd_gravity")
             throw common::ConfigError("walking_control.controller: unknown controller '" +
-                                      controller + "' (cpg, halt)");
+                                      controller + "' (cpg, halt, pd_gravity)");
         const bool use_feedforward = cfg.get<bool>("use_feedforward", true);
         const bool ff_torques = cfg.get<bool>("feedforward_torques", true);
         const double startup_blend_s = cfg.getInRange("startup_blend_s", 1.0, 0.0, 10.0);
@@ -176,8 +177,13 @@ int main(int argc, char** argv) {
         const auto spc = cfg.optionalSection("step_plan");
         const bool step_plan_enabled = spc.get<bool>("enabled", false);
         planning::StepPlanFollower step_follower(stepPlanParams(spc, cpg_params, map));
+        const auto pd_gravity =
+            walking_control::pdGravitySettings(cfg.optionalSection("pd_gravity"));
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
+        // Torque-controlled robots (the adult biped): the PD + gravity hold (pd_gravity.hpp).
+        if (controller == "pd_gravity")
+            return walking_control::runPdGravity(opts, robot, pd_gravity);
 
         const auto model = model::RobotModel::fromUrdfFile(robot.urdf_path, model::kidJointOrder());
         model::LegKinematicsParams lp;
@@ -242,6 +248,9 @@ int main(int argc, char** argv) {
         cmd.support_coeff_left = 0.5;
         cmd.support_coeff_right = 0.5;
         cmd.use_feedforward = use_feedforward;
+        cmd.mode = joint_cmd_t::MODE_POSITION;
+        cmd.stiffness_nm_rad.assign(nj, 0.0);
+        cmd.damping_nm_s_rad.assign(nj, 0.0);
 
         Eigen::VectorXd q0(nj);
         for (int i = 0; i < nj; ++i) q0[i] = robot.halt_positions_rad[i];

@@ -34,6 +34,10 @@ std::vector<ServoCommand> RobotConfig::haltCommands() const {
         out[j].position_rad = halt_positions_rad[j];
         out[j].p_gain = halt_p_gains[j];
         out[j].torque_enabled = true;
+        if (control_mode == ServoMode::kTorque) {
+            out[j].mode = ServoMode::kDamping;
+            out[j].damping_nm_s_rad = safe_damping_nm_s_rad[j];
+        }
     }
     return out;
 }
@@ -65,6 +69,12 @@ RobotConfig loadRobotConfig(const std::string& robot_yaml_path) {
     }
 
     const Config servo = cfg.section("servo");
+    const auto mode = servo.get<std::string>("control_mode", "position");
+    if (mode != "position" && mode != "torque")
+        servo.fail("control_mode", "must be 'position' or 'torque'");
+    rc.control_mode = mode == "torque" ? ServoMode::kTorque : ServoMode::kPosition;
+    const bool torque = rc.control_mode == ServoMode::kTorque;
+    if (torque) rc.safe_damping_nm_s_rad.assign(rc.joint_names.size(), 0.0);
     rc.battery_voltage_v = servo.getInRange("battery_voltage_v", 0.0, 100.0);
     rc.full_p_gain = servo.getInRange("full_p_gain", 32.0, 0.0, 1000.0);
     const double ambient = servo.getInRange("ambient_temperature_c", 25.0, -50.0, 100.0);
@@ -90,11 +100,13 @@ RobotConfig loadRobotConfig(const std::string& robot_yaml_path) {
         p.thermal_time_constant_s =
             g.getInRange("thermal_time_constant_s", p.thermal_time_constant_s, 1e-3, 1e6);
         p.ambient_temperature_c = ambient;
+        const double damping = torque ? g.getInRange("safe_damping_nm_s_rad", 0.0, 1e4) : 0.0;
         for (const auto& j : g.get<std::vector<std::string>>("joints")) {
             auto it = index.find(j);
             if (it == index.end()) g.fail("joints", "'" + j + "' is not listed in 'joints'");
             if (assigned[it->second]) g.fail("joints", "'" + j + "' is in more than one group");
             rc.servos[it->second] = p;
+            if (torque) rc.safe_damping_nm_s_rad[it->second] = damping;
             assigned[it->second] = true;
         }
     }

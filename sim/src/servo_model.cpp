@@ -92,7 +92,16 @@ ServoEffort ServoModel::evaluate(const ServoParams& p, const ServoCommand& cmd, 
     // At rest the full breakaway (static) friction is available to hold the joint.
     double resist = p.viscous_friction_nm_s_rad * std::abs(qd_rad_s) +
                     p.coulomb_friction_nm * (1.0 - beta) + p.static_friction_nm * beta;
-    if (cmd.torque_enabled) {
+    if (cmd.torque_enabled && cmd.mode == ServoMode::kTorque) {
+        // Current-controlled drive: the commanded torque up to the stall torque; the current loop
+        // compensates the back-EMF, so only the gearbox friction opposes the motion.
+        const double tau_max = maxTorque(p, battery_voltage_v);
+        e.motor_torque_nm = std::clamp(cmd.torque_nm, -tau_max, tau_max);
+    } else if (cmd.torque_enabled && cmd.mode == ServoMode::kDamping) {
+        // Damping mode: a viscous torque, applied like the friction (it can stop the joint, never
+        // reverse it), so any damping is stable at the physics step.
+        resist += cmd.damping_nm_s_rad * std::abs(qd_rad_s);
+    } else if (cmd.torque_enabled) {
         const double tau_max = maxTorque(p, battery_voltage_v);
         // eq. (1), saturated by the driver at full duty.
         const double stiffness = std::min(

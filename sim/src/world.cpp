@@ -21,6 +21,10 @@
 
 namespace stride::sim {
 
+const char* toString(GroundModel m) {
+    return m == GroundModel::kSoft ? "soft" : "rigid";
+}
+
 namespace {
 
 btVector3 toBt(const Eigen::Vector3d& v) {
@@ -159,6 +163,9 @@ struct World::Impl {
     std::array<int, 2> foot_body{0, 0};
     std::array<Eigen::Isometry3d, 2> foot_in_body{Eigen::Isometry3d::Identity(),
                                                   Eigen::Isometry3d::Identity()};
+    // Bottom corners of each foot's collision box in the foot body's URDF frame (FootTruth).
+    std::array<std::array<Eigen::Vector3d, 4>, 2> foot_corners_in_body{};
+    GroundModel ground_model = GroundModel::kRigid;
     TerrainParams terrain;
     std::unique_ptr<Scene> scene;
     std::vector<Push> pushes;
@@ -253,10 +260,37 @@ struct World::Impl {
                 frameOf(params.foot_links[static_cast<std::size_t>(f)], "WorldParams::foot_links");
             foot_body[static_cast<std::size_t>(f)] = ff.body;
             foot_in_body[static_cast<std::size_t>(f)] = ff.body_to_frame;
+            footCorners(f);
         }
+        const ContactParams& cp = params.contact;
+        if (!(cp.soft_stiffness_n_m > 0.0) || !std::isfinite(cp.soft_stiffness_n_m) ||
+            !(cp.soft_damping_n_s_m >= 0.0) || !std::isfinite(cp.soft_damping_n_s_m)) {
+            fail("ContactParams::soft_stiffness_n_m must be > 0 and soft_damping_n_s_m >= 0",
+                 "use e.g. 4e4 N/m and 800 N s/m per contact point");
+        }
+        ground_model = cp.ground_model;
         for (const auto& b : desc.bodies) inertial.push_back(inertialFrame(b));
         computeStiffnessLimits();
         terrain = params.terrain;
+    }
+
+    // The foot's sole corners: the bottom face of the (first) box collision shape of the foot
+    // link; without one, all four at the sole point.
+    void footCorners(int f) {
+        const auto k = static_cast<std::size_t>(f);
+        const std::string& link = params.foot_links[k];
+        const Body& body = desc.bodies[static_cast<std::size_t>(foot_body[k])];
+        for (const auto& c : body.collisions) {
+            if (c.type != CollisionShape::Type::Box || c.link != link) continue;
+            const Eigen::Vector3d h = 0.5 * c.size_m;
+            const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+            for (int i = 0; i < 4; ++i) {
+                foot_corners_in_body[k][static_cast<std::size_t>(i)] =
+                    c.pose * Eigen::Vector3d(sx[i] * h.x(), sy[i] * h.y(), -h.z());
+            }
+            return;
+        }
+        for (auto& p : foot_corners_in_body[k]) p = foot_in_body[k] * params.sole_offset_m;
     }
 
     // Lower bound of the inertia a joint moves about its axis, whatever the other joints do: the
@@ -466,6 +500,12 @@ struct World::Impl {
             obj->setRollingFriction(0.0);
             obj->setSpinningFriction(0.0);
             obj->setUserIndex(kGroundTag);
+            if (ground_model == GroundModel::kSoft) {
+                // The robot's colliders keep Bullet's (practically infinite) default stiffness:
+                // the combined spring is the ground's.
+                obj->setContactStiffnessAndDamping(params.contact.soft_stiffness_n_m,
+                                                   params.contact.soft_damping_n_s_m);
+            }
             sc.world->addCollisionObject(obj.get(), kGroundGroup, ~kGroundGroup);
             sc.ground_shapes.push_back(std::move(shape));
             sc.ground.push_back(std::move(obj));
@@ -667,6 +707,7 @@ struct World::Impl {
         std::array<Eigen::Vector3d, 2> force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
         std::array<Eigen::Vector3d, 2> cop_sum{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
         std::array<double, 2> normal{0.0, 0.0};
+        std::array<int, 2> points{0, 0};
         const btCollisionObject* foot_col[2] = {
             sc.colliders[static_cast<std::size_t>(foot_body[0])].get(),
             sc.colliders[static_cast<std::size_t>(foot_body[1])].get()};
@@ -694,6 +735,7 @@ struct World::Impl {
                         toEigen(foot_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
                     const auto k = static_cast<std::size_t>(f);
                     force[k] += imp / dt;
+                    ++points[k];
                     normal[k] += ln / dt;
                     cop_sum[k] += (ln / dt) * on_ground;
                 }
@@ -704,6 +746,7 @@ struct World::Impl {
             feet_contact[f].cop_m =
                 normal[f] > 0.0 ? Eigen::Vector3d(cop_sum[f] / normal[f]) : Eigen::Vector3d::Zero();
             feet_contact[f].contact = normal[f] > params.contact.contact_force_threshold_n;
+            feet_contact[f].contact_points = points[f];
         }
     }
 
@@ -787,9 +830,11 @@ void World::setServoCommand(std::size_t joint, const ServoCommand& command) {
                        std::to_string(numJoints()) + " joints)");
     }
     if (!std::isfinite(command.position_rad) || !std::isfinite(command.p_gain) ||
-        command.p_gain < 0) {
+        command.p_gain < 0 || !std::isfinite(command.torque_nm) ||
+        !std::isfinite(command.damping_nm_s_rad) || command.damping_nm_s_rad < 0) {
         throw SimError("sim: servo command for '" + impl_->params.joint_names[joint] +
-                       "' is not finite or has a negative p_gain; reject it before sending");
+                       "' is not finite or has a negative p_gain or damping; reject it before "
+                       "sending");
     }
     impl_->commands[joint] = command;
 }
@@ -829,9 +874,12 @@ std::vector<ServoReading> World::servos() const {
         out[j].velocity_rad_s = s.mb().getJointVel(link);
         // From the motor current: the drive torque less the back-EMF share at this speed.
         out[j].torque_nm = s.efforts[j].motor_torque_nm;
-        if (s.commands[j].torque_enabled) {
+        const ServoCommand& c = s.commands[j];
+        if (c.torque_enabled && c.mode == ServoMode::kPosition) {
             out[j].torque_nm -=
                 ServoModel::backEmfDamping(s.servo_params[j]) * out[j].velocity_rad_s;
+        } else if (c.torque_enabled && c.mode == ServoMode::kDamping) {
+            out[j].torque_nm = -c.damping_nm_s_rad * out[j].velocity_rad_s;
         }
         out[j].temperature_c = s.temperatures_c[j];
     }
@@ -880,6 +928,12 @@ Truth World::truth() const {
         const Eigen::Isometry3d foot = s.bodyUrdfPose(s.foot_body[f]) * s.foot_in_body[f];
         t.feet[f].sole_pos_m = foot * s.params.sole_offset_m;
         t.feet[f].sole_quat = Eigen::Quaterniond(foot.linear()).normalized();
+        const Eigen::Isometry3d body = s.bodyUrdfPose(s.foot_body[f]);
+        for (std::size_t c = 0; c < 4; ++c) {
+            const Eigen::Vector3d p = body * s.foot_corners_in_body[f][c];
+            t.feet[f].corner_pos_m[c] = p;
+            t.feet[f].corner_height_m[c] = p.z() - s.groundHeight(p.x(), p.y());
+        }
     }
     t.joint_pos_rad.resize(numJoints());
     t.joint_vel_rad_s.resize(numJoints());
@@ -924,6 +978,15 @@ void World::setTerrain(double step_height_m, double step_x_m, double slope_rad) 
     }
     impl_->terrain = TerrainParams{step_height_m, step_x_m, slope_rad};
     impl_->buildGround();
+}
+
+void World::setGroundModel(GroundModel model) {
+    impl_->ground_model = model;
+    impl_->buildGround();
+}
+
+GroundModel World::groundModel() const {
+    return impl_->ground_model;
 }
 
 double World::groundHeight(double x_m, double y_m) const {

@@ -8,7 +8,7 @@ target_link_libraries(stride-lcm-count PRIVATE PkgConfig::LCM)
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(_t ${_tests})
   get_filename_component(_n ${_t} NAME_WE)
-  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes PkgConfig::LCM yaml-cpp
+  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes PkgConfig::LCM yaml-cpp Eigen3::Eigen
                    LABELS integration TIMEOUT 600)
   set_target_properties(integration_${_n} PROPERTIES CROSSCOMPILING_EMULATOR ${_netns})
   # The group's programs must be built before the test runs.

@@ -43,11 +43,12 @@ void publishEncoded(lcm::LCM& lc, const std::string& channel, const Msg& m, std:
 }
 
 std::vector<std::string> jointNames() {
-    return {"left_hip_yaw",      "left_hip_roll",       "left_hip_pitch",     "left_knee_pitch",
-            "left_ankle_pitch",  "left_ankle_roll",     "right_hip_yaw",      "right_hip_roll",
-            "right_hip_pitch",   "right_knee_pitch",    "right_ankle_pitch",  "right_ankle_roll",
-            "left_shoulder_pitch", "left_shoulder_roll", "left_elbow_pitch",  "right_shoulder_pitch",
-            "right_shoulder_roll", "right_elbow_pitch"};
+    return {"left_hip_yaw",         "left_hip_roll",       "left_hip_pitch",
+            "left_knee_pitch",      "left_ankle_pitch",    "left_ankle_roll",
+            "right_hip_yaw",        "right_hip_roll",      "right_hip_pitch",
+            "right_knee_pitch",     "right_ankle_pitch",   "right_ankle_roll",
+            "left_shoulder_pitch",  "left_shoulder_roll",  "left_elbow_pitch",
+            "right_shoulder_pitch", "right_shoulder_roll", "right_elbow_pitch"};
 }
 
 }  // namespace
@@ -68,10 +69,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::mt19937_64 rng(seed);
-    const std::vector<std::string> channels = {"IMU",       "SERVO_STATE", "SERVO_CMD",  "JOINT_STATE",
-                                               "JOINT_CMD", "EST_STATE",   "WALK_CMD",   "NAV_GOAL",
-                                               "STEP_PLAN", "GAIT_STATE",  "SIM_CONTROL", "CALIB_CMD",
-                                               "ESTOP",     "SIM_SYNC",    "SIM_CLOCK"};
+    const std::vector<std::string> channels = {
+        "IMU",         "SERVO_STATE", "SERVO_CMD", "JOINT_STATE", "JOINT_CMD",
+        "EST_STATE",   "WALK_CMD",    "NAV_GOAL",  "STEP_PLAN",   "GAIT_STATE",
+        "SIM_CONTROL", "CALIB_CMD",   "ESTOP",     "SIM_SYNC",    "SIM_CLOCK"};
     const auto names = jointNames();
     const int nj = static_cast<int>(names.size());
     long sent = 0;
@@ -116,6 +117,8 @@ int main(int argc, char** argv) {
             m.position_rad.assign(nj, bad);
             m.velocity_rad_s.assign(nj, bad);
             m.torque_nm.assign(nj, 0.0);
+            m.command_torque_nm.assign(nj, bad);
+            m.torque_saturated.assign(nj, false);
             publishEncoded(lc, "JOINT_STATE", m, rng, sent);
         }
         {
@@ -126,6 +129,9 @@ int main(int argc, char** argv) {
             m.position_rad.assign(nj, bad);
             m.p_gain.assign(nj, 20.0);
             m.torque_enabled = true;
+            m.mode.assign(nj, static_cast<int8_t>(round % 4));  // 3: not a mode
+            m.torque_nm.assign(nj, bad);
+            m.damping_nm_s_rad.assign(nj, round % 2 ? -1.0 : bad);
             publishEncoded(lc, "SERVO_CMD", m, rng, sent);
         }
         {
@@ -138,6 +144,9 @@ int main(int argc, char** argv) {
             m.acceleration_rad_s2.assign(nj, 0.0);
             m.feedforward_torque_nm.assign(nj, 0.0);
             m.compliance.assign(nj, 0.5);
+            m.mode = static_cast<int8_t>(round % 3);  // 2: not a mode
+            m.stiffness_nm_rad.assign(nj, round % 2 ? -1.0 : bad);
+            m.damping_nm_s_rad.assign(nj, bad);
             publishEncoded(lc, "JOINT_CMD", m, rng, sent);
         }
         {

@@ -1,5 +1,6 @@
 #include "stride/control/pd_gravity_hold.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,7 +15,8 @@ void require(bool ok, const std::string& what) {
 void validate(const PdGravityHoldParams& p, int n) {
     require(std::isfinite(p.gravity_m_s2) && p.gravity_m_s2 >= 0.0,
             "gravity_m_s2 must be finite and >= 0");
-    require(!p.support_links.empty(), "support_links must name at least one link");
+    require(p.support_links.size() == 2, "support_links must name the two feet");
+    require(std::isfinite(p.sole_below_ankle_m), "sole_below_ankle_m must be finite");
     for (const auto* v : {&p.stiffness_nm_rad, &p.damping_nm_s_rad}) {
         const char* name = v == &p.stiffness_nm_rad ? "stiffness_nm_rad" : "damping_nm_s_rad";
         require(v->empty() || static_cast<int>(v->size()) == n,
@@ -54,22 +56,53 @@ Eigen::VectorXd PdGravityHold::gravityTorques(const PdGravityHoldInput& in) cons
                                     " joints and " + std::to_string(in.support.size()) +
                                     " support coefficients, expected " + std::to_string(n) +
                                     " and " + std::to_string(supports_.size()));
-    const Eigen::Quaterniond r =
-        params_.use_attitude ? in.world_from_trunk.normalized() : Eigen::Quaterniond::Identity();
-    const Eigen::Vector3d g_trunk = model::RobotModel::gravityInFrame(r, params_.gravity_m_s2);
-    double sum = 0.0;
-    for (Eigen::Index k = 0; k < in.support.size(); ++k)
-        if (in.support[k] > 0.0 && std::isfinite(in.support[k])) sum += in.support[k];
-    Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
-    if (!(sum > 0.0)) return tau;
-    for (std::size_t k = 0; k < supports_.size(); ++k) {
-        const double c = in.support[static_cast<Eigen::Index>(k)];
-        if (!(c > 0.0) || !std::isfinite(c)) continue;
-        // The gravity model is linear in g: weighting the torques = weighting the gravity.
-        const Eigen::Vector3d g =
-            (c / sum) * (model_.linkPose(in.q, trunk_, supports_[k]).linear() * g_trunk);
-        tau += model_.gravityTorques(supports_[k], in.q, g);
+    const auto on = [&](int k) { return in.support[k] > 0.0 && std::isfinite(in.support[k]); };
+    if (!on(0) && !on(1)) return Eigen::VectorXd::Zero(n);
+    using Ref = PdGravityHoldParams::GravityReference;
+    Eigen::Vector3d g_trunk;
+    if (params_.gravity_reference == Ref::kFeetFlat) {
+        // Vertical of the foot on the ground (the first in double support).
+        const int foot = supports_[on(0) ? 0 : 1];
+        g_trunk = model_.linkPose(in.q, foot, trunk_).linear() *
+                  Eigen::Vector3d(0.0, 0.0, -params_.gravity_m_s2);
+    } else {
+        const Eigen::Quaterniond r = params_.gravity_reference == Ref::kAttitude
+                                         ? in.world_from_trunk.normalized()
+                                         : Eigen::Quaterniond::Identity();
+        g_trunk = model::RobotModel::gravityInFrame(r, params_.gravity_m_s2);
     }
+    if (!on(0) || !on(1)) return rootedOn(on(0) ? 0 : 1, in.q, g_trunk, 0.0);
+    // Double support: the weight share of foot 1 that puts the resultant of the two sole forces
+    // under the CoM (on the line between the soles), from foot 0's frame.
+    const int f0 = supports_[0];
+    const Eigen::Vector3d sole(0.0, 0.0, -params_.sole_below_ankle_m);
+    const Eigen::Vector3d g = model_.linkPose(in.q, trunk_, f0).linear() * g_trunk;
+    if (!(g.norm() > 0.0)) return Eigen::VectorXd::Zero(n);
+    const Eigen::Vector3d down = g.normalized();
+    const auto horizontal = [&](const Eigen::Vector3d& v) {
+        return Eigen::Vector3d(v - v.dot(down) * down);
+    };
+    const Eigen::Vector3d d = horizontal(model_.linkPose(in.q, supports_[1], f0) * sole - sole);
+    const Eigen::Vector3d c = horizontal(model_.centerOfMass(in.q, f0) - sole);
+    const double share1 =
+        d.squaredNorm() > 1e-12 ? std::clamp(c.dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.5;
+    // Rooted on either foot with the other's force, the residual moment (the CoM off that line)
+    // falls on the root; the mean of the two puts half of it on each foot.
+    return 0.5 * (rootedOn(0, in.q, g_trunk, share1) + rootedOn(1, in.q, g_trunk, 1.0 - share1));
+}
+
+Eigen::VectorXd PdGravityHold::rootedOn(int k, const Eigen::VectorXd& q,
+                                        const Eigen::Vector3d& g_trunk, double other_share) const {
+    const int root = supports_[static_cast<std::size_t>(k)];
+    const Eigen::Vector3d g = model_.linkPose(q, trunk_, root).linear() * g_trunk;
+    Eigen::VectorXd tau = model_.gravityTorques(root, q, g);
+    if (other_share <= 0.0) return tau;
+    // The other foot's vertical force f at its sole point takes J^T f off the joints (J: the
+    // sole's point Jacobian in the root frame).
+    const int other = supports_[static_cast<std::size_t>(1 - k)];
+    const Eigen::Vector3d sole(0.0, 0.0, -params_.sole_below_ankle_m);
+    const Eigen::Vector3d f = -other_share * model_.totalMass() * g;  // upward
+    tau -= model_.frameJacobian(q, other, root, sole).topRows<3>().transpose() * f;
     return tau;
 }
 

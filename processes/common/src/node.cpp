@@ -21,7 +21,9 @@ namespace stride::node {
 namespace {
 
 volatile std::sig_atomic_t g_signal_stop = 0;
-void onSignal(int) { g_signal_stop = 1; }
+void onSignal(int) {
+    g_signal_stop = 1;
+}
 
 int64_t monoUs() {
     timespec ts{};
@@ -132,9 +134,13 @@ void Node::run(const std::function<void(int64_t)>& tick) {
     }
 }
 
-bool shouldStop(bool requested) { return requested || g_signal_stop != 0; }
+bool shouldStop(bool requested) {
+    return requested || g_signal_stop != 0;
+}
 
-bool Node::stopRequested() const { return shouldStop(stop_requested_); }
+bool Node::stopRequested() const {
+    return shouldStop(stop_requested_);
+}
 
 void Node::doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us) {
     if (window_start_us_ < 0) window_start_us_ = now_us;
@@ -175,7 +181,10 @@ void Node::publishStatus(int64_t now_us) {
     for (const auto& [name, value] : counters_.all()) {
         m.counter_name.push_back(name);
         m.counter_value.push_back(value);
-        if (name.find("/publish_failed") == std::string::npos) m.rejected_total += value;
+        // Everything counted is a rejected input but failed publishes and the torque
+        // saturations of servo_driver ("saturated/<joint>", events of the output, not inputs).
+        if (name.find("/publish_failed") == std::string::npos && name.rfind("saturated/", 0) != 0)
+            m.rejected_total += value;
     }
     m.num_counters = static_cast<int32_t>(m.counter_name.size());
     m.state = state_;
@@ -193,7 +202,8 @@ void Node::runWall(const std::function<void(int64_t)>& tick) {
             const int64_t left = deadline - now;
             if (left <= 0) break;
             pollfd pfd{fd, POLLIN, 0};
-            timespec ts{static_cast<time_t>(left / 1000000), static_cast<long>(left % 1000000) * 1000};
+            timespec ts{static_cast<time_t>(left / 1000000),
+                        static_cast<long>(left % 1000000) * 1000};
             const int r = ppoll(&pfd, 1, &ts, nullptr);
             if (r > 0 && (pfd.revents & POLLIN)) lcm_->handle();
             if (shouldStop(stop_requested_)) return;

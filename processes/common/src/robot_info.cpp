@@ -44,10 +44,32 @@ RobotInfo loadRobotInfo(const std::string& robot_dir) {
         }
         info.limits.push_back(lim);
     }
+    // Actuators: control mode, and per joint the torque limit (and the safe damping of torque
+    // drives) of its servo group. stride::sim::loadRobotConfig checks the groups in full.
+    const auto servo = robot_yaml.section("servo");
+    const auto mode = servo.get<std::string>("control_mode", "position");
+    if (mode != "position" && mode != "torque")
+        servo.fail("control_mode", "must be 'position' or 'torque'");
+    info.control_mode =
+        mode == "torque" ? actuation::ControlMode::kTorque : actuation::ControlMode::kPosition;
+    const auto groups = servo.section("groups");
+    for (const auto& kv : groups.node()) {
+        const auto g = groups.section(kv.first.as<std::string>());
+        const double max_torque = g.getInRange("max_torque_nm", 1e-3, 1e4);
+        const double damping = info.control_mode == actuation::ControlMode::kTorque
+                                   ? g.getInRange("safe_damping_nm_s_rad", 0.0, 1e4)
+                                   : 0.0;
+        for (const auto& j : g.get<std::vector<std::string>>("joints")) {
+            const auto idx = mapJoints(info, {j});
+            if (idx[0] < 0) g.fail("joints", "'" + j + "' is not listed in 'joints'");
+            info.limits[static_cast<std::size_t>(idx[0])].max_torque_nm = max_torque;
+            info.limits[static_cast<std::size_t>(idx[0])].safe_damping_nm_s_rad = damping;
+        }
+    }
     const auto halt = robot_yaml.section("halt_pose");
     const auto positions = halt.section("positions_rad");
     const auto gains = halt.section("p_gains");
-    const double full_gain = robot_yaml.section("servo").get<double>("full_p_gain");
+    const double full_gain = servo.getInRange("full_p_gain", 32.0, 1e-3, 1e4);
     for (const auto& name : info.joint_names) {
         info.halt_positions_rad.push_back(positions.get<double>(name));
         info.halt_compliance.push_back(std::clamp(gains.get<double>(name) / full_gain, 0.0, 1.0));

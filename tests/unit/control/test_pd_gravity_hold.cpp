@@ -1,7 +1,7 @@
-// PdGravityHold on the adult biped: its gravity torques are those of the single support models
-// (FeedForwardTorques) for the upright and for a tilted trunk, the whole law is feed-forward plus
-// the joint PD, and bad parameters are refused. (Standing in Bullet on these torques:
-// tests/unit/sim/test_adult_world.cpp.)
+// PdGravityHold on the adult biped: on one foot its gravity torques are the single support model's
+// (FeedForwardTorques) for the upright and for a tilted trunk, on both feet a weight share without
+// roll moments; the whole law is feed-forward plus the joint PD, and bad parameters are refused.
+// (Standing in Bullet on these torques: tests/unit/sim/test_adult_world.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,43 +45,91 @@ Eigen::VectorXd feedForward(const Eigen::VectorXd& q, const Eigen::Vector2d& c,
     return ff.compute(q, zero, zero, c);
 }
 
-TEST(PdGravityHold, GravityTorquesAreTheSingleSupportModels) {
-    PdGravityHold hold(adult(), {}, halt());
+PdGravityHoldParams adultParams(
+    PdGravityHoldParams::GravityReference ref = PdGravityHoldParams::GravityReference::kAttitude) {
+    PdGravityHoldParams p;
+    p.sole_below_ankle_m = 0.05925;
+    p.gravity_reference = ref;
+    return p;
+}
+
+// On one foot: the gravity torques of the model rooted at that foot, with the attitude; with the
+// foot's vertical (the default) the same as with an attitude that keeps the foot flat.
+TEST(PdGravityHold, SingleSupportIsTheModelRootedAtThatFoot) {
+    {
+        PdGravityHold flat(adult(), adultParams(PdGravityHoldParams::GravityReference::kFeetFlat),
+                           halt());
+        PdGravityHoldInput in;
+        in.q = halt();
+        in.q[2] += 0.1;  // left hip: the trunk pitches on the left foot
+        in.support = Eigen::Vector2d(1, 0);
+        in.world_from_trunk = Eigen::Quaterniond(
+            adult()
+                .linkPose(in.q, adult().linkIndex("trunk"), adult().linkIndex("left_foot"))
+                .linear());  // what keeps the left foot flat
+        const Eigen::Vector3d g =
+            in.world_from_trunk.conjugate() * Eigen::Vector3d(0, 0, -model::kStandardGravity_m_s2);
+        const Eigen::VectorXd expected = feedForward(in.q, Eigen::Vector2d(1, 0), g);
+        EXPECT_LT((flat.gravityTorques(in) - expected).norm(), 1e-9 * expected.norm());
+    }
+    PdGravityHold hold(adult(), adultParams(), halt());
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-0.2, 0.2);
-    for (int trial = 0; trial < 5; ++trial) {
+    for (int trial = 0; trial < 6; ++trial) {
         PdGravityHoldInput in;
         in.q = halt();
         for (int i = 0; i < 14; ++i) in.q[i] += u(rng);
-        in.support = Eigen::Vector2d(0.3 + 0.1 * trial, 0.7 - 0.1 * trial);
-        // A tilted trunk: gravity in its frame is R^T g.
+        const Eigen::Vector2d c = trial % 2 ? Eigen::Vector2d(0, 1) : Eigen::Vector2d(1, 0);
+        in.support = c;
         in.world_from_trunk =
             Eigen::Quaterniond(Eigen::AngleAxisd(u(rng), Eigen::Vector3d::UnitY()) *
                                Eigen::AngleAxisd(u(rng), Eigen::Vector3d::UnitX()));
         const Eigen::Vector3d g =
             in.world_from_trunk.conjugate() * Eigen::Vector3d(0, 0, -model::kStandardGravity_m_s2);
-        const Eigen::VectorXd expected =
-            feedForward(in.q, Eigen::Vector2d(in.support[0], in.support[1]), g);
+        const Eigen::VectorXd expected = feedForward(in.q, c, g);
         EXPECT_LT((hold.gravityTorques(in) - expected).norm(), 1e-9 * expected.norm());
     }
-    // Upright (use_attitude false) ignores the attitude.
-    PdGravityHoldParams p;
-    p.use_attitude = false;
-    PdGravityHold upright(adult(), p, halt());
+}
+
+// On both feet, upright in the halt pose: each foot carries half the weight straight up through
+// its sole point, so no ankle or hip has to make a roll moment and the legs mirror each other;
+// the weighted single support models instead ask each ankle for half the roll moment of carrying
+// the whole robot on one foot.
+TEST(PdGravityHold, DoubleSupportSharesTheWeightWithoutRollMoments) {
+    PdGravityHold hold(adult(), adultParams(), halt());
     PdGravityHoldInput in;
     in.q = halt();
-    in.support = Eigen::Vector2d(1.0, 1.0);  // normalised to 0.5 / 0.5
-    in.world_from_trunk = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
-    const Eigen::VectorXd expected = feedForward(
+    in.support = Eigen::Vector2d(0.5, 0.5);
+    const Eigen::VectorXd tau = hold.gravityTorques(in);
+    for (int s : {0, 7}) {
+        EXPECT_LT(std::abs(tau[s + 1]), 0.05) << "hip roll";
+        EXPECT_LT(std::abs(tau[s + 5]), 0.05) << "ankle roll";
+        EXPECT_LT(std::abs(tau[s + 0]) + std::abs(tau[s + 6]), 1e-6) << "yaw";
+    }
+    EXPECT_NEAR(tau[3], tau[10], 1e-6);  // knees: half the weight each
+    EXPECT_NEAR(tau[2], tau[9], 1e-6);
+    EXPECT_LT(tau[3], -5.0);  // extension torque on the bent knees
+    // Half the weight on one leg: the knee torque is that of carrying half the robot on a foot.
+    const Eigen::VectorXd single = feedForward(
         in.q, Eigen::Vector2d(0.5, 0.5), Eigen::Vector3d(0, 0, -model::kStandardGravity_m_s2));
-    EXPECT_LT((upright.gravityTorques(in) - expected).norm(), 1e-9 * expected.norm());
-    // On both feet in the halt pose the knees carry the robot: flexion torque.
-    EXPECT_GT(std::abs(expected[3]), 5.0);
-    EXPECT_NEAR(expected[3], expected[10], 1e-9);  // symmetric stance
+    EXPECT_NEAR(tau[3], single[3], 0.05 * std::abs(single[3]));
+    EXPECT_GT(std::abs(single[5]), 15.0);  // the weighted models' ankle roll: 19 N m
+    // Both legs rolled: the CoM moves towards one sole, whose knee then carries more.
+    Eigen::VectorXd q = halt();
+    q[1] = q[8] = 0.04;    // hip roll
+    q[5] = q[12] = -0.04;  // ankle roll: the feet stay parallel to the trunk's floor
+    in.q = q;
+    const Eigen::VectorXd shifted = hold.gravityTorques(in);
+    const int lf = adult().linkIndex("left_foot");
+    const double c_y = adult().centerOfMass(q, lf).y();
+    const double r_y = adult().linkPose(q, adult().linkIndex("right_foot"), lf).translation().y();
+    ASSERT_GT(std::abs(c_y - 0.5 * r_y), 0.005);
+    const bool nearer_left = std::abs(c_y) < std::abs(c_y - r_y);
+    EXPECT_EQ(shifted[3] < shifted[10], nearer_left);  // the nearer foot's knee: more extension
 }
 
 TEST(PdGravityHold, TorqueIsGravityPlusJointPdAboutTheHoldPose) {
-    PdGravityHoldParams p;
+    PdGravityHoldParams p = adultParams();
     p.stiffness_nm_rad.assign(14, 100.0);
     p.damping_nm_s_rad.assign(14, 5.0);
     p.stiffness_nm_rad[3] = 400.0;
@@ -109,10 +157,12 @@ TEST(PdGravityHold, BadParametersAndInputsAreRefused) {
     p.stiffness_nm_rad.assign(14, -1.0);
     EXPECT_THROW(PdGravityHold(adult(), p, halt()), std::invalid_argument);
     p = {};
+    p.support_links = {"left_foot"};
+    EXPECT_THROW(PdGravityHold(adult(), p, halt()), std::invalid_argument);
     p.support_links = {"left_foot", "no_such_link"};
     EXPECT_THROW(PdGravityHold(adult(), p, halt()), std::out_of_range);
     EXPECT_THROW(PdGravityHold(adult(), {}, Eigen::VectorXd::Zero(3)), std::invalid_argument);
-    PdGravityHold hold(adult(), {}, halt());
+    PdGravityHold hold(adult(), adultParams(), halt());
     PdGravityHoldInput in;
     in.q = halt();
     in.support = Eigen::Vector3d(1, 0, 0);

@@ -239,6 +239,8 @@ TEST(LcmSchema, DecodeRejectsBadInput) {
     js.position_rad = {1, 2};
     js.velocity_rad_s = {3, 4};
     js.torque_nm = {5, 6};
+    js.command_torque_nm = {7, 8};
+    js.torque_saturated = {false, true};
     auto bytes = encodeGenerated(js);
     EXPECT_NO_THROW(ls::decode(s, bytes.data(), bytes.size()));
     for (std::size_t n = 0; n < bytes.size(); ++n)

@@ -147,6 +147,9 @@ void writeLog(const fs::path& path, const LogSpec& s) {
             m.position_rad.assign(kJoints.size(), 0.0);
             m.p_gain.assign(kJoints.size(), 32.0);
             m.torque_enabled = true;
+            m.mode.assign(kJoints.size(), stride::servo_cmd_t::MODE_POSITION);
+            m.torque_nm.assign(kJoints.size(), 0.0);
+            m.damping_nm_s_rad.assign(kJoints.size(), 0.0);
             put(w, lt, "SERVO_CMD", m);
         }
         if (s.est && k % 2 == 0) {
@@ -191,6 +194,8 @@ void writeLog(const fs::path& path, const LogSpec& s) {
                 c.acceleration_rad_s2.assign(kJoints.size(), 0.0);
                 c.feedforward_torque_nm.assign(kJoints.size(), 0.0);
                 c.compliance.assign(kJoints.size(), 1.0);
+                c.stiffness_nm_rad.assign(kJoints.size(), 0.0);
+                c.damping_nm_s_rad.assign(kJoints.size(), 0.0);
                 put(w, lt, "JOINT_CMD", c);
                 stride::joint_state_t st{};
                 st.utime = ut;
@@ -200,6 +205,8 @@ void writeLog(const fs::path& path, const LogSpec& s) {
                 st.position_rad.assign(kJoints.size(), 0.9 * sway);
                 st.velocity_rad_s.assign(kJoints.size(), 0.0);
                 st.torque_nm.assign(kJoints.size(), 0.0);
+                st.command_torque_nm.assign(kJoints.size(), 0.0);
+                st.torque_saturated.assign(kJoints.size(), false);
                 put(w, lt, "JOINT_STATE", st);
             }
         }

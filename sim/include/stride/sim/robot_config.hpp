@@ -20,6 +20,12 @@ struct RobotConfig {
     double total_mass_kg = 0.0;
     std::vector<std::string> joint_names;
     std::vector<ServoParams> servos;  // per joint, joint order
+    // servo.control_mode: kPosition (position servos, the kid robot) or kTorque (torque-
+    // controlled drives, the adult robot).
+    ServoMode control_mode = ServoMode::kPosition;
+    // Torque drives: servo.groups.*.safe_damping_nm_s_rad per joint (the damping mode the driver
+    // falls back to); empty for position servos.
+    std::vector<double> safe_damping_nm_s_rad;
     double battery_voltage_v = 15.0;
     double full_p_gain = 32.0;
     std::vector<double> halt_positions_rad;  // joint order
@@ -29,7 +35,8 @@ struct RobotConfig {
     std::array<std::string, 2> foot_links = {"left_foot", "right_foot"};
     double sole_below_ankle_m = 0.039;
 
-    // Servo commands holding the halt pose with the halt p gains, torque on.
+    // The actuators' power-on command: position servos hold the halt pose with the halt p gains;
+    // torque drives are in their damping mode (safe_damping_nm_s_rad). Torque on.
     std::vector<ServoCommand> haltCommands() const;
 };
 

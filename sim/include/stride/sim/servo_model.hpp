@@ -7,6 +7,10 @@
 // the motion and never reverse it, so the simulator applies them through an implicit velocity
 // constraint capped at the friction magnitude (stable for light links at 1 kHz); the motor torque
 // is applied explicitly.
+// The same model stands for a torque-controlled drive (ServoMode::kTorque: the commanded torque,
+// clamped to the stall torque, plus the gearbox friction; no back-EMF, which the drive's current
+// loop compensates) and for its damping mode (kDamping: a viscous torque applied implicitly like
+// the friction, stable for any damping).
 
 #include "stride/sim/types.hpp"
 

@@ -30,11 +30,21 @@ inline const std::vector<std::string>& kidJointNames() {
     return names;
 }
 
-// Setpoint of one position-controlled servo (what SERVO_CMD carries per joint).
+// How an actuator is driven (SERVO_CMD mode per joint).
+enum class ServoMode {
+    kPosition,  // position servo: eq. (1) of the fused-angle paper on position_rad, p_gain
+    kTorque,    // torque-controlled drive: applies torque_nm (clamped to the stall torque)
+    kDamping,   // the drive's damping mode: -damping_nm_s_rad * qd, no other torque
+};
+
+// Setpoint of one actuator (what SERVO_CMD carries per joint).
 struct ServoCommand {
-    double position_rad = 0.0;    // q_d, eq. (1) of the fused-angle paper
-    double p_gain = 0.0;          // K_p, servo firmware units (Dynamixel P gain)
-    bool torque_enabled = false;  // false: limp, only friction acts
+    double position_rad = 0.0;    // q_d, eq. (1) of the fused-angle paper (kPosition)
+    double p_gain = 0.0;          // K_p, servo firmware units (Dynamixel P gain) (kPosition)
+    bool torque_enabled = false;  // false: limp, only friction acts (every mode)
+    ServoMode mode = ServoMode::kPosition;
+    double torque_nm = 0.0;         // kTorque: motor torque on the joint (+axis of the URDF)
+    double damping_nm_s_rad = 0.0;  // kDamping: viscous damping of the drive, >= 0
 };
 
 // What the servo reports (what SERVO_STATE carries per joint).
@@ -60,6 +70,13 @@ struct FootTruth {
     Eigen::Vector3d force_n = Eigen::Vector3d::Zero();  // total ground contact force on the foot
     Eigen::Vector3d cop_m = Eigen::Vector3d::Zero();    // centre of pressure, world (0 if none)
     bool contact = false;                               // normal force above the threshold
+    // The four bottom corners of the foot's collision box (the contact points P1..P4 of the
+    // steering paper, Fig. 2): order rear-right, front-right, front-left, rear-left in the foot
+    // frame; world positions and heights above the ground below them (negative: penetration).
+    std::array<Eigen::Vector3d, 4> corner_pos_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                                Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    std::array<double, 4> corner_height_m{0.0, 0.0, 0.0, 0.0};
+    int contact_points = 0;  // contact points with the ground carrying load in the last step
 };
 
 // Ground truth, for tests and plots only (SIM_TRUTH): no controller may read it.

@@ -45,7 +45,21 @@ struct SolverParams {
     double servo_stiffness_limit = 1.0;
 };
 
+// Ground contact model. Rigid: Bullet's hard contact (LCP-like, penetration corrected by
+// SolverParams::contact_erp), the steering paper's rigid ground (§6.2). Soft: a compliant ground,
+// a spring-damper at every contact point (the penalty-based contact of the steering paper's
+// §6.3 [31]), normal force = soft_stiffness_n_m * penetration + soft_damping_n_s_m * its rate,
+// implicit in Bullet's solver (contact ERP/CFM from k and c), friction as on the rigid ground.
+enum class GroundModel { kRigid, kSoft };
+const char* toString(GroundModel m);
+
 struct ContactParams {
+    GroundModel ground_model = GroundModel::kRigid;
+    // Per contact point (a foot standing flat has four, its corners): a 41 kg robot in double
+    // support sinks 400 N / (8 x 4e4 N/m) = 1.25 mm, in single support 2.5 mm.
+    double soft_stiffness_n_m = 4.0e4;
+    // Per contact point; ~0.7 of critical for a quarter of the adult robot on one point.
+    double soft_damping_n_s_m = 8.0e2;
     double ground_friction = 1.0;  // Bullet multiplies the two bodies' coefficients
     double link_friction = 1.0;
     double restitution = 0.0;
@@ -136,6 +150,10 @@ class World {
 
     // Replaces the floor: a step of step_height_m for x >= step_x_m and/or a slope about y.
     void setTerrain(double step_height_m, double step_x_m, double slope_rad);
+    // Switches the ground contact model (ContactParams::soft_* give the soft ground's
+    // stiffness and damping); the floor geometry stays.
+    void setGroundModel(GroundModel model);
+    GroundModel groundModel() const;
     double groundHeight(double x_m, double y_m) const;
 
     // Holds the trunk kinematically at pos / rpy (R = Rz * Ry * Rx), moving from there with the

@@ -2,16 +2,24 @@
 // torque controller that keeps the adult biped standing (bring-up, the torque path end to end,
 // the safe state's contrast), walking_control's controller `pd_gravity`.
 //
-//   tau = sum_k c_k * ID_k(q, 0, 0, g_k)  +  K_p (q_hold - q)  +  K_d (0 - qd)
+//   tau = tau_g(q)  +  K_p (q_hold - q)  +  K_d (0 - qd)
 //
-// The gravity part is that of the fused-angle paper's single support models (§III-A,
-// stride::model::FeedForwardTorques): ID_k is the inverse dynamics with support link k (a foot)
-// fixed, g_k = R_{k<-trunk}(q) R_{trunk<-world} g the gravity in that link's frame, weighted by the
-// support coefficients c_k (normalised; 0.5 / 0.5 standing on both feet). With the estimated trunk
-// attitude the gravity direction follows a tilted trunk; without, the trunk is taken as upright.
-// The PD part is carried to servo_driver as stiffness and damping (JOINT_CMD MODE_TORQUE), which
-// closes it at its 1 kHz on the newest joint state; this object only sets the gains and the
-// target. A pure library object: no clock, no LCM.
+// tau_g holds the robot statically on its feet. On one foot (support (1, 0) or (0, 1)) it is the
+// gravity torque of the model rooted at that foot, ID_k(q, 0, 0, g_k) with g_k = R_{k<-trunk}(q)
+// R_{trunk<-world} g. On both feet it is a static equilibrium in which the second foot carries a
+// vertical force f at its sole point, the share of the weight that puts the resultant of the two
+// sole forces under the CoM (projected on the line between the soles, clamped to [0, m g]):
+//   tau_1 = ID_1(q, 0, 0, g_1) - J_2(q)^T f_2,  J_2 the point Jacobian of sole 2 in frame 1,
+// and tau_g = (tau_1 + tau_2) / 2 with tau_2 the same rooted on foot 2: the moment left when the
+// CoM is off the line between the soles (fore-aft, which the long feet take) is shared by the
+// feet, and neither foot has to make a roll moment about its ankle. (The fused-angle paper's
+// weighted sum of the two single support models, stride::model::FeedForwardTorques, asks each foot
+// for half the roll moment of carrying the whole robot: 19 N m on the adult's 0.08 m wide sole, a
+// centre of pressure 9.5 cm out, which rolls the feet onto their edges.) The gravity direction is
+// that of the foot on the ground by default (PdGravityHoldParams::gravity_reference). The PD part
+// is carried to servo_driver as stiffness and damping (JOINT_CMD MODE_TORQUE), which closes it at
+// its 1 kHz on the newest joint state; this object only sets the gains and the target. A pure
+// library object: no clock, no LCM.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,12 +34,20 @@ namespace stride::control {
 
 struct PdGravityHoldParams {
     std::string trunk_link = "trunk";
+    /// The two feet: [0] and [1] of the support coefficients.
     std::vector<std::string> support_links = {"left_foot", "right_foot"};
+    double sole_below_ankle_m = 0.0;  ///< sole point (0, 0, -this) in each foot link frame
     /// Joint PD per joint (model order), N m/rad and N m s/rad, >= 0. Empty: zero (gravity only).
     std::vector<double> stiffness_nm_rad;
     std::vector<double> damping_nm_s_rad;
     double gravity_m_s2 = model::kStandardGravity_m_s2;
-    bool use_attitude = true;  ///< gravity direction from the trunk attitude; false: upright
+    /// Where the gravity direction comes from. kFeetFlat (default): vertical to the (first) foot
+    /// on the ground, from the kinematics, exact while the sole is flat and without the lag of an
+    /// attitude estimate (the estimate's ~0.5 s lag fed into the gravity torques, which then act
+    /// like a delayed tipping stiffness, made the standing adult robot rock at ~1 Hz and fall).
+    /// kAttitude: from the trunk attitude of the input. kUprightTrunk: the trunk taken as upright.
+    enum class GravityReference { kFeetFlat, kAttitude, kUprightTrunk };
+    GravityReference gravity_reference = GravityReference::kFeetFlat;
 };
 
 /// Throws std::invalid_argument naming the field (sizes, negative or non-finite gains, gravity).
@@ -40,7 +56,9 @@ void validate(const PdGravityHoldParams& p, int num_joints);
 struct PdGravityHoldInput {
     Eigen::VectorXd q;  ///< measured joint positions (model order)
     Eigen::Quaterniond world_from_trunk = Eigen::Quaterniond::Identity();
-    Eigen::VectorXd support;  ///< one coefficient per support link (>= 0; normalised)
+    /// Per foot, > 0: on it. Both: double support (the weight shared as above); one: single
+    /// support on that foot; none: no gravity torques.
+    Eigen::VectorXd support;
 };
 
 struct PdGravityHoldOutput {
@@ -68,6 +86,10 @@ class PdGravityHold {
     Eigen::VectorXd gravityTorques(const PdGravityHoldInput& in) const;
 
   private:
+    // Gravity torques rooted on foot k with the other foot carrying other_share of the weight.
+    Eigen::VectorXd rootedOn(int k, const Eigen::VectorXd& q, const Eigen::Vector3d& g_trunk,
+                             double other_share) const;
+
     const model::RobotModel& model_;
     PdGravityHoldParams params_;
     int trunk_ = -1;

@@ -1,0 +1,311 @@
+// The adult-size torque-controlled biped (config/robots/adult) in its own process group
+// (config/groups/sim-adult.yaml): real LCM, Bullet, launcher and lcm-logger, lockstep, private
+// network namespace. Torque control end to end (walking_control pd_gravity -> JOINT_CMD
+// MODE_TORQUE -> servo_driver -> SERVO_CMD -> sim), the safe state (e-stop: the drives' damping
+// mode, then recovery), the soft ground, and the estimator's stance-foot frame and theta
+// (EST_STATE) against SIM_TRUTH.
+
+#include <gtest/gtest.h>
+
+#include <stride/est_state_t.hpp>
+#include <stride/joint_cmd_t.hpp>
+#include <stride/joint_state_t.hpp>
+#include <stride/proc_status_t.hpp>
+#include <stride/servo_cmd_t.hpp>
+#include <stride/sim_truth_t.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "harness.hpp"
+
+using namespace stride::testing;
+
+namespace {
+
+constexpr double kMassKg = 40.752;
+constexpr double kG = 9.81;
+// Torque limits of config/robots/adult/robot.yaml by joint name fragment.
+double torqueLimit(const std::string& joint) {
+    if (joint.find("hip_yaw") != std::string::npos) return 60.0;
+    if (joint.find("ankle_pitch") != std::string::npos) return 120.0;
+    if (joint.find("ankle_roll") != std::string::npos) return 80.0;
+    if (joint.find("ankle_yaw") != std::string::npos) return 40.0;
+    return 150.0;
+}
+
+GroupRun runAdult(const std::string& name, const std::string& scenario) {
+    auto run = runGroup(name, scenario, {}, "sim-adult");
+    EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    return run;
+}
+
+Eigen::Quaterniond quat(const double* wxyz) {
+    return Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized();
+}
+
+// Last PROC_STATUS of each process.
+std::map<std::string, stride::proc_status_t> lastStatus(const LogReader& log) {
+    std::map<std::string, stride::proc_status_t> out;
+    for (auto& s : log.decode<stride::proc_status_t>("PROC_STATUS")) out[s.process] = s;
+    return out;
+}
+
+int64_t counter(const stride::proc_status_t& s, const std::string& prefix) {
+    int64_t n = 0;
+    for (int i = 0; i < s.num_counters; ++i)
+        if (s.counter_name[i].rfind(prefix, 0) == 0) n += s.counter_value[i];
+    return n;
+}
+
+}  // namespace
+
+// Torque control end to end: the PD + gravity hold keeps the 41 kg biped standing 5 s on the four
+// corners of each sole; every SERVO_CMD after the first JOINT_CMD is a torque command within the
+// limits; no input rejected anywhere.
+TEST(AdultGroup, StandsFiveSecondsOnTorqueControlInLockstep) {
+    auto run = runAdult("adult_stand", "adult_stand");
+    LogReader log(run.logPath());
+    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
+    ASSERT_GT(truth.size(), 4000u);
+    double h_start = -1, h_end = 0, max_corner = 0;
+    int min_points = 4;
+    for (const auto& t : truth) {
+        ASSERT_FALSE(t.fallen) << "fell at " << t.utime * 1e-6 << " s";
+        if (t.utime < 1'000'000) continue;  // settled
+        if (h_start < 0) h_start = t.base_pos_m[2];
+        h_end = t.base_pos_m[2];
+        for (int f = 0; f < 2; ++f) {
+            min_points = std::min<int>(min_points, t.foot_contact_points[f]);
+            for (int c = 0; c < 4; ++c)
+                max_corner = std::max(max_corner, std::abs(t.foot_corner_height_m[f][c]));
+        }
+    }
+    std::printf(
+        "[ adult group ] trunk %.4f -> %.4f m, max |corner height| %.3f mm, min contact "
+        "points %d\n",
+        h_start, h_end, max_corner * 1e3, min_points);
+    EXPECT_GT(h_end, 0.80);  // 0.828 m standing in the halt pose
+    EXPECT_LT(std::abs(h_end - h_start), 0.005);
+    EXPECT_LT(max_corner, 1e-3);
+    EXPECT_EQ(min_points, 4);
+
+    const auto cmds = log.decode<stride::joint_cmd_t>("JOINT_CMD");
+    ASSERT_GT(cmds.size(), 900u);  // 200 Hz
+    for (const auto& c : cmds) ASSERT_EQ(c.mode, stride::joint_cmd_t::MODE_TORQUE);
+    const int64_t first_cmd = cmds.front().utime;
+    int torque = 0, damping = 0;
+    double max_ratio = 0;
+    for (const auto& s : log.decode<stride::servo_cmd_t>("SERVO_CMD")) {
+        ASSERT_EQ(s.num_joints, 14);
+        if (s.utime <= first_cmd) {
+            damping += s.mode[0] == stride::servo_cmd_t::MODE_DAMPING;
+            continue;
+        }
+        for (int j = 0; j < 14; ++j) {
+            ASSERT_EQ(s.mode[j], stride::servo_cmd_t::MODE_TORQUE) << s.utime;
+            max_ratio = std::max(max_ratio, std::abs(s.torque_nm[j]) / torqueLimit(s.name[j]));
+        }
+        ++torque;
+    }
+    std::printf(
+        "[ adult group ] SERVO_CMD: %d damping before the first JOINT_CMD, %d torque, max "
+        "|torque| / limit %.3f\n",
+        damping, torque, max_ratio);
+    EXPECT_GT(torque, 4800);
+    EXPECT_GT(damping, 0);  // the drives' power-on state, before the controller's first command
+    EXPECT_LT(max_ratio, 1.0);
+    for (const auto& js : log.decode<stride::joint_state_t>("JOINT_STATE")) {
+        if (js.utime <= first_cmd + 2000) continue;
+        ASSERT_EQ(js.mode, stride::servo_cmd_t::MODE_TORQUE);
+        for (int j = 0; j < 14; ++j) ASSERT_FALSE(js.torque_saturated[j]);
+    }
+    const auto status = lastStatus(log);
+    for (const char* p : {"sim", "servo_driver", "state_estimator", "walking_control"}) {
+        ASSERT_TRUE(status.count(p)) << p;
+        EXPECT_EQ(status.at(p).rejected_total, 0) << p;
+    }
+    EXPECT_EQ(status.at("servo_driver").state, "ok");
+    EXPECT_EQ(counter(status.at("servo_driver"), "saturated/"), 0);
+}
+
+// The safe state of a torque robot: on an e-stop servo_driver puts the drives in their damping
+// mode; the robot sinks slowly (not a limp fall: AdultWorld.DampingModeSinksSlowly... has a
+// zero-torque robot drop 0.46 m in 0.4 s). 1.5 s of damping; the damping is no balance controller.
+TEST(AdultGroup, EStopPutsTheDrivesInDampingAndTheRobotSinksSlowly) {
+    auto run = runAdult("adult_estop", "adult_estop");
+    LogReader log(run.logPath());
+    // SERVO_CMD modes after the e-stop (2.0 s of the scenario's clock, which starts with the
+    // group's first tick, within a few ms of t = 0).
+    int damping_in = 0, torque_in = 0, torque_before = 0;
+    for (const auto& s : log.decode<stride::servo_cmd_t>("SERVO_CMD")) {
+        if (s.utime > 2'050'000) {
+            damping_in += s.mode[0] == stride::servo_cmd_t::MODE_DAMPING;
+            torque_in += s.mode[0] == stride::servo_cmd_t::MODE_TORQUE;
+        } else if (s.utime > 500'000 && s.utime < 1'950'000) {
+            torque_before += s.mode[0] == stride::servo_cmd_t::MODE_TORQUE;
+        }
+    }
+    EXPECT_EQ(torque_in, 0);
+    EXPECT_GT(damping_in, 1400);
+    EXPECT_GT(torque_before, 1400);
+    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
+    double h_before = 0, h_end = 0, max_sink_rate = 0, prev_h = -1;
+    int64_t prev_t = 0;
+    for (const auto& t : truth) {
+        ASSERT_FALSE(t.fallen) << "fell at " << t.utime * 1e-6 << " s";
+        const double h = t.base_pos_m[2];
+        if (t.utime < 2'000'000) h_before = h;
+        h_end = h;
+        if (prev_h < 0 || t.utime - prev_t >= 50'000) {  // sinking rate over 50 ms windows
+            if (prev_h >= 0)
+                max_sink_rate = std::max(max_sink_rate, (prev_h - h) / ((t.utime - prev_t) * 1e-6));
+            prev_h = h;
+            prev_t = t.utime;
+        }
+    }
+    std::printf(
+        "[ adult estop ] trunk %.4f m standing, %.4f m after 1.5 s of damping; fastest "
+        "sinking %.3f m/s (a free fall reaches that in %.0f ms)\n",
+        h_before, h_end, max_sink_rate, max_sink_rate / kG * 1e3);
+    EXPECT_GT(h_before - h_end, 0.01);  // it does sink: no torque, only damping
+    EXPECT_LT(max_sink_rate, 0.2);      // slowly
+    EXPECT_GT(h_end, 0.7);
+    const auto status = lastStatus(log);
+    EXPECT_EQ(status.at("servo_driver").state, "e-stop: damping mode");
+}
+
+// The soft ground (steering paper §6.3), switched on by the scenario: the sole corners sink by
+// weight / (8 corners x stiffness per corner) standing on both feet; on the rigid ground they
+// stay on the surface (AdultGroup.StandsFiveSeconds...).
+TEST(AdultGroup, SoftGroundSinksByWeightOverStiffness) {
+    auto run = runAdult("adult_stand_soft", "adult_stand_soft");
+    LogReader log(run.logPath());
+    double sum = 0;
+    int n = 0;
+    for (const auto& t : log.decode<stride::sim_truth_t>("SIM_TRUTH")) {
+        ASSERT_FALSE(t.fallen);
+        if (t.utime < 2'000'000) continue;
+        EXPECT_EQ(t.ground_model, 1);  // GROUND_SOFT
+        for (int f = 0; f < 2; ++f)
+            for (int c = 0; c < 4; ++c) {
+                sum += t.foot_corner_height_m[f][c];
+                ++n;
+            }
+    }
+    ASSERT_GT(n, 0);
+    const double k = 4.0e4;  // sim.contact.soft.stiffness_n_m, config/processes.yaml
+    const double expected = kMassKg * kG / (8.0 * k);
+    std::printf("[ adult soft ] mean corner penetration %.3f mm, weight / (8 k) %.3f mm\n",
+                -sum / n * 1e3, expected * 1e3);
+    EXPECT_NEAR(-sum / n, expected, 0.1 * expected);
+}
+
+// Item 7 of issue 15: what a ZMP controller needs, from state_estimator (EST_STATE), against the
+// simulator's truth while the standing robot sways under pushes: joint positions and velocities,
+// theta (eq. 8), the trunk pose in the stance-foot frame, the stance foot's pose.
+TEST(AdultEstimation, StanceFrameAndThetaMatchSimTruthWhileSwaying) {
+    auto run = runAdult("adult_sway", "adult_sway");
+    LogReader log(run.logPath());
+    std::map<int64_t, stride::sim_truth_t> truth;
+    for (auto& t : log.decode<stride::sim_truth_t>("SIM_TRUTH")) truth[t.utime] = t;
+    ASSERT_GT(truth.size(), 3000u);
+    const auto est = log.decode<stride::est_state_t>("EST_STATE");
+    double e_q = 0, e_qd = 0, e_theta = 0, e_pos = 0, e_rot = 0, e_foot_rot = 0, e_foot_pos = 0,
+           e_vel = 0, e_vel_sq = 0, e_att = 0, e_extra = 0, theta_span[2] = {1e9, -1e9}, max_qd = 0;
+    int compared = 0;
+    for (const auto& e : est) {
+        if (e.utime < 500'000 || e.num_joints != 14) continue;
+        ASSERT_FALSE(truth.rbegin()->second.fallen);
+        // The estimate's joint state is servo_driver's of the previous millisecond.
+        auto it = truth.find(e.utime - 1000);
+        if (it == truth.end()) continue;
+        const auto& t = it->second;
+        ASSERT_EQ(t.num_joints, 14);
+        ++compared;
+        for (int j = 0; j < 14; ++j) {
+            ASSERT_EQ(e.joint_name[j], t.joint_name[j]);
+            e_q = std::max(e_q, std::abs(e.joint_pos_rad[j] - t.joint_pos_rad[j]));
+            e_qd = std::max(e_qd, std::abs(e.joint_vel_rad_s[j] - t.joint_vel_rad_s[j]));
+            max_qd = std::max(max_qd, std::abs(t.joint_vel_rad_s[j]));
+        }
+        const int s = e.support_foot;  // 0 left, 1 right
+        const int o = s == 0 ? 0 : 7;
+        const double theta = -(t.joint_pos_rad[o + 4] + 0.5 * t.joint_pos_rad[o + 3]);
+        e_theta = std::max(e_theta, std::abs(e.theta_rad - theta));
+        theta_span[0] = std::min(theta_span[0], theta);
+        theta_span[1] = std::max(theta_span[1], theta);
+        const Eigen::Quaterniond r_foot = quat(t.foot_quat_wxyz[s]);
+        const Eigen::Vector3d sole(t.foot_pos_m[s][0], t.foot_pos_m[s][1], t.foot_pos_m[s][2]);
+        const auto baseInStance = [s](const stride::sim_truth_t& m) {
+            const Eigen::Vector3d p(m.foot_pos_m[s][0], m.foot_pos_m[s][1], m.foot_pos_m[s][2]);
+            const Eigen::Vector3d b(m.base_pos_m[0], m.base_pos_m[1], m.base_pos_m[2]);
+            return Eigen::Vector3d(quat(m.foot_quat_wxyz[s]).conjugate() * (b - p));
+        };
+        const Eigen::Vector3d base_in_stance = baseInStance(t);
+        const Eigen::Vector3d est_base(e.base_pos_stance_m[0], e.base_pos_stance_m[1],
+                                       e.base_pos_stance_m[2]);
+        e_pos = std::max(e_pos, (est_base - base_in_stance).norm());
+        e_rot = std::max(e_rot, quat(e.base_quat_stance_wxyz)
+                                    .angularDistance(r_foot.conjugate() * quat(t.base_quat_wxyz)));
+        // Trunk velocity relative to the stance foot, in its frame: the central difference of the
+        // truth's trunk position in the stance frame (the pushes rock the feet a little; the
+        // estimate is the kinematics relative to the foot).
+        const auto before = truth.find(e.utime - 2000), after = truth.find(e.utime);
+        if (before == truth.end() || after == truth.end()) continue;
+        const Eigen::Vector3d v_truth =
+            (baseInStance(after->second) - baseInStance(before->second)) / 0.002;
+        const double ev = (Eigen::Vector3d(e.base_vel_stance_m_s[0], e.base_vel_stance_m_s[1],
+                                           e.base_vel_stance_m_s[2]) -
+                           v_truth)
+                              .norm();
+        e_vel = std::max(e_vel, ev);
+        e_vel_sq += ev * ev;
+        // The stance foot in the odometry frame: its tilt (the angle between its z axes) is the
+        // attitude estimate's error (the yaw is unobservable without a compass and drifts with
+        // the gyro bias), its position the odometry's (no step taken: up to the start-up offset).
+        const auto tilt = [](const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+            const double c = (a * Eigen::Vector3d::UnitZ()).dot(b * Eigen::Vector3d::UnitZ());
+            return std::acos(std::clamp(c, -1.0, 1.0));
+        };
+        const double foot_tilt = tilt(quat(e.stance_foot_quat_wxyz), r_foot);
+        const double trunk_tilt = tilt(quat(e.quat_wxyz), quat(t.base_quat_wxyz));
+        e_foot_rot = std::max(e_foot_rot, foot_tilt);
+        e_att = std::max(e_att, trunk_tilt);
+        e_extra = std::max(e_extra, foot_tilt - trunk_tilt);
+        e_foot_pos =
+            std::max(e_foot_pos, (Eigen::Vector3d(e.stance_foot_pos_m[0], e.stance_foot_pos_m[1],
+                                                  e.stance_foot_pos_m[2]) -
+                                  sole)
+                                     .head<2>()
+                                     .norm());
+    }
+    const double e_vel_rms = std::sqrt(e_vel_sq / std::max(compared, 1));
+    std::printf(
+        "[ adult est ] %d samples: max |q err| %.2e rad, |qd err| %.2e rad/s (max |qd| "
+        "%.2f), |theta err| %.2e rad (theta %.3f .. %.3f), trunk in stance: pos %.2e m, "
+        "rot %.2e rad, vel max %.2e rms %.2e m/s; stance foot in odom: tilt %.2e rad "
+        "(the attitude estimate's %.2e, added %.2e), pos %.2e m\n",
+        compared, e_q, e_qd, max_qd, e_theta, theta_span[0], theta_span[1], e_pos, e_rot, e_vel,
+        e_vel_rms, e_foot_rot, e_att, e_extra, e_foot_pos);
+    ASSERT_GT(compared, 1500);
+    EXPECT_GT(theta_span[1] - theta_span[0], 0.005);  // the pushes did move it
+    EXPECT_LT(e_q, 2e-4);                             // the 16-bit encoder's step is 9.6e-5 rad
+    EXPECT_LT(e_qd, 1e-3);
+    EXPECT_LT(e_theta, 2e-4);
+    EXPECT_LT(e_pos, 5e-4);  // kinematics with the stance foot flat on the ground
+    EXPECT_LT(e_rot, 1e-3);
+    // Against a 2 ms central difference of the truth: exact but at the pushes' onsets and the
+    // feet's small rocking, where the truth's difference quotient lags.
+    EXPECT_LT(e_vel_rms, 0.005);
+    EXPECT_LT(e_vel, 0.03);
+    // The stance foot's tilt in the odometry frame is the attitude estimate's error (up to 0.07
+    // rad under these pushes; the estimator's accuracy is tests/integration/test_estimation.cpp's
+    // subject) and the kinematics add nothing to it.
+    EXPECT_LT(e_extra, 1e-3);
+    EXPECT_LT(e_foot_pos, 0.005);
+}
