@@ -13,7 +13,7 @@ foreach(_t ${_tests})
   if(_n STREQUAL "test_fuzz")
     set(_labels "integration;sanitize")
   endif()
-  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes stride_lcmtypes_checked PkgConfig::LCM yaml-cpp
+  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes stride_lcmtypes_checked PkgConfig::LCM yaml-cpp Eigen3::Eigen
                    LABELS "${_labels}" TIMEOUT 600)
   set_target_properties(integration_${_n} PROPERTIES CROSSCOMPILING_EMULATOR ${_netns})
   # The group's programs must be built before the test runs.

@@ -136,6 +136,8 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
             m.position_rad.assign(nj, bad);
             m.velocity_rad_s.assign(nj, bad);
             m.torque_nm.assign(nj, 0.0);
+            m.command_torque_nm.assign(nj, bad);
+            m.torque_saturated.assign(nj, false);
             publishEncoded(lc, "JOINT_STATE", m, rng, sent);
         }
         {
@@ -146,6 +148,9 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
             m.position_rad.assign(nj, bad);
             m.p_gain.assign(nj, 20.0);
             m.torque_enabled = true;
+            m.mode.assign(nj, static_cast<int8_t>(round % 4));  // 3: not a mode
+            m.torque_nm.assign(nj, bad);
+            m.damping_nm_s_rad.assign(nj, round % 2 ? -1.0 : bad);
             publishEncoded(lc, "SERVO_CMD", m, rng, sent);
         }
         {
@@ -158,6 +163,9 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
             m.acceleration_rad_s2.assign(nj, 0.0);
             m.feedforward_torque_nm.assign(nj, 0.0);
             m.compliance.assign(nj, 0.5);
+            m.mode = static_cast<int8_t>(round % 3);  // 2: not a mode
+            m.stiffness_nm_rad.assign(nj, round % 2 ? -1.0 : bad);
+            m.damping_nm_s_rad.assign(nj, bad);
             publishEncoded(lc, "JOINT_CMD", m, rng, sent);
         }
         {

@@ -196,7 +196,10 @@ void Node::publishStatus(int64_t now_us) {
     for (const auto& [name, value] : counters_.all()) {
         m.counter_name.push_back(name);
         m.counter_value.push_back(value);
-        if (name.find("/publish_failed") == std::string::npos) m.rejected_total += value;
+        // Everything counted is a rejected input but failed publishes and the torque
+        // saturations of servo_driver ("saturated/<joint>", events of the output, not inputs).
+        if (name.find("/publish_failed") == std::string::npos && name.rfind("saturated/", 0) != 0)
+            m.rejected_total += value;
     }
     m.num_counters = static_cast<int32_t>(m.counter_name.size());
     m.state = state_;
