@@ -7,6 +7,7 @@ packages=(
   libbullet-dev libbullet-extras-dev liburdfdom-dev libeigen3-dev
   libyaml-cpp-dev libcli11-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
   default-jdk-headless libjchart2d-java gnuplot-nox iproute2 util-linux procps tmux
+  coinor-libipopt-dev
 )
 missing=()
 for p in "${packages[@]}"; do

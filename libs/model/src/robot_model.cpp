@@ -503,6 +503,15 @@ void RobotModel::inverseDynamics(int root, const Eigen::VectorXd& q, const Eigen
                                  const Eigen::VectorXd& qdd,
                                  const Eigen::Vector3d& gravity_in_root_m_s2,
                                  Eigen::VectorXd& tau) const {
+    Eigen::Vector3d force, moment;
+    inverseDynamics(root, q, qd, qdd, gravity_in_root_m_s2, tau, force, moment);
+}
+
+void RobotModel::inverseDynamics(int root, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                 const Eigen::VectorXd& qdd,
+                                 const Eigen::Vector3d& gravity_in_root_m_s2, Eigen::VectorXd& tau,
+                                 Eigen::Vector3d& root_force_n,
+                                 Eigen::Vector3d& root_moment_nm) const {
     checkQ(q, "q");
     checkQ(qd, "qd");
     checkQ(qdd, "qdd");
@@ -566,6 +575,10 @@ void RobotModel::inverseDynamics(int root, const Eigen::VectorXd& q, const Eigen
         a.f += fp;
         a.n += c.R * c.n + c.p.cross(fp);
     }
+    // After the backward pass the root node holds the whole tree's (I a + v x* I v) with gravity
+    // as the root's fictitious upward acceleration: the wrench its support must supply.
+    root_force_n = s[0].f;
+    root_moment_nm = s[0].n;
 }
 
 Eigen::VectorXd RobotModel::gravityTorques(int root, const Eigen::VectorXd& q,

@@ -135,6 +135,14 @@ class RobotModel {
     void inverseDynamics(int root, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                          const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_in_root_m_s2,
                          Eigen::VectorXd& tau) const;
+    /// Same, also giving the wrench that the support holding the root exerts on the root link:
+    /// force and moment about the root frame origin, in the root frame. For a stance foot as root
+    /// these are F and M of eq. (1), steering paper (the ground reaction), from which the ZMP
+    /// follows.
+    void inverseDynamics(int root, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                         const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_in_root_m_s2,
+                         Eigen::VectorXd& tau, Eigen::Vector3d& root_force_n,
+                         Eigen::Vector3d& root_moment_nm) const;
     /// Gravity torques g(q) for link `root` fixed (inverseDynamics with qd = qdd = 0).
     Eigen::VectorXd gravityTorques(int root, const Eigen::VectorXd& q,
                                    const Eigen::Vector3d& gravity_in_root_m_s2) const;
