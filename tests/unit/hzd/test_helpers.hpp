@@ -33,3 +33,31 @@ inline Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
 }
 
 }  // namespace stride::hzd::test
+
+#include "stride/hzd/reference_gait.hpp"
+
+namespace stride::hzd::test {
+
+/// A smooth, non-periodic one-step trajectory with θ increasing (not a walking gait): for the tests
+/// of the controller pieces, which must hold along any reference.
+inline ReferenceGait syntheticReference(int degree = 5) {
+    const auto& m = fixtureModel();
+    const StanceRoles& r = fixtureRoles().roles(Stance::kLeft);
+    std::mt19937 rng(42);
+    Eigen::MatrixXd alpha(14, degree + 1);
+    for (int k = 0; k <= degree; ++k) alpha.col(k) = randomVector(rng, 14, 0.05);
+    for (int k = 0; k <= degree; ++k) {
+        // θ from about −0.2 to 0.2 (θ = ±q_ankle_pitch + ... with the URDF sign).
+        alpha(r.stance_ankle_pitch, k) =
+            r.theta_coeff[r.stance_ankle_pitch] * (-0.2 + 0.4 * k / degree);
+        alpha(r.stance_knee, k) = 0.4;
+        alpha(r.stance_ankle_pitch, k) -= r.theta_coeff[r.stance_ankle_pitch] * 0.2;  // knee/2
+    }
+    Eigen::VectorXd th(3);
+    th << -1.0, 0.0, 1.0;
+    Eigen::MatrixXd zmp(2, 3);
+    zmp << 0.02, 0.03, 0.04, 0.0, 0.005, 0.0;
+    return ReferenceGait(alpha, 0.6, r.theta_coeff, th, zmp, m.jointNames());
+}
+
+}  // namespace stride::hzd::test

@@ -1,0 +1,59 @@
+// Partial joint angles controller, steering paper §4.3, eq. (18)–(22) with the step-start
+// modification of eq. (29): the 10 outputs u = Q + M1 q2 track u^d(θ) + u_c(θ), written as the
+// acceleration constraints W_j q̈ + H_j = 0 (eq. 22).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+
+#include "stride/hzd/biped_roles.hpp"
+#include "stride/hzd/step_start_polynomial.hpp"
+
+namespace stride::hzd {
+
+struct PartialJointParams {
+    /// M1 of eq. (19), u = Q + M1 q2, in the order of Q = [q1, q4, ..., q11, q14] (eq. 20): stance
+    /// ankle yaw, stance knee, stance hip pitch, roll, yaw, swing hip yaw, roll, pitch, swing
+    /// knee, swing ankle yaw (the chain of BipedRoles). Dimensionless (rad/rad), range about
+    /// [−10, 10]. It selects which combination of joints absorbs the q2 error and so decides the
+    /// stability of the walk (§5–6.1); zero: u = Q, the unstable case of Fig. 5. Default: the
+    /// paper's stabilising choice M1(6) = 5 (its 6th component, here the swing hip yaw).
+    std::array<double, 10> m1 = {0, 0, 0, 0, 0, 5, 0, 0, 0, 0};
+    double kp = 1.0;          ///< K_p of eq. (21), dimensionless
+    double kd = 2.0;          ///< K_d of eq. (21), dimensionless (critically damped with K_p = 1)
+    double epsilon_s = 0.05;  ///< ε of eq. (21), s (20 rad/s bandwidth)
+};
+
+class PartialJointController {
+  public:
+    struct Input {
+        const Eigen::VectorXd* q = nullptr;
+        const Eigen::VectorXd* qd = nullptr;
+        const Eigen::VectorXd* h = nullptr;    ///< h^d(θ)
+        const Eigen::VectorXd* dh = nullptr;   ///< ∂h^d/∂θ
+        const Eigen::VectorXd* ddh = nullptr;  ///< ∂²h^d/∂θ²
+        double theta = 0.0, theta_rate = 0.0;
+        const StanceRoles* roles = nullptr;
+        const StepStartPolynomial* modification = nullptr;  ///< u_c (eq. 26–29), may be null
+    };
+    struct Output {
+        Eigen::VectorXd y;       ///< y_3c = u − u^d − u_c (eq. 25)
+        Eigen::VectorXd y_rate;  ///< ẏ_3c
+        Eigen::MatrixXd Wj;      ///< 10 × n (eq. 22)
+        Eigen::VectorXd Hj;      ///< 10
+    };
+
+    explicit PartialJointController(const PartialJointParams& params) : params_(params) {}
+    /// The 10 × n matrix C_u with u = C_u q (eq. 19–20).
+    Eigen::MatrixXd outputMatrix(const StanceRoles& roles, int n) const;
+    /// u − u^d(θ) and its rate without modification (y_3, ẏ_3 of eq. 24, for y_3i, ẏ_3i of eq. 27).
+    void error(const Input& in, Eigen::VectorXd& y, Eigen::VectorXd& y_rate) const;
+    void step(const Input& in, Output& out) const;
+    const PartialJointParams& params() const { return params_; }
+
+  private:
+    PartialJointParams params_;
+};
+
+}  // namespace stride::hzd

@@ -1,0 +1,75 @@
+#include "stride/hzd/gait_evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stride/hzd/reference_gait.hpp"
+
+namespace stride::hzd {
+namespace {
+
+// Roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).
+Eigen::Vector3d rpy(const Eigen::Matrix3d& R) {
+    return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+            std::atan2(R(1, 0), R(0, 0))};
+}
+
+}  // namespace
+
+double SoleGeometry::margin(const Eigen::Vector2d& p) const {
+    return std::min({p.x() - x_min_m, x_max_m - p.x(), p.y() - y_min_m, y_max_m - p.y()});
+}
+
+GaitEvaluator::GaitEvaluator(const model::RobotModel& model, const BipedRoles& roles,
+                             const SoleGeometry& sole, int torso_link)
+    : model_(model),
+      roles_(roles),
+      sole_(sole),
+      torso_link_(torso_link),
+      zmp_(model, sole.height_m),
+      impact_(model) {}
+
+void GaitEvaluator::sample(const Eigen::MatrixXd& alpha, double T, double s,
+                           GaitSample& out) const {
+    const StanceRoles& r = roles_.roles(Stance::kLeft);
+    out.s = s;
+    bezier(alpha, s, out.q, out.qd, out.qdd);
+    out.qd /= T;
+    out.qdd /= T * T;
+    const Eigen::Vector3d g(0.0, 0.0, -model::kStandardGravity_m_s2);
+    out.wrench = zmp_.wrench(r.stance_foot_link, out.q, out.qd, out.qdd, g, &out.tau);
+    out.zmp = zmp_.zmp(out.wrench);
+    out.theta = r.theta_coeff.dot(out.q);
+    out.theta_rate = r.theta_coeff.dot(out.qd);
+    const Eigen::Isometry3d sw = model_.linkPose(out.q, r.swing_foot_link, r.stance_foot_link);
+    const Eigen::Vector3d centre(0.5 * (sole_.x_min_m + sole_.x_max_m),
+                                 0.5 * (sole_.y_min_m + sole_.y_max_m), -sole_.height_m);
+    out.swing_position_m = sw * centre - centre;
+    out.swing_rpy_rad = rpy(sw.linear());
+    int c = 0;
+    for (double x : {sole_.x_min_m, sole_.x_max_m}) {
+        for (double y : {sole_.y_min_m, sole_.y_max_m}) {
+            out.swing_corner_heights_m[c++] =
+                (sw * Eigen::Vector3d(x, y, -sole_.height_m)).z() + sole_.height_m;
+        }
+    }
+    out.swing_lowest_corner_m = out.swing_corner_heights_m.minCoeff();
+    const Eigen::Vector3d t = rpy(model_.linkPose(out.q, torso_link_, r.stance_foot_link).linear());
+    out.torso_roll_pitch_rad = t.head<2>();
+}
+
+void GaitEvaluator::impact(const Eigen::MatrixXd& alpha, double T, GaitImpact& out) const {
+    const StanceRoles& r = roles_.roles(Stance::kLeft);
+    const Eigen::MatrixXd& E = roles_.legExchange();
+    Eigen::VectorXd q0, qd0, qdd0, q1, qd1, qdd1;
+    bezier(alpha, 0.0, q0, qd0, qdd0);
+    bezier(alpha, 1.0, q1, qd1, qdd1);
+    qd0 /= T;
+    qd1 /= T;
+    // Left stance ends with the right foot landing (eq. 7); the next step is the mirror image.
+    impact_.compute(q1, qd1, r.stance_foot_link, r.swing_foot_link, out.impact);
+    out.position_residual = q0 - E * q1;
+    out.velocity_residual = qd0 - E * out.impact.qd_plus;
+}
+
+}  // namespace stride::hzd

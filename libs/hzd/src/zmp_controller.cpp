@@ -1,0 +1,111 @@
+#include "stride/hzd/zmp_controller.hpp"
+
+namespace stride::hzd {
+
+ZmpController::ZmpController(const model::RobotModel& model, const BipedRoles& roles,
+                             const ReferenceGait& reference, double sole_height_m,
+                             const ZmpControllerParams& params)
+    : model_(model),
+      roles_(roles),
+      ref_(reference),
+      params_(params),
+      zmp_model_(model, sole_height_m),
+      ankle_(model, params.swing_ankle),
+      joints_(params.partial_joint) {}
+
+const ZmpController::Output& ZmpController::step(const Input& in) {
+    const int n = model_.numDofs();
+    out_.status = ZmpControlStatus::kInvalidInput;
+    out_.tau.setZero(n);
+    out_.qdd.setZero(n);
+    if (in.q.size() != n || in.qd.size() != n || !in.q.allFinite() || !in.qd.allFinite() ||
+        !in.gravity_m_s2.allFinite()) {
+        return out_;
+    }
+    const StanceRoles& r = roles_.roles(in.stance);
+    const double theta = r.theta_coeff.dot(in.q);  // eq. (8)
+    const double theta_rate = r.theta_coeff.dot(in.qd);
+    ref_.atTheta(theta, in.stance, roles_.legExchange(), sample_);
+    out_.theta = theta;
+    out_.theta_rate = theta_rate;
+    out_.phase = sample_.s;
+    out_.zmp_desired = sample_.zmp;
+
+    SwingAnkleController::Input ai;
+    ai.q = &in.q;
+    ai.qd = &in.qd;
+    ai.h = &sample_.h;
+    ai.dh = &sample_.dh;
+    ai.ddh = &sample_.ddh;
+    ai.theta = theta;
+    ai.theta_rate = theta_rate;
+    ai.roles = &r;
+    PartialJointController::Input ji;
+    ji.q = &in.q;
+    ji.qd = &in.qd;
+    ji.h = &sample_.h;
+    ji.dh = &sample_.dh;
+    ji.ddh = &sample_.ddh;
+    ji.theta = theta;
+    ji.theta_rate = theta_rate;
+    ji.roles = &r;
+
+    const bool new_step = in.step_started || !have_stance_ || in.stance != last_stance_;
+    have_stance_ = true;
+    last_stance_ = in.stance;
+    if (new_step) {
+        // Eq. (27): y_3i, ẏ_3i and the ξ_xy counterparts of the state just after the impact.
+        uc_.clear(10);
+        xic_.clear(2);
+        if (params_.impact_modification_enabled) {
+            Eigen::VectorXd y, yd;
+            joints_.error(ji, y, yd);
+            uc_.reset(y, yd, theta, theta_rate, ref_.thetaMid());
+            ankle_.step(ai, ankle_out_);
+            xic_.reset(ankle_out_.xi.head<2>(), ankle_out_.xi_rate.head<2>(), theta, theta_rate,
+                       ref_.thetaMid());
+        }
+    }
+    ai.modification = &xic_;
+    ji.modification = &uc_;
+
+    zmp_model_.affine(r.stance_foot_link, in.q, in.qd, in.gravity_m_s2, sample_.zmp,
+                      zmp_affine_);  // eq. (11)
+    ankle_.step(ai, ankle_out_);     // eq. (17) / (28)
+    joints_.step(ji, joint_out_);    // eq. (22) / (29)
+    out_.xi = ankle_out_.xi;
+    out_.y3 = joint_out_.y;
+
+    A_.resize(n, n);
+    B_.resize(n);
+    A_.topRows(2) = zmp_affine_.W;
+    A_.middleRows(2, 2) = ankle_out_.Ws;
+    A_.bottomRows(10) = joint_out_.Wj;
+    B_.head(2) = zmp_affine_.H;
+    B_.segment(2, 2) = ankle_out_.Hs;
+    B_.tail(10) = joint_out_.Hj;
+    // Row scaling: the ZMP rows are moments (N m per rad/s²), the others rad/s²; equilibrate so
+    // that the condition estimate measures the geometry, not the units.
+    for (int i = 0; i < n; ++i) {
+        const double s = A_.row(i).cwiseAbs().maxCoeff();
+        if (s > 0.0) {
+            A_.row(i) /= s;
+            B_[i] /= s;
+        }
+    }
+    lu_.compute(A_);
+    out_.rcond = lu_.rcond();
+    if (!(out_.rcond > params_.min_rcond)) {
+        out_.status = ZmpControlStatus::kSingular;
+        return out_;
+    }
+    out_.qdd = -lu_.solve(B_);  // eq. (31)
+    const GroundWrench w =
+        zmp_model_.wrench(r.stance_foot_link, in.q, in.qd, out_.qdd, in.gravity_m_s2, &out_.tau);
+    out_.zmp = zmp_model_.zmp(w);
+    out_.status = out_.tau.allFinite() ? ZmpControlStatus::kOk : ZmpControlStatus::kInvalidInput;
+    if (out_.status != ZmpControlStatus::kOk) out_.tau.setZero(n);
+    return out_;
+}
+
+}  // namespace stride::hzd
