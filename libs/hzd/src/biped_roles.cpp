@@ -88,7 +88,7 @@ StanceRoles makeRoles(const model::RobotModel& m, const LegNames& stance, const 
 }  // namespace
 
 LegNames LegNames::withPrefix(const std::string& p) {
-    return {p + "hip_yaw",     p + "hip_roll",   p + "hip_pitch", p + "knee",
+    return {p + "hip_yaw",     p + "hip_roll",   p + "hip_pitch", p + "knee_pitch",
             p + "ankle_pitch", p + "ankle_roll", p + "ankle_yaw", p + "foot"};
 }
 

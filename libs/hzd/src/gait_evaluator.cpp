@@ -20,6 +20,19 @@ double SoleGeometry::margin(const Eigen::Vector2d& p) const {
     return std::min({p.x() - x_min_m, x_max_m - p.x(), p.y() - y_min_m, y_max_m - p.y()});
 }
 
+Eigen::Vector4d swingCornerHeights(const model::RobotModel& model, const Eigen::VectorXd& q,
+                                   int swing_link, int stance_link, const SoleGeometry& sole) {
+    const Eigen::Isometry3d sw = model.linkPose(q, swing_link, stance_link);
+    Eigen::Vector4d h;
+    int c = 0;
+    for (double x : {sole.x_min_m, sole.x_max_m}) {
+        for (double y : {sole.y_min_m, sole.y_max_m}) {
+            h[c++] = (sw * Eigen::Vector3d(x, y, -sole.height_m)).z() + sole.height_m;
+        }
+    }
+    return h;
+}
+
 GaitEvaluator::GaitEvaluator(const model::RobotModel& model, const BipedRoles& roles,
                              const SoleGeometry& sole, int torso_link)
     : model_(model),
@@ -46,13 +59,8 @@ void GaitEvaluator::sample(const Eigen::MatrixXd& alpha, double T, double s,
                                  0.5 * (sole_.y_min_m + sole_.y_max_m), -sole_.height_m);
     out.swing_position_m = sw * centre - centre;
     out.swing_rpy_rad = rpy(sw.linear());
-    int c = 0;
-    for (double x : {sole_.x_min_m, sole_.x_max_m}) {
-        for (double y : {sole_.y_min_m, sole_.y_max_m}) {
-            out.swing_corner_heights_m[c++] =
-                (sw * Eigen::Vector3d(x, y, -sole_.height_m)).z() + sole_.height_m;
-        }
-    }
+    out.swing_corner_heights_m =
+        swingCornerHeights(model_, out.q, r.swing_foot_link, r.stance_foot_link, sole_);
     out.swing_lowest_corner_m = out.swing_corner_heights_m.minCoeff();
     const Eigen::Vector3d t = rpy(model_.linkPose(out.q, torso_link_, r.stance_foot_link).linear());
     out.torso_roll_pitch_rad = t.head<2>();

@@ -13,10 +13,10 @@ TEST(BipedRoles, ChainAndRolesFollowThePaper) {
     const auto& m = fixtureModel();
     const StanceRoles& r = fixtureRoles().roles(Stance::kLeft);
     // q1..q14 from the left (stance) foot up to the torso and down to the right foot.
-    const char* expected[14] = {"left_ankle_yaw",   "left_ankle_roll", "left_ankle_pitch",
-                                "left_knee",        "left_hip_pitch",  "left_hip_roll",
-                                "left_hip_yaw",     "right_hip_yaw",   "right_hip_roll",
-                                "right_hip_pitch",  "right_knee",      "right_ankle_pitch",
+    const char* expected[14] = {"left_ankle_yaw",   "left_ankle_roll",  "left_ankle_pitch",
+                                "left_knee_pitch",  "left_hip_pitch",   "left_hip_roll",
+                                "left_hip_yaw",     "right_hip_yaw",    "right_hip_roll",
+                                "right_hip_pitch",  "right_knee_pitch", "right_ankle_pitch",
                                 "right_ankle_roll", "right_ankle_yaw"};
     for (int k = 0; k < 14; ++k)
         EXPECT_EQ(r.chain[static_cast<size_t>(k)], m.jointIndex(expected[k]));

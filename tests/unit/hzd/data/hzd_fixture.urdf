@@ -61,7 +61,7 @@
       <inertia ixx="0.0289" ixy="0" ixz="0" iyy="0.0289" iyz="0" izz="0.00175"/>
     </inertial>
   </link>
-  <joint name="left_knee" type="revolute">
+  <joint name="left_knee_pitch" type="revolute">
     <parent link="left_thigh"/>
     <child link="left_shin"/>
     <origin xyz="0 0 -0.392" rpy="0 0 0"/>
@@ -159,7 +159,7 @@
       <inertia ixx="0.0289" ixy="0" ixz="0" iyy="0.0289" iyz="0" izz="0.00175"/>
     </inertial>
   </link>
-  <joint name="right_knee" type="revolute">
+  <joint name="right_knee_pitch" type="revolute">
     <parent link="right_thigh"/>
     <child link="right_shin"/>
     <origin xyz="0 0 -0.392" rpy="0 0 0"/>

@@ -27,6 +27,11 @@ struct SoleGeometry {
     double margin(const Eigen::Vector2d& p) const;
 };
 
+/// Heights of the four corners of the swing sole above the stance sole plane (heel-right,
+/// heel-left, toe-right, toe-left order of the sole's x, y bounds).
+Eigen::Vector4d swingCornerHeights(const model::RobotModel& model, const Eigen::VectorXd& q,
+                                   int swing_link, int stance_link, const SoleGeometry& sole);
+
 struct GaitSample {
     double s = 0.0;
     Eigen::VectorXd q, qd, qdd, tau;
