@@ -17,9 +17,12 @@ struct PartialJointParams {
     /// ankle yaw, stance knee, stance hip pitch, roll, yaw, swing hip yaw, roll, pitch, swing
     /// knee, swing ankle yaw (the chain of BipedRoles). Dimensionless (rad/rad), range about
     /// [−10, 10]. It selects which combination of joints absorbs the q2 error and so decides the
-    /// stability of the walk (§5–6.1); zero: u = Q, the unstable case of Fig. 5. Default: the
-    /// paper's stabilising choice M1(6) = 5 (its 6th component, here the swing hip yaw).
-    std::array<double, 10> m1 = {0, 0, 0, 0, 0, 5, 0, 0, 0, 0};
+    /// stability of the walk (§5–6.1); zero: u = Q, the unstable case of Fig. 5. The angles here
+    /// are the URDF's: on the stance leg q_paper = −q_urdf, on the swing leg +q_urdf
+    /// (config/robots/adult/robot.yaml), so the paper's stabilising M1(6) = 5 (its 6th
+    /// component, q8 = swing hip yaw, against q2 = stance ankle roll) is −5 here: the default.
+    /// Whether it stabilises this robot's reference is the next issue's Poincaré sweep.
+    std::array<double, 10> m1 = {0, 0, 0, 0, 0, -5, 0, 0, 0, 0};
     double kp = 1.0;          ///< K_p of eq. (21), dimensionless
     double kd = 2.0;          ///< K_d of eq. (21), dimensionless (critically damped with K_p = 1)
     double epsilon_s = 0.05;  ///< ε of eq. (21), s (20 rad/s bandwidth)

@@ -1,0 +1,118 @@
+// stride-hzd-reference: generates the steering paper's periodic reference gait (§3) for a 14-DOF
+// biped URDF and writes it for stride::hzd::ReferenceGait. Method: see gait_nlp.hpp.
+//   build/bin/stride-hzd-reference --urdf config/robots/adult/robot.urdf
+//     --out config/robots/adult/reference_gait.txt
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "gait_nlp.hpp"
+#include "initial_guess.hpp"
+#include "stride/hzd/reference_gait.hpp"
+
+using namespace stride;
+using namespace stride::hzd;
+
+int main(int argc, char** argv) {
+    CLI::App app{"Periodic reference gait h^d(theta), ZMP^d(theta) of the steering paper (IPOPT)"};
+    std::string urdf, out_path, left = "left_", right = "right_", torso_name = "trunk";
+    tool::GaitSpec spec;
+    int print_level = 0;
+    app.add_option("--urdf", urdf, "robot URDF")->required();
+    app.add_option("--out", out_path, "output reference file")->required();
+    app.add_option("--left-prefix", left, "prefix of the left leg's joints and foot link");
+    app.add_option("--right-prefix", right, "prefix of the right leg's joints and foot link");
+    app.add_option("--torso", torso_name, "torso (trunk) link");
+    app.add_option("--step-length", spec.step_length_m, "step length (m)");
+    app.add_option("--step-width", spec.step_width_m, "lateral distance of the soles (m)");
+    app.add_option("--sole-x-min", spec.sole.x_min_m, "heel x in the foot frame (m)");
+    app.add_option("--sole-x-max", spec.sole.x_max_m, "toe x in the foot frame (m)");
+    app.add_option("--sole-y-min", spec.sole.y_min_m, "sole y min in the foot frame (m)");
+    app.add_option("--sole-y-max", spec.sole.y_max_m, "sole y max in the foot frame (m)");
+    app.add_option("--sole-height", spec.sole.height_m, "ankle above the sole (m)");
+    app.add_option("--degree", spec.degree, "Bezier degree");
+    app.add_option("--print-level", print_level, "IPOPT print level (0-12)");
+    CLI11_PARSE(app, argc, argv);
+
+    try {
+        const model::RobotModel m = model::RobotModel::fromUrdfFile(urdf);
+        const BipedRoles roles(m, LegNames::withPrefix(left), LegNames::withPrefix(right));
+        const int torso = m.linkIndex(torso_name);
+        const tool::InitialGuess guess = tool::makeInitialGuess(m, roles, torso, spec);
+        std::printf("initial guess: IK residual %.2e\n", guess.ik_residual);
+        const tool::GaitProblem problem(m, roles, torso, spec);
+        const tool::GaitNlpResult res =
+            solveGait(problem, guess.alpha, guess.duration_s, print_level);
+        std::printf("IPOPT status %d (%s), objective %.6g, max constraint violation %.2e\n",
+                    res.status, res.optimal ? "optimal" : "feasible, optimality not reached",
+                    res.objective, res.max_violation);
+        {
+            // Which constraints hold the solution back (rows as in GaitProblem::evaluate).
+            Eigen::VectorXd x, g, xl, xu, gl, gu;
+            problem.pack(res.alpha, res.duration_s, x);
+            problem.evaluate(x, g);
+            problem.bounds(xl, xu, gl, gu);
+            for (Eigen::Index i = 0; i < g.size(); ++i) {
+                const double v = std::max(gl[i] - g[i], g[i] - gu[i]);
+                if (v > 1e-6) {
+                    std::printf("  violated row %ld (%s): %.3g not in [%.3g, %.3g]\n",
+                                static_cast<long>(i),
+                                tool::GaitProblem::rowName(static_cast<int>(i)).c_str(), g[i],
+                                gl[i], gu[i]);
+                }
+            }
+        }
+        if (!res.converged) {
+            std::fprintf(stderr, "stride-hzd-reference: no feasible reference (IPOPT status %d)\n",
+                         res.status);
+            return 1;
+        }
+        // ZMP^d(θ) table and the figures of the result.
+        const GaitEvaluator& ev = problem.evaluator();
+        const int K = 201;
+        Eigen::VectorXd th(K);
+        Eigen::MatrixXd zmp(2, K);
+        double min_margin = 1e9, min_rate = 1e9, min_clear = 1e9, max_tau = 0.0;
+        GaitSample smp;
+        for (int k = 0; k < K; ++k) {
+            ev.sample(res.alpha, res.duration_s, static_cast<double>(k) / (K - 1), smp);
+            th[k] = smp.theta;
+            zmp.col(k) = smp.zmp;
+            min_margin = std::min(min_margin, spec.sole.margin(smp.zmp));
+            min_rate = std::min(min_rate, smp.theta_rate);
+            if (k > 0 && k < K - 1) min_clear = std::min(min_clear, smp.swing_lowest_corner_m);
+            max_tau = std::max(max_tau, smp.tau.cwiseAbs().maxCoeff());
+        }
+        GaitImpact imp;
+        ev.impact(res.alpha, res.duration_s, imp);
+        ev.sample(res.alpha, res.duration_s, 1.0, smp);
+        const ReferenceGait ref(res.alpha, res.duration_s, roles.roles(Stance::kLeft).theta_coeff,
+                                th, zmp, m.jointNames());
+        std::ostringstream hdr;
+        hdr << "Generated by stride-hzd-reference (tools/hzd_reference) from " << urdf << "\n"
+            << "Method: direct optimisation of Bezier coefficients (degree " << spec.degree
+            << ") and step duration with IPOPT,\n"
+            << "torque-squared energy objective, impact map and path constraints (gait_nlp.hpp).\n"
+            << "IPOPT status " << res.status << (res.optimal ? " (optimal)" : " (feasible)")
+            << ", objective " << res.objective << ", max violation " << res.max_violation << "\n"
+            << "step length " << spec.step_length_m << " m, width " << spec.step_width_m
+            << " m, duration " << res.duration_s << " s, speed "
+            << spec.step_length_m / res.duration_s << " m/s\n"
+            << "theta " << ref.thetaStart() << " .. " << ref.thetaEnd() << " rad, min theta rate "
+            << min_rate << " rad/s\n"
+            << "min ZMP margin to the sole edges " << min_margin << " m, min swing clearance "
+            << min_clear << " m, max |torque| " << max_tau << " Nm\n"
+            << "periodicity residual |qd(0) - E I qd(1)| = " << imp.velocity_residual.norm()
+            << " rad/s, impact impulse (" << imp.impact.impulse_ns.transpose() << ") N s";
+        std::ofstream out(out_path);
+        if (!out) throw std::runtime_error("cannot write '" + out_path + "'");
+        ref.writeText(out, hdr.str());
+        std::printf("%s\nwritten %s\n", hdr.str().c_str(), out_path.c_str());
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "stride-hzd-reference: %s\n", e.what());
+        return 1;
+    }
+}
