@@ -23,8 +23,8 @@
 namespace stride::hzd {
 
 struct HybridWalkerParams {
-    double control_period_s = 0.001;   ///< torque held constant over a tick (zero-order hold)
-    int substeps = 4;                  ///< RK4 steps per tick
+    double control_period_s = 0.001;  ///< torque held constant over a tick (zero-order hold)
+    int substeps = 1;                 ///< RK4 steps per tick (one 1 ms step: smooth single support)
     double max_step_duration_s = 2.0;  ///< a step with no impact by then ends the run (fallen)
 };
 

@@ -1,0 +1,125 @@
+// The committed reference gait of the adult robot (config/robots/adult/reference_gait.txt, made by
+// tools/hzd_reference): periodic through the impact map (eq. 7), ZMP inside the sole, θ monotone
+// (eq. 8), swing foot flat at the impact; and a periodic orbit of the proposed law on the rigid
+// flat-foot model.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "stride/hzd/gait_evaluator.hpp"
+#include "stride/hzd/hybrid_walker.hpp"
+#include "stride/hzd/zmp_controller.hpp"
+
+namespace stride::hzd {
+namespace {
+
+const std::string kDir = std::string(STRIDE_SOURCE_DIR) + "/config/robots/adult/";
+
+struct Adult {
+    model::RobotModel model = model::RobotModel::fromUrdfFile(kDir + "robot.urdf");
+    BipedRoles roles{model, LegNames::withPrefix("left_"), LegNames::withPrefix("right_")};
+    ReferenceGait ref = ReferenceGait::readFile(kDir + "reference_gait.txt");
+    // robot.yaml: 0.207 x 0.08 m sole, centre 0.02 m ahead of the ankle, 0.05925 m below it.
+    SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};
+};
+
+const Adult& adult() {
+    static const Adult a;
+    return a;
+}
+
+TEST(AdultReference, PeriodicZmpInSoleMonotoneThetaFlatImpact) {
+    const Adult& a = adult();
+    ASSERT_EQ(a.ref.jointNames(), a.model.jointNames());
+    GaitEvaluator ev(a.model, a.roles, a.sole, a.model.linkIndex("trunk"));
+    GaitImpact imp;
+    ev.impact(a.ref.alpha(), a.ref.duration(), imp);
+    EXPECT_LT(imp.position_residual.norm(), 1e-12);          // q⁺ = E q⁻
+    EXPECT_LT(imp.velocity_residual.norm(), 1e-4);           // q̇⁺ = E I(q⁻) q̇⁻ (rad/s)
+    EXPECT_GT(imp.impact.impulse_ns.z(), 0.0);               // the ground pushes
+    EXPECT_GE(imp.impact.old_foot_velocity_m_s.z(), -1e-6);  // the old stance foot lifts
+    GaitSample s;
+    const int K = 801;
+    for (int k = 0; k < K; ++k) {
+        ev.sample(a.ref.alpha(), a.ref.duration(), static_cast<double>(k) / (K - 1), s);
+        EXPECT_GT(s.theta_rate, 0.0) << s.s;          // monotone θ
+        EXPECT_GT(s.wrench.force_n.z(), 0.0) << s.s;  // foot pressed
+        EXPECT_GT(a.sole.margin(s.zmp), 0.0) << s.s;  // ZMP inside the sole
+        // The stored ZMP^d(θ) is the model's ZMP of the reference motion.
+        EXPECT_NEAR((a.ref.zmpAt(s.theta) - s.zmp).norm(), 0.0, 2e-3) << s.s;
+        if (k > 0 && k < K - 1) {
+            EXPECT_GT(s.swing_lowest_corner_m, -1e-3) << s.s;
+        }
+    }
+    ev.sample(a.ref.alpha(), a.ref.duration(), 1.0, s);
+    EXPECT_LT(s.swing_rpy_rad.head<2>().norm(), 1e-5);  // flat at the impact
+    EXPECT_LT(s.swing_corner_heights_m.cwiseAbs().maxCoeff(), 1e-4);
+    EXPECT_GT(s.swing_position_m.x(), 0.1);  // forward
+}
+
+// Started exactly on the reference, the proposed law on the rigid flat-foot model follows it: the
+// first step lands after T with the state at the Poincaré section on the reference's, the ZMP stays
+// at ZMP^d (inside the sole) and the next step starts. Over more steps the errors left by the
+// impact (detected at the tick) grow with the default M1: this reference needs the stabilising M1
+// that the next issue's Poincaré sweep is for (STRIDE_HZD_M1="j value" runs one by hand and prints
+// the per-step errors).
+TEST(AdultReference, ProposedLawFollowsTheReferenceOnTheRigidModel) {
+    const Adult& a = adult();
+    ZmpControllerParams params;
+    if (const char* env = std::getenv("STRIDE_HZD_M1")) {
+        int j = 0;
+        double v = 0.0;
+        if (std::sscanf(env, "%d %lf", &j, &v) == 2 && j >= 1 && j <= 10) {
+            params.partial_joint.m1.fill(0.0);
+            params.partial_joint.m1[static_cast<size_t>(j - 1)] = v;
+        }
+    }
+    const int steps = std::getenv("STRIDE_HZD_M1") ? 10 : 2;
+    ZmpController ctl(a.model, a.roles, a.ref, a.sole.height_m, params);
+    // 0.25 ms ticks: at 1 ms the zero-order-held torque alone leaves 1.7e-4 rad of q2 error at the
+    // first section (1.4e-6 at 0.25 ms), which the unactuated-like q2 / θ dynamics keep.
+    HybridWalkerParams wp;
+    wp.control_period_s = 0.00025;
+    if (const char* env = std::getenv("STRIDE_HZD_PERIOD_S")) wp.control_period_s = std::atof(env);
+    HybridWalker walker(a.model, a.roles, a.ref, a.sole, wp);
+    TimeSample t0;
+    a.ref.atPhase(0.0, t0);
+    double worst_zmp_error = 0.0;
+    const auto records = walker.run(
+        t0.q, t0.qd, Stance::kLeft, steps, [&](const HybridState& st, Eigen::VectorXd& tau) {
+            ZmpController::Input in;
+            in.q = st.q;
+            in.qd = st.qd;
+            in.stance = st.stance;
+            in.step_started = st.step_started;
+            const auto& out = ctl.step(in);
+            tau = out.tau;
+            worst_zmp_error = std::max(worst_zmp_error, (out.zmp - out.zmp_desired).norm());
+            return out.status == ZmpControlStatus::kOk;
+        });
+    const double theta_s = 0.4 * a.ref.thetaStart() + 0.6 * a.ref.thetaEnd();
+    const int q2 = a.roles.roles(Stance::kLeft).q2;
+    ReferenceSample ref_s;
+    a.ref.atTheta(theta_s, Stance::kLeft, a.roles.legExchange(), ref_s);
+    for (const HybridStepRecord& r : records) {
+        if (!r.reached_section) continue;
+        std::printf(
+            "step %s: T %.3f s, q2 err %+.2e rad, q2dot err %+.2e rad/s, thetadot err "
+            "%+.2e rad/s, min ZMP margin %.4f m\n",
+            r.stance == Stance::kLeft ? "L" : "R", r.duration_s, r.q_section[q2] - ref_s.h[q2],
+            r.qd_section[q2] - ref_s.dh[q2] * r.theta_rate_section,
+            r.theta_rate_section - ref_s.theta_rate_nom, r.min_zmp_margin_m);
+    }
+    ASSERT_GE(records.size(), 2u);
+    const HybridStepRecord& first = records.front();
+    ASSERT_TRUE(first.reached_section);
+    EXPECT_NEAR(first.q_section[q2], ref_s.h[q2], 1e-5);
+    EXPECT_NEAR(first.theta_rate_section, ref_s.theta_rate_nom, 1e-3);
+    EXPECT_NEAR(first.duration_s, a.ref.duration(), 1e-3);
+    EXPECT_GT(first.min_zmp_margin_m, 0.02);  // the reference's own margin is 21 mm
+    EXPECT_LT(worst_zmp_error, 1e-6);         // eq. (10) on the model, every tick
+}
+
+}  // namespace
+}  // namespace stride::hzd
