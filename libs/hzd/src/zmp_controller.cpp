@@ -31,7 +31,7 @@ const ZmpController::Output& ZmpController::step(const Input& in) {
     out_.phase = sample_.s;
     out_.zmp_desired = sample_.zmp;
 
-    SwingAnkleController::Input ai;
+    TrackingInput ai;
     ai.q = &in.q;
     ai.qd = &in.qd;
     ai.h = &sample_.h;
@@ -40,15 +40,7 @@ const ZmpController::Output& ZmpController::step(const Input& in) {
     ai.theta = theta;
     ai.theta_rate = theta_rate;
     ai.roles = &r;
-    PartialJointController::Input ji;
-    ji.q = &in.q;
-    ji.qd = &in.qd;
-    ji.h = &sample_.h;
-    ji.dh = &sample_.dh;
-    ji.ddh = &sample_.ddh;
-    ji.theta = theta;
-    ji.theta_rate = theta_rate;
-    ji.roles = &r;
+    TrackingInput ji = ai;  // same state and reference, its own modification below
 
     const bool new_step = in.step_started || !have_stance_ || in.stance != last_stance_;
     have_stance_ = true;

@@ -58,13 +58,12 @@ TEST(AdultReference, PeriodicZmpInSoleMonotoneThetaFlatImpact) {
     EXPECT_GT(s.swing_position_m.x(), 0.1);  // forward
 }
 
-// Started exactly on the reference, the proposed law on the rigid flat-foot model follows it: the
-// first step lands after T with the state at the Poincaré section on the reference's, the ZMP stays
-// at ZMP^d (inside the sole) and the next step starts. Over more steps the errors left by the
-// impact (detected at the tick) grow with the default M1: this reference needs the stabilising M1
-// that the next issue's Poincaré sweep is for (STRIDE_HZD_M1="j value" runs one by hand and prints
-// the per-step errors).
-TEST(AdultReference, ProposedLawFollowsTheReferenceOnTheRigidModel) {
+// Started exactly on the reference, the proposed law (default M1) on the rigid flat-foot model
+// repeats it: 10 steps, the state at the Poincaré section within a small bound of the
+// reference's, the ZMP at ZMP^d (inside the sole) every tick. The errors do not shrink to zero: the
+// impact is detected at the tick, which leaves a small error at every step (a nearby orbit with
+// T ≈ 0.407 s instead of 0.400 s). STRIDE_HZD_M1="j value" runs another M1 by hand.
+TEST(AdultReference, ProposedLawRepeatsTheReferenceOnTheRigidModel) {
     const Adult& a = adult();
     ZmpControllerParams params;
     if (const char* env = std::getenv("STRIDE_HZD_M1")) {
@@ -75,7 +74,7 @@ TEST(AdultReference, ProposedLawFollowsTheReferenceOnTheRigidModel) {
             params.partial_joint.m1[static_cast<size_t>(j - 1)] = v;
         }
     }
-    const int steps = std::getenv("STRIDE_HZD_M1") ? 10 : 2;
+    const int steps = 10;
     ZmpController ctl(a.model, a.roles, a.ref, a.sole.height_m, params);
     // 0.25 ms ticks: at 1 ms the zero-order-held torque alone leaves 1.7e-4 rad of q2 error at the
     // first section (1.4e-6 at 0.25 ms), which the unactuated-like q2 / θ dynamics keep.
@@ -111,14 +110,22 @@ TEST(AdultReference, ProposedLawFollowsTheReferenceOnTheRigidModel) {
             r.qd_section[q2] - ref_s.dh[q2] * r.theta_rate_section,
             r.theta_rate_section - ref_s.theta_rate_nom, r.min_zmp_margin_m);
     }
-    ASSERT_GE(records.size(), 2u);
+    ASSERT_EQ(records.size(), 10u);
     const HybridStepRecord& first = records.front();
     ASSERT_TRUE(first.reached_section);
     EXPECT_NEAR(first.q_section[q2], ref_s.h[q2], 1e-5);
     EXPECT_NEAR(first.theta_rate_section, ref_s.theta_rate_nom, 1e-3);
     EXPECT_NEAR(first.duration_s, a.ref.duration(), 1e-3);
-    EXPECT_GT(first.min_zmp_margin_m, 0.02);  // the reference's own margin is 21 mm
-    EXPECT_LT(worst_zmp_error, 1e-6);         // eq. (10) on the model, every tick
+    if (std::getenv("STRIDE_HZD_M1")) return;  // hand run: print only
+    for (const HybridStepRecord& r : records) {
+        ASSERT_TRUE(r.reached_section);
+        EXPECT_NEAR(r.q_section[q2], ref_s.h[q2], 2e-3);
+        EXPECT_NEAR(r.qd_section[q2], ref_s.dh[q2] * r.theta_rate_section, 2e-2);
+        EXPECT_NEAR(r.theta_rate_section, ref_s.theta_rate_nom, 2e-2);
+        EXPECT_NEAR(r.duration_s, a.ref.duration(), 0.015);
+        EXPECT_GT(r.min_zmp_margin_m, 0.015);  // the reference's own margin is 21 mm
+    }
+    EXPECT_LT(worst_zmp_error, 1e-6);  // eq. (10) on the model, every tick
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "stride/hzd/biped_roles.hpp"
 #include "stride/hzd/step_start_polynomial.hpp"
+#include "stride/hzd/tracking_input.hpp"
 
 namespace stride::hzd {
 
@@ -19,10 +20,12 @@ struct PartialJointParams {
     /// [−10, 10]. It selects which combination of joints absorbs the q2 error and so decides the
     /// stability of the walk (§5–6.1); zero: u = Q, the unstable case of Fig. 5. The angles here
     /// are the URDF's: on the stance leg q_paper = −q_urdf, on the swing leg +q_urdf
-    /// (config/robots/adult/robot.yaml), so the paper's stabilising M1(6) = 5 (its 6th
-    /// component, q8 = swing hip yaw, against q2 = stance ankle roll) is −5 here: the default.
-    /// Whether it stabilises this robot's reference is the next issue's Poincaré sweep.
-    std::array<double, 10> m1 = {0, 0, 0, 0, 0, -5, 0, 0, 0, 0};
+    /// (config/robots/adult/robot.yaml), so the paper's M1(6) = 5 (its 6th component, q8 = swing
+    /// hip yaw, against q2 = stance ankle roll) is −5 here. On the adult robot's reference that
+    /// value diverges (q2 error ×3 per step on the rigid model), as do 0 and −1 (oscillating);
+    /// −2 keeps the errors at the Poincaré section within 1e-3 rad over 10 steps
+    /// (test_hzd AdultReference.*; hand sweep in libs/hzd/README.md): the default.
+    std::array<double, 10> m1 = {0, 0, 0, 0, 0, -2, 0, 0, 0, 0};
     double kp = 1.0;          ///< K_p of eq. (21), dimensionless
     double kd = 2.0;          ///< K_d of eq. (21), dimensionless (critically damped with K_p = 1)
     double epsilon_s = 0.05;  ///< ε of eq. (21), s (20 rad/s bandwidth)
@@ -30,16 +33,7 @@ struct PartialJointParams {
 
 class PartialJointController {
   public:
-    struct Input {
-        const Eigen::VectorXd* q = nullptr;
-        const Eigen::VectorXd* qd = nullptr;
-        const Eigen::VectorXd* h = nullptr;    ///< h^d(θ)
-        const Eigen::VectorXd* dh = nullptr;   ///< ∂h^d/∂θ
-        const Eigen::VectorXd* ddh = nullptr;  ///< ∂²h^d/∂θ²
-        double theta = 0.0, theta_rate = 0.0;
-        const StanceRoles* roles = nullptr;
-        const StepStartPolynomial* modification = nullptr;  ///< u_c (eq. 26–29), may be null
-    };
+    using Input = TrackingInput;
     struct Output {
         Eigen::VectorXd y;       ///< y_3c = u − u^d − u_c (eq. 25)
         Eigen::VectorXd y_rate;  ///< ẏ_3c

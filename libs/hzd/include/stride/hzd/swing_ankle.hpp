@@ -15,6 +15,7 @@
 
 #include "stride/hzd/biped_roles.hpp"
 #include "stride/hzd/step_start_polynomial.hpp"
+#include "stride/hzd/tracking_input.hpp"
 
 namespace stride::hzd {
 
@@ -30,16 +31,7 @@ Eigen::Vector3d orientationError(const Eigen::Matrix3d& R, const Eigen::Matrix3d
 
 class SwingAnkleController {
   public:
-    struct Input {
-        const Eigen::VectorXd* q = nullptr;
-        const Eigen::VectorXd* qd = nullptr;
-        const Eigen::VectorXd* h = nullptr;    ///< h^d(θ)
-        const Eigen::VectorXd* dh = nullptr;   ///< ∂h^d/∂θ
-        const Eigen::VectorXd* ddh = nullptr;  ///< ∂²h^d/∂θ²
-        double theta = 0.0, theta_rate = 0.0;
-        const StanceRoles* roles = nullptr;
-        const StepStartPolynomial* modification = nullptr;  ///< ξ_xyc (eq. 28), may be null
-    };
+    using Input = TrackingInput;
     struct Output {
         Eigen::Vector3d xi = Eigen::Vector3d::Zero();       ///< ξ (eq. 13)
         Eigen::Vector3d xi_rate = Eigen::Vector3d::Zero();  ///< ξ̇ = ω^d − ω (eq. 14)
