@@ -31,8 +31,11 @@ TEST(ZmpController, ZmpIsPlacedAtTheReferenceAndOutputsStartOnTheModifiedReferen
         ASSERT_EQ(out.status, ZmpControlStatus::kOk);
         EXPECT_NEAR((out.zmp - out.zmp_desired).norm(), 0.0, 1e-9);  // eq. (10)
         EXPECT_NEAR(out.y3.norm(), 0.0, 1e-12);  // y_3c = 0 just after the step start (eq. 27)
-        EXPECT_NEAR(out.xi.head<2>().norm() - ctl.ankleModification().active() * 0.0,
-                    out.xi.head<2>().norm(), 1e-15);
+        // ... and so does the swing ankle's: ξ_xyc(θ_i) = ξ_xy (y_2c = 0, eq. 25).
+        Eigen::VectorXd xc, xc1, xc2;
+        ctl.ankleModification().evaluate(out.theta, xc, xc1, xc2);
+        EXPECT_NEAR((xc - out.xi.head<2>()).norm(), 0.0, 1e-12);
+        EXPECT_GT(out.xi.head<2>().norm(), 1e-5);  // there was an error to cancel
         // Torques: Γ from inverse dynamics with the solved q̈ reproduce that q̈ through the
         // stance-rooted forward dynamics M q̈ = Γ − b.
         const Eigen::Vector3d g(0, 0, -model::kStandardGravity_m_s2);
