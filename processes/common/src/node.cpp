@@ -5,6 +5,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -57,7 +58,8 @@ Node::Node(NodeOptions options)
     : opts_(std::move(options)),
       period_us_(static_cast<int64_t>(std::llround(1e6 / opts_.rate_hz))),
       stats_(period_us_),
-      clock_filter_(common::SimClockFilterParams{5, period_us_}) {
+      clock_gap_us_(std::max<int64_t>(period_us_, kReplayClockGapUs)),
+      clock_filter_(common::SimClockFilterParams{5, clock_gap_us_}) {
     if (!(opts_.rate_hz > 0.0) || opts_.rate_hz > 20000.0) {
         throw std::runtime_error(opts_.name + ": rate_hz " + std::to_string(opts_.rate_hz) +
                                  " is out of range (0, 20000]");
@@ -115,8 +117,8 @@ void Node::reject(const std::string& channel, const std::string& reason,
 
 bool Node::checkNotFuture(const std::string& channel, int64_t utime) {
     if (opts_.clock != ClockMode::Sim || !clock_filter_.locked()) return true;
-    // The simulator's next step, plus the clocks this process may have lost (one period).
-    if (utime <= sim_clock_us_ + clock_filter_.stepUs() + period_us_) return true;
+    // The simulator's next step, plus the clocks this process may have lost.
+    if (utime <= sim_clock_us_ + clock_filter_.stepUs() + clock_gap_us_) return true;
     reject(channel, "future");
     return false;
 }

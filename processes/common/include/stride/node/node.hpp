@@ -113,8 +113,8 @@ class Node {
     void publishStatus(int64_t now_us);
     void onSimClock(const common::SimClockFilter::Input& clock);
     // False (counted as <channel>/future) if, in lockstep, utime is later than the simulator's
-    // next step (the simulator publishes step k's sensors just before SIM_CLOCK k) plus one
-    // period of this process (clocks it may have lost): nothing legitimate is stamped beyond.
+    // next step (the simulator publishes step k's sensors just before SIM_CLOCK k) plus the
+    // clocks this process may have lost (clock_gap_us_): nothing legitimate is stamped beyond.
     bool checkNotFuture(const std::string& channel, int64_t utime);
     void sendSync(int64_t clock_utime);
     // False (counted as <channel>/out_of_order) if utime is older than the last on `stream`.
@@ -132,6 +132,12 @@ class Node {
     int64_t window_start_us_ = -1;
     std::vector<std::pair<std::string, int64_t>> last_utime_;
     // Lockstep state.
+    // Lost clocks accepted as a forward gap: live, the simulator never runs more than one period
+    // ahead of a participant; a replay (lcm-logplayer) has no barrier and, on a loaded machine,
+    // loses more, so half a second. A forged far clock (seconds ahead, or of another session, or
+    // inconsistent) is still refused.
+    static constexpr int64_t kReplayClockGapUs = 500'000;
+    int64_t clock_gap_us_;
     common::SimClockFilter clock_filter_;
     int64_t sim_clock_us_ = -1;       // newest SIM_CLOCK accepted
     bool sim_clock_pending_ = false;  // a new clock arrived and has not been acted on
