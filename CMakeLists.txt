@@ -19,7 +19,10 @@ endif()
 # tests labelled `sanitize`): every over-read, overflow or undefined behaviour aborts.
 option(STRIDE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(STRIDE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # vptr off: LCM 1.3's own C++ wrapper (lcm-cpp-impl.hpp:108, LCMMHUntypedSubscription::cb_func)
+  # fails UBSan's vptr check on every message, in code that is not ours.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
