@@ -1,5 +1,6 @@
 #include "stride/planning/nominal_step.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,7 +29,8 @@ void durationInterval(double v, double lo, double hi, double& t_lo, double& t_hi
 }  // namespace
 
 NominalStep computeNominalStep(const NominalStepParams& params, double omega,
-                               const Eigen::Vector2d& velocity_m_s, Foot stance) {
+                               const Eigen::Vector2d& velocity_m_s, Foot stance,
+                               double yaw_rate_rad_s) {
     const StepLimits& lim = params.limits;
     const double vx = velocity_m_s.x();
     const double vy = velocity_m_s.y();
@@ -74,6 +76,27 @@ NominalStep computeNominalStep(const NominalStepParams& params, double omega,
     // eq. (10), with (−1)^n = +1 for left stance: the DCM ends l_p/(1+τ) inside the new foot.
     out.dcm_offset_m.x() = out.length_m / (out.tau - 1.0);
     out.dcm_offset_m.y() = -side * lp / (1.0 + out.tau) - out.width_m / (1.0 - out.tau);
+
+    const double psi = yaw_rate_rad_s * t_nom;
+    out.yaw_change_rad = psi;
+    if (psi != 0.0) {
+        // ∫₀ᵀ R(ω_z t) dt v = T M(ψ) v with M = [[s, −(1−c)], [1−c, s]] / ψ (→ identity as ψ → 0;
+        // the series for small ψ avoids the cancellation).
+        const double a = std::abs(psi) < 1e-4 ? 1.0 - psi * psi / 6.0 : std::sin(psi) / psi;
+        const double b =
+            std::abs(psi) < 1e-4 ? psi / 2.0 - psi * psi * psi / 24.0 : (1.0 - std::cos(psi)) / psi;
+        const Eigen::Vector2d step(out.length_m, out.width_m);  // v T, as saturated above
+        const Eigen::Vector2d d(a * step.x() - b * step.y(), b * step.x() + a * step.y());
+        const Eigen::Matrix2d rot = Eigen::Rotation2Dd(psi).toRotationMatrix();
+        const Eigen::Vector2d c0(0.0, 0.5 * side * lp);
+        const Eigen::Vector2d u = c0 + d + rot * c0;
+        const double y_lo = side < 0 ? -lim.step_width_max_m : lim.step_width_min_m;
+        const double y_hi = side < 0 ? -lim.step_width_min_m : lim.step_width_max_m;
+        out.landing_m =
+            Eigen::Vector2d(std::clamp(u.x(), lim.step_length_min_m, lim.step_length_max_m),
+                            std::clamp(u.y(), y_lo, y_hi));
+        out.dcm_offset_m = rot * out.dcm_offset_m;
+    }
     return out;
 }
 

@@ -27,8 +27,9 @@ DcmStepPlanner::DcmStepPlanner(const StepPlannerParams& params)
 
 void DcmStepPlanner::reset(double time_s, Foot stance, const Eigen::Vector2d& stance_world_m,
                            const Eigen::Vector2d& swing_liftoff_world_m, double heading_rad,
-                           const Eigen::Vector2d& velocity_m_s) {
+                           const Eigen::Vector2d& velocity_m_s, double yaw_rate_rad_s) {
     velocity_m_s_ = velocity_m_s;
+    yaw_rate_rad_s_ = yaw_rate_rad_s;
     next_heading_rad_ = heading_rad;
     qp_.resetWarmStart();
     plan_ = StepPlan{};
@@ -45,7 +46,11 @@ void DcmStepPlanner::beginStep(double time_s, Foot stance, const Eigen::Vector2d
     plan_.step_start_time_s = time_s;
     plan_.time_in_step_s = 0.0;
     // Stage 1, once per step (eq. 6–10).
-    plan_.nominal = computeNominalStep(params_.nominal, omega_, velocity_m_s_, stance);
+    plan_.nominal =
+        computeNominalStep(params_.nominal, omega_, velocity_m_s_, stance, yaw_rate_rad_s_);
+    // The step frame turns by ψ per step: the next step's frame, unless setHeading() says else.
+    plan_.landing_heading_rad = plan_.stance.heading_rad + plan_.nominal.yaw_change_rad;
+    next_heading_rad_ = plan_.landing_heading_rad;
     plan_.touchdown_time_s = time_s + plan_.nominal.duration_s;
     plan_.landing_world_m = plan_.stance.toWorld(plan_.nominal.landing_m);
     plan_.adaptation = StepAdaptationResult{};
@@ -55,8 +60,9 @@ void DcmStepPlanner::beginStep(double time_s, Foot stance, const Eigen::Vector2d
 }
 
 const StepPlan& DcmStepPlanner::update(double time_s, const Eigen::Vector2d& dcm_world_m,
-                                       const Eigen::Vector2d& velocity_m_s) {
+                                       const Eigen::Vector2d& velocity_m_s, double yaw_rate_rad_s) {
     velocity_m_s_ = velocity_m_s;
+    yaw_rate_rad_s_ = yaw_rate_rad_s;
     const double t = time_s - plan_.step_start_time_s;
     plan_.time_in_step_s = t;
     StepAdaptationInput in;

@@ -105,3 +105,52 @@ TEST(NominalStep, OffsetsAreTheFixedPointOfTheLipmGait) {
         }
     }
 }
+
+// Turning (ω_z): the landing is the body's arc plus the pelvis half-width turned by ψ = ω_z T.
+TEST(NominalStep, TurningRotatesTheStepFrame) {
+    sp::NominalStepParams p;
+    const double lp = p.pelvis_width_m;
+    // On the spot, left stance: c₀ = (0, −l_p/2), landing c₀ + R(ψ) c₀.
+    const double wz = 0.6;
+    const sp::NominalStep s = sp::computeNominalStep(p, kW, {0.0, 0.0}, sp::Foot::kLeft, wz);
+    const double psi = wz * s.duration_s;
+    EXPECT_NEAR(s.yaw_change_rad, psi, 1e-15);
+    EXPECT_NEAR(s.landing_m.x(), 0.5 * lp * std::sin(psi), 1e-12);
+    EXPECT_NEAR(s.landing_m.y(), -0.5 * lp * (1.0 + std::cos(psi)), 1e-12);
+    // Forward and turning, right stance: body arc of radius v/ω_z, chord angle ψ/2.
+    const double vx = 0.4;
+    const sp::NominalStep f = sp::computeNominalStep(p, kW, {vx, 0.0}, sp::Foot::kRight, wz);
+    const double q = wz * f.duration_s, r = vx / wz;
+    const Eigen::Vector2d c0(0.0, 0.5 * lp);
+    const Eigen::Vector2d arc(r * std::sin(q), r * (1.0 - std::cos(q)));
+    const Eigen::Vector2d expect =
+        c0 + arc + Eigen::Vector2d(-0.5 * lp * std::sin(q), 0.5 * lp * std::cos(q));
+    EXPECT_LT((f.landing_m - expect).norm(), 1e-12);
+    // The DCM offset is the straight step's, turned by ψ; duration and tau are the straight ones.
+    const sp::NominalStep straight = sp::computeNominalStep(p, kW, {vx, 0.0}, sp::Foot::kRight);
+    EXPECT_EQ(f.duration_s, straight.duration_s);
+    EXPECT_NEAR(f.dcm_offset_m.norm(), straight.dcm_offset_m.norm(), 1e-12);
+    EXPECT_NEAR(std::atan2(f.dcm_offset_m.y(), f.dcm_offset_m.x()) -
+                    std::atan2(straight.dcm_offset_m.y(), straight.dcm_offset_m.x()),
+                q, 1e-12);
+    // A tiny yaw rate is continuous with the straight step (the series branch).
+    const sp::NominalStep e = sp::computeNominalStep(p, kW, {vx, 0.05}, sp::Foot::kLeft, 1e-6);
+    const sp::NominalStep z = sp::computeNominalStep(p, kW, {vx, 0.05}, sp::Foot::kLeft);
+    EXPECT_LT((e.landing_m - z.landing_m).norm(), 1e-6);
+}
+
+// A sharp turn toward the stance side would cross the feet: the landing stays within the
+// stance-dependent lateral bounds of this step's frame.
+TEST(NominalStep, TurningLandingHeldWithinBounds) {
+    sp::NominalStepParams p;
+    for (double wz : {-3.0, -1.0, 1.0, 3.0}) {
+        for (sp::Foot stance : {sp::Foot::kLeft, sp::Foot::kRight}) {
+            const sp::NominalStep s = sp::computeNominalStep(p, kW, {0.5, 0.0}, stance, wz);
+            const double side = stance == sp::Foot::kLeft ? -1.0 : 1.0;
+            EXPECT_GE(side * s.landing_m.y(), p.limits.step_width_min_m - 1e-12);
+            EXPECT_LE(side * s.landing_m.y(), p.limits.step_width_max_m + 1e-12);
+            EXPECT_GE(s.landing_m.x(), p.limits.step_length_min_m - 1e-12);
+            EXPECT_LE(s.landing_m.x(), p.limits.step_length_max_m + 1e-12);
+        }
+    }
+}

@@ -82,3 +82,57 @@ TEST(DcmStepPlanner, UndisturbedWalkStaysNominal) {
     }
     EXPECT_NEAR(planner.plan().step_start_time_s, 8 * 0.35, 1e-9);
 }
+
+// Turning on the LIPM: with ω_z the step frame turns by ω_z T_nom at every step, the landing
+// yaw is that turn, the QP's bounds hold in each rotated stance frame (after a quarter turn the
+// steps go along world y, outside the heading-0 frame's bounds), and the feet go round a circle.
+TEST(DcmStepPlanner, YawRateTurnsTheStepFramePerStepAndTheBoundsWithIt) {
+    sp::StepPlannerParams params;
+    sp::DcmStepPlanner planner(params);
+    const double w = planner.omega();
+    const Eigen::Vector2d v(0.4, 0.0);
+    const double wz = 0.5;
+    Eigen::Vector2d stance(0.0, 0.1);
+    planner.reset(0.0, sp::Foot::kLeft, stance, {0.0, -0.1}, 0.0, v, wz);
+    const double t_nom = planner.plan().nominal.duration_s;
+    const double psi = wz * t_nom;
+    Eigen::Vector2d xi = stance + Eigen::Vector2d(0.0, -0.05);
+    const double dt = 0.005;
+    const auto& lim = params.nominal.limits;
+    int steps = 0;
+    bool outside_heading0_bounds = false;
+    for (int k = 0; steps < 16 && k < 4000; ++k) {
+        const double t = k * dt;
+        const sp::StepPlan& plan = planner.update(t, xi, v, wz);
+        EXPECT_NEAR(plan.stance.heading_rad, steps * psi, 1e-9);
+        EXPECT_NEAR(plan.landing_heading_rad - plan.stance.heading_rad, psi, 1e-12);
+        const Eigen::Vector2d u = plan.stance.toLocal(plan.landing_world_m);
+        const double side = plan.stance_foot == sp::Foot::kLeft ? -1.0 : 1.0;
+        EXPECT_GE(u.x(), lim.step_length_min_m - 1e-6);
+        EXPECT_LE(u.x(), lim.step_length_max_m + 1e-6);
+        EXPECT_GE(side * u.y(), lim.step_width_min_m - 1e-6);
+        EXPECT_LE(side * u.y(), lim.step_width_max_m + 1e-6);
+        sp::StanceFrame heading0 = plan.stance;
+        heading0.heading_rad = 0.0;
+        const Eigen::Vector2d u0 = heading0.toLocal(plan.landing_world_m);
+        if (side * u0.y() < lim.step_width_min_m || side * u0.y() > lim.step_width_max_m)
+            outside_heading0_bounds = true;
+        const double t_next = t + dt;
+        if (planner.touchdownDue(t_next)) {
+            const double ttd = plan.touchdown_time_s;
+            xi = sp::dcmAfter(xi, stance, w, ttd - t);
+            stance = plan.landing_world_m;
+            planner.switchSupport(ttd, stance);
+            xi = sp::dcmAfter(xi, stance, w, t_next - ttd);
+            ++steps;
+        } else {
+            xi = sp::dcmAfter(xi, stance, w, dt);
+        }
+    }
+    EXPECT_EQ(steps, 16);
+    EXPECT_TRUE(outside_heading0_bounds);
+    EXPECT_NEAR(planner.plan().stance.heading_rad, 16 * psi, 1e-9);  // 16 steps: > a quarter turn
+    EXPECT_GT(16 * psi, M_PI / 2);
+    // The walked heading: from the first stance foot to the last, the chord of the turn.
+    EXPECT_GT(stance.y(), 0.3);
+}

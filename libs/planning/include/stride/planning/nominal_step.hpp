@@ -54,6 +54,9 @@ struct NominalStep {
     Eigen::Vector2d landing_m = Eigen::Vector2d::Zero();
     /// Nominal DCM offset b = ξ_T − u_T at the end of this step, eq. (10).
     Eigen::Vector2d dcm_offset_m = Eigen::Vector2d::Zero();
+    /// Rotation of the step frame over this step, ψ = ω_z T_nom: the next stance frame's heading
+    /// relative to this one, and the swing foot's landing yaw.
+    double yaw_change_rad = 0.0;
     double duration_lower_bound_s = 0.0;  ///< B_l, eq. (8)
     double duration_upper_bound_s = 0.0;  ///< B_u, eq. (8)
     /// False when B_l > B_u: the velocity cannot be reached within the bounds; T_nom is then
@@ -61,10 +64,18 @@ struct NominalStep {
     bool velocity_feasible = true;
 };
 
-/// Stage 1 for a step on `stance` with desired velocity (v_x, v_y) in the stance (heading) frame.
-/// For a velocity component of zero its bound is ignored, as in the paper; for negative
-/// velocities the interval is derived from v T ∈ [min, max] (eq. 7 assumes v > 0).
+/// Stage 1 for a step on `stance` with desired velocity (v_x, v_y) in the stance (heading) frame
+/// and yaw rate ω_z. For a velocity component of zero its bound is ignored, as in the paper; for
+/// negative velocities the interval is derived from v T ∈ [min, max] (eq. 7 assumes v > 0).
+/// Turning (not in the paper, which walks straight): the body moves with (v_x, v_y) in a frame
+/// that rotates at ω_z, so over T it travels d = ∫₀ᵀ R(ω_z t) v dt, and the swing foot lands at
+/// the pelvis width beside the body in the frame rotated by ψ = ω_z T:
+///   landing = c₀ + d + R(ψ) c₀,  c₀ = (0, ∓l_p/2) (the body centre seen from the stance foot),
+/// which is (L_nom, ∓l_p + W_nom) for ψ = 0. The landing is held within the step bounds of this
+/// stance frame; the DCM offset of eq. (10) is that of the straight step turned by R(ψ) (the
+/// periodic gait repeats in the rotating frame, so b is the same relative to each new foot).
 NominalStep computeNominalStep(const NominalStepParams& params, double omega,
-                               const Eigen::Vector2d& velocity_m_s, Foot stance);
+                               const Eigen::Vector2d& velocity_m_s, Foot stance,
+                               double yaw_rate_rad_s = 0.0);
 
 }  // namespace stride::planning

@@ -36,8 +36,10 @@ struct StepPlan {
     double time_in_step_s = 0.0;     ///< t
     double touchdown_time_s = 0.0;   ///< planned landing time of the swing foot (absolute)
     Eigen::Vector2d landing_world_m = Eigen::Vector2d::Zero();  ///< u_T in the world frame
-    NominalStep nominal;                                        ///< stage 1 of this step
-    StepAdaptationResult adaptation;                            ///< stage 2 of this cycle
+    /// Heading of the next stance frame (the swing foot's yaw at landing), world frame.
+    double landing_heading_rad = 0.0;
+    NominalStep nominal;              ///< stage 1 of this step
+    StepAdaptationResult adaptation;  ///< stage 2 of this cycle
     SwingState swing;  ///< desired swing-foot state at this cycle's time (world frame)
     SwingHeightStatus swing_status = SwingHeightStatus::kOptimal;
 };
@@ -47,16 +49,17 @@ class DcmStepPlanner {
     explicit DcmStepPlanner(const StepPlannerParams& params = {});
 
     /// Start walking: `stance` foot is on the ground at stance_world_m since time_s, the other
-    /// foot lifts off from swing_liftoff_world_m. Runs stage 1 with `velocity_m_s`.
+    /// foot lifts off from swing_liftoff_world_m. Runs stage 1 with `velocity_m_s` and
+    /// `yaw_rate_rad_s`.
     void reset(double time_s, Foot stance, const Eigen::Vector2d& stance_world_m,
                const Eigen::Vector2d& swing_liftoff_world_m, double heading_rad,
-               const Eigen::Vector2d& velocity_m_s);
+               const Eigen::Vector2d& velocity_m_s, double yaw_rate_rad_s = 0.0);
 
-    /// One control cycle: measured DCM (world frame) and desired velocity (heading frame).
-    /// The velocity is used by stage 1 at the next step start (the paper's stage 1 runs once per
-    /// step). Returns the plan for this cycle.
+    /// One control cycle: measured DCM (world frame), desired velocity (heading frame) and yaw
+    /// rate (counter-clockwise). Both are used by stage 1 at the next step start (the paper's
+    /// stage 1 runs once per step). Returns the plan for this cycle.
     const StepPlan& update(double time_s, const Eigen::Vector2d& dcm_world_m,
-                           const Eigen::Vector2d& velocity_m_s);
+                           const Eigen::Vector2d& velocity_m_s, double yaw_rate_rad_s = 0.0);
 
     /// Touchdown of the swing foot at `landed_world_m`: it becomes the stance foot, the step index
     /// advances, stage 1 runs for the new step and the old stance foot starts its swing.
@@ -70,8 +73,13 @@ class DcmStepPlanner {
         return time_s >= plan_.touchdown_time_s - kTouchdownTimeTolerance_s;
     }
 
-    /// Change the heading used for the next step's frame.
+    /// The heading of the next step's frame. By default each step's frame is the previous one
+    /// turned by its nominal yaw change (ψ = ω_z T_nom); a measured heading (e.g. the robot's yaw
+    /// at touchdown) set here before switchSupport() replaces it for the next step.
     void setHeading(double heading_rad) { next_heading_rad_ = heading_rad; }
+    /// The yaw rate for the next step's stage 1 (as update() sets it), e.g. a steering law's
+    /// turn for the step about to start, set before switchSupport().
+    void setYawRate(double yaw_rate_rad_s) { yaw_rate_rad_s_ = yaw_rate_rad_s; }
 
     const StepPlan& plan() const { return plan_; }
     /// The swing trajectory of the last update() (world frame, step time): evaluate it ahead of
@@ -90,6 +98,7 @@ class DcmStepPlanner {
     SwingTrajectory swing_;
     StepPlan plan_;
     Eigen::Vector2d velocity_m_s_ = Eigen::Vector2d::Zero();
+    double yaw_rate_rad_s_ = 0.0;
     double next_heading_rad_ = 0.0;
     bool first_cycle_of_step_ = true;
 };
