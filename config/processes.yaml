@@ -84,6 +84,14 @@ step_planner:
                                  # support (mu = 0 right, pi left); timer: at the planned touchdown.
                                  # Timer also while GAIT_STATE is stale or not walking.
   swing_samples: 10              # swing foot samples from now to touchdown in STEP_PLAN
+  heading_from_estimator: false  # each step's frame from the trunk yaw at touchdown (EST_STATE),
+                                 # the DCM turned by the yaw; false: the planned heading (the
+                                 # straight-walking tests). On in config/overlays/steering.yaml
+  steering:                      # NAV_GOAL -> per-step turn (steering paper §7, eq. 49-55)
+    enabled: false               # needs heading_from_estimator; on in overlays/steering.yaml
+    saturation_deg: 9.0          # Q_sat of eq. (51): the largest turn per step
+    turn_gain: 1.0               # fraction of the saturated direction error turned per step
+    arrival_radius_m: 0.15       # destination: reached within this, then no more turning
   limit_cycle:                   # plan on the DCM minus the gait's learned deviation from the LIPM
     enabled: true                # (DcmLimitCycle): undisturbed plan nominal, pushes answered
     bins: 20                     # over the nominal step duration, per stance foot
@@ -217,6 +225,7 @@ walking_control:
     timing: true                 # planned touchdown time -> gait phase rate
     supersedes_timing_feedback: true   # while it does, feedback.timing (eq. 15-17) waits
     location: true               # planned landing - nominal landing -> step size offset
+    turning: true                # planned yaw per step / T_nom -> the gait's turning (wz)
     max_step_offset: 0.6         # gait-command units per axis
     max_step_offset_rate_per_s: 4.0
     max_plan_age_s: 0.05

@@ -10,7 +10,16 @@
 //     without a fresh GAIT_STATE reporting walking, and with `timer`, at the planned touchdown
 //     (the LIPM's rule).
 //   - the planner's world frame starts at the first stance foot; each new stance foot is placed at
-//     the planned landing point (no foot odometry), heading 0: turning (wz) is not planned yet.
+//     the planned landing point. Turning: WALK_CMD.wz_rad_s turns each step's frame by wz T_nom
+//     (STEP_PLAN.landing_yaw_rad, the swing foot's yaw; walking_control turns by it). With
+//     `heading_from_estimator` each new step's frame takes the trunk yaw at its touchdown
+//     (EST_STATE.fused_yaw_rad) and the DCM is turned into the world by the current yaw, so the
+//     plan follows the robot's real heading, not the one it planned.
+//   - `steering` (steering paper §7, stride::planning::steer): NAV_GOAL (direction, door,
+//     destination) sets a target; at each touchdown the target direction C_k is computed from the
+//     feet's midpoint (stride::planning::SupportOdometry over EST_STATE) and the trunk yaw as q0,
+//     and the error saturated at Q_sat is that step's yaw change, replacing WALK_CMD.wz_rad_s.
+//     NAV_GOAL mode none ends steering. Speed stays WALK_CMD's (nav_goal_t.speed_m_s unused).
 //   - the measured DCM is relative to EST_STATE's support foot: the planner's stance foot, or,
 //     when the estimator already switched (or has not yet), the swing foot's desired position.
 //   - swing samples: `swing_samples` points from now to touchdown, swing_time_s measured from now,
@@ -32,7 +41,9 @@
 #include "stride/node/options.hpp"
 #include "stride/planning/dcm_limit_cycle.hpp"
 #include "stride/planning/gait_coupling.hpp"
+#include "stride/planning/steering.hpp"
 #include "stride/planning/step_planner.hpp"
+#include "stride/planning/support_odometry.hpp"
 
 namespace {
 using namespace stride;
@@ -47,6 +58,9 @@ struct ProcessParams {
     double input_timeout_s = 0.1;
     int swing_samples = 10;
     planning::DcmLimitCycleParams limit_cycle;
+    bool heading_from_estimator = false;
+    bool steering_enabled = false;
+    planning::SteeringParams steering;
 };
 
 // Reads the `step_planner` section. Bounds of the kid robot (0.9 m, CoM ~0.45 m): the step-timing
@@ -67,6 +81,18 @@ ProcessParams loadParams(const common::Config& c) {
     l.learning_rate = lc.getInRange("learning_rate", l.learning_rate, 1e-4, 1.0);
     l.warmup_visits = static_cast<int>(lc.getInRange("warmup_visits", l.warmup_visits, 0, 1e6));
     l.max_deviation_m = lc.getInRange("max_deviation_m", l.max_deviation_m, 1e-3, 2.0);
+
+    p.heading_from_estimator = c.get<bool>("heading_from_estimator", p.heading_from_estimator);
+    const auto st = c.optionalSection("steering");
+    p.steering_enabled = st.get<bool>("enabled", p.steering_enabled);
+    p.steering.saturation_rad =
+        st.getInRange("saturation_deg", p.steering.saturation_rad * 180.0 / kPi, 0.1, 90.0) * kPi /
+        180.0;
+    p.steering.turn_gain = st.getInRange("turn_gain", p.steering.turn_gain, 0.01, 1.0);
+    p.steering.arrival_radius_m =
+        st.getInRange("arrival_radius_m", p.steering.arrival_radius_m, 0.0, 10.0);
+    if (p.steering_enabled && !p.heading_from_estimator)
+        st.fail("enabled", "steering needs heading_from_estimator: true (q0 is the measured yaw)");
 
     auto& pl = p.planner;
     pl.lipm.com_height_m = 0.45;
@@ -209,14 +235,41 @@ int main(int argc, char** argv) {
                 walk_rx = n.nowUs();
             },
             checkWalk);
+        planning::SteeringTarget nav;
         n.subscribe<nav_goal_t>(
-            "NAV_GOAL", [&](const nav_goal_t&) {},
+            "NAV_GOAL",
+            [&](const nav_goal_t& m) {
+                planning::SteeringTarget t;
+                t.mode = static_cast<planning::SteeringMode>(m.mode);
+                t.direction_rad = m.heading_rad;
+                t.door_y_m = m.door_y_m;
+                t.door_gain = m.door_gain;
+                t.destination_m = {m.target_x_m, m.target_y_m};
+                nav = t;
+            },
             [](const nav_goal_t& m) -> std::string {
-                return std::isfinite(m.heading_rad) && std::isfinite(m.target_x_m) &&
-                               std::isfinite(m.target_y_m)
-                           ? ""
-                           : "nan";
+                if (!std::isfinite(m.heading_rad) || !std::isfinite(m.target_x_m) ||
+                    !std::isfinite(m.target_y_m) || !std::isfinite(m.door_y_m) ||
+                    !std::isfinite(m.door_gain))
+                    return "nan";
+                if (m.mode < nav_goal_t::MODE_NONE || m.mode > nav_goal_t::MODE_DESTINATION)
+                    return "range";
+                planning::SteeringTarget t;
+                t.mode = static_cast<planning::SteeringMode>(m.mode);
+                t.door_y_m = m.door_y_m;
+                t.door_gain = m.door_gain;
+                t.destination_m = {m.target_x_m, m.target_y_m};
+                try {
+                    planning::validate(t);
+                } catch (const std::invalid_argument&) {
+                    return "range";
+                }
+                return "";
             });
+        planning::SupportOdometry odometry;
+        int64_t odometry_utime = -1;  // EST_STATE sample the odometry last took
+        double steer_yaw_rate_rad_s = 0.0;
+        planning::SteeringOutput steering{};
 
         step_plan_t plan{};
         plan.num_swing_samples = 0;
@@ -237,6 +290,11 @@ int main(int argc, char** argv) {
             const bool have_est = fresh(est_rx, now, params.input_timeout_s);
             // The phase only tells touchdowns while the gait walks (standing, it rests at 0).
             const bool have_gait = fresh(gait_rx, now, params.input_timeout_s) && gait.walking;
+            if (have_est && est.utime != odometry_utime) {
+                odometry_utime = est.utime;
+                odometry.step({est.fused_yaw_rad, footOf(est.support_foot),
+                               Eigen::Vector2d(est.com_pos_m[0], est.com_pos_m[1])});
+            }
             if (!walking || !have_est) {
                 if (walking) n.counters().increment("EST_STATE/stale");
                 active = false;
@@ -254,27 +312,58 @@ int main(int argc, char** argv) {
             const Eigen::Vector2d velocity(walk.vx_m_s, walk.vy_m_s);
             const Foot phase_support = have_gait ? planning::supportFootFromPhase(gait.phase_rad)
                                                  : footOf(est.support_foot);
+            const double heading_now = planning::wrapAngle(est.fused_yaw_rad);
+            const bool steer_on =
+                params.steering_enabled && nav.mode != planning::SteeringMode::kNone;
+            // The steering law once per step, at its start (the Poincaré section of §7): q0 is the
+            // trunk yaw at the touchdown, the position the midpoint of the last two supports.
+            auto steerStep = [&](double step_duration_s) {
+                steering = steer_on
+                               ? planning::steer(params.steering, nav,
+                                                 {odometry.output().feet_midpoint_m, heading_now})
+                               : planning::SteeringOutput{};
+                steer_yaw_rate_rad_s = steer_on ? steering.turn_rad / step_duration_s : 0.0;
+                if (steer_on) n.counters().increment("steering/steps");
+            };
+            auto yawRate = [&] { return steer_on ? steer_yaw_rate_rad_s : walk.wz_rad_s; };
+            auto beginNext = [&] {
+                if (params.heading_from_estimator) planner.setHeading(heading_now);
+                steerStep(planner.plan().nominal.duration_s);
+                planner.setYawRate(yawRate());
+                planner.switchSupport(t, planner.plan().landing_world_m);
+            };
             if (!active) {
                 // Stance foot at the origin, the swing foot beside it at the pelvis width.
                 const Eigen::Vector2d swing(0.0, phase_support == Foot::kLeft ? -lp : lp);
-                planner.reset(t, phase_support, Eigen::Vector2d::Zero(), swing, 0.0, velocity);
+                steerStep(planning::computeNominalStep(params.planner.nominal, planner.omega(),
+                                                       velocity, phase_support)
+                              .duration_s);
+                planner.reset(t, phase_support, Eigen::Vector2d::Zero(), swing,
+                              params.heading_from_estimator ? heading_now : 0.0, velocity,
+                              yawRate());
                 active = true;
             } else if (params.switch_on_gait_phase && have_gait) {
-                if (phase_support != planner.plan().stance_foot)
-                    planner.switchSupport(t, planner.plan().landing_world_m);
+                if (phase_support != planner.plan().stance_foot) beginNext();
             } else if (planner.touchdownDue(t)) {
-                planner.switchSupport(t, planner.plan().landing_world_m);
+                beginNext();
             }
             n.setState(params.switch_on_gait_phase && !have_gait
                            ? "walking (gait not walking: timer)"
-                           : "walking");
+                       : !steer_on ? "walking"
+                       : steering.reached
+                           ? "walking, destination reached"
+                           : std::string("walking, steering: ") + planning::toString(nav.mode));
 
             const planning::StepPlan& before = planner.plan();
             const Eigen::Vector2d ref = footOf(est.support_foot) == before.stance_foot
                                             ? before.stance.origin_m
                                             : Eigen::Vector2d(before.swing.position_m.head<2>());
+            // EST_STATE's DCM is in the trunk's yaw frame: turned by the measured yaw, or (the
+            // straight-walking default) by the planned heading.
+            planning::StanceFrame est_frame = before.stance;
+            if (params.heading_from_estimator) est_frame.heading_rad = heading_now;
             const Eigen::Vector2d dcm_world =
-                ref + before.stance.vectorToWorld({est.dcm_m[0], est.dcm_m[1]});
+                ref + est_frame.vectorToWorld({est.dcm_m[0], est.dcm_m[1]});
             // Deviation from the LIPM's nominal DCM at this time of the step, stance frame.
             const double t_in_step = t - before.step_start_time_s;
             const double phase01 = t_in_step / before.nominal.duration_s;
@@ -283,8 +372,8 @@ int main(int argc, char** argv) {
                 planning::nominalDcm(before.nominal, planner.omega(), t_in_step);
             const Eigen::Vector2d expected = limit_cycle.expected(before.stance_foot, phase01);
             limit_cycle.learn(before.stance_foot, phase01, deviation);
-            const planning::StepPlan& p =
-                planner.update(t, dcm_world - before.stance.vectorToWorld(expected), velocity);
+            const planning::StepPlan& p = planner.update(
+                t, dcm_world - before.stance.vectorToWorld(expected), velocity, yawRate());
             const auto& a = p.adaptation;
 
             plan.valid = true;
@@ -296,7 +385,7 @@ int main(int argc, char** argv) {
             plan.time_to_touchdown_s = a.time_to_touchdown_s;
             plan.landing_pos_m[0] = a.landing_local_m.x();
             plan.landing_pos_m[1] = a.landing_local_m.y();
-            plan.landing_yaw_rad = 0.0;
+            plan.landing_yaw_rad = p.nominal.yaw_change_rad;
             plan.dcm_offset_m[0] = a.dcm_offset_m.x();
             plan.dcm_offset_m[1] = a.dcm_offset_m.y();
             plan.nominal_step_duration_s = p.nominal.duration_s;

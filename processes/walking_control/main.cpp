@@ -6,7 +6,10 @@
 // pipeline (§V) is wired but off unless walking_control.feedback.enabled. With
 // walking_control.step_plan.enabled the gait walks on the step planner's adapted steps
 // (stride::planning::StepPlanFollower: planned touchdown time -> phase rate, planned landing ->
-// step size offset), as the fused-angle paper did with its capture steps.
+// step size offset), as the fused-angle paper did with its capture steps; with step_plan.turning
+// the gait also turns by the plan's per-step yaw change (STEP_PLAN.landing_yaw_rad over the
+// nominal step duration replaces WALK_CMD.wz_rad_s while the plan is followed), so the heading
+// the planner plans (and steers, NAV_GOAL) is the heading walked.
 
 #include <stride/est_state_t.hpp>
 #include <stride/gait_state_t.hpp>
@@ -47,8 +50,10 @@ std::string checkWalk(const walk_cmd_t& m) {
 
 std::string checkPlan(const step_plan_t& m) {
     if (!std::isfinite(m.step_duration_s) || !std::isfinite(m.time_to_touchdown_s) ||
-        !node::allFinite(m.landing_pos_m, 2) || !node::allFinite(m.dcm_offset_m, 2))
+        !node::allFinite(m.landing_pos_m, 2) || !node::allFinite(m.dcm_offset_m, 2) ||
+        !std::isfinite(m.landing_yaw_rad) || !std::isfinite(m.nominal_step_duration_s))
         return "nan";
+    if (std::abs(m.landing_yaw_rad) > 3.2) return "range";
     return "";
 }
 
@@ -175,6 +180,7 @@ int main(int argc, char** argv) {
         const gait::FusedAngleFeedbackParams feedback_params = walking_control::feedbackParams(fbc);
         const auto spc = cfg.optionalSection("step_plan");
         const bool step_plan_enabled = spc.get<bool>("enabled", false);
+        const bool step_plan_turning = spc.get<bool>("turning", true);
         planning::StepPlanFollower step_follower(stepPlanParams(spc, cpg_params, map));
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
@@ -265,7 +271,14 @@ int main(int argc, char** argv) {
             // A stale command (no WALK_CMD for command_timeout_s) stops the gait.
             const bool fresh = walk_rx_us >= 0 && (now - walk_rx_us) * 1e-6 <= command_timeout_s;
             const bool want = controller == "cpg" && fresh && walk.walk && since >= startup_blend_s;
-            const auto target = gait::toGaitCommand(walk.vx_m_s, walk.vy_m_s, walk.wz_rad_s, map);
+            // The planned turn while the plan is followed (last cycle's follower state: the
+            // plan's yaw is per step, a cycle's lag does not matter).
+            const bool plan_turns = step_plan_enabled && step_plan_turning && have_plan &&
+                                    plan.valid && step_follower.output().following &&
+                                    plan.nominal_step_duration_s > 1e-3;
+            const double wz =
+                plan_turns ? plan.landing_yaw_rad / plan.nominal_step_duration_s : walk.wz_rad_s;
+            const auto target = gait::toGaitCommand(walk.vx_m_s, walk.vy_m_s, wz, map);
 
             gait::CpgFeedbackInput fb;
             if (feedback_enabled && have_est) {
