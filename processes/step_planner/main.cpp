@@ -38,6 +38,7 @@
 #include <cmath>
 #include <string>
 
+#include "stride/math/rotations.hpp"
 #include "stride/node/options.hpp"
 #include "stride/planning/dcm_limit_cycle.hpp"
 #include "stride/planning/gait_coupling.hpp"
@@ -312,7 +313,7 @@ int main(int argc, char** argv) {
             const Eigen::Vector2d velocity(walk.vx_m_s, walk.vy_m_s);
             const Foot phase_support = have_gait ? planning::supportFootFromPhase(gait.phase_rad)
                                                  : footOf(est.support_foot);
-            const double heading_now = planning::wrapAngle(est.fused_yaw_rad);
+            const double heading_now = math::wrapAngle(est.fused_yaw_rad);
             const bool steer_on =
                 params.steering_enabled && nav.mode != planning::SteeringMode::kNone;
             // The steering law once per step, at its start (the Poincaré section of §7): q0 is the

@@ -1,5 +1,7 @@
 #include "stride/planning/steering.hpp"
 
+#include "stride/math/rotations.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -25,14 +27,8 @@ const char* toString(SteeringMode m) {
     return "?";
 }
 
-double wrapAngle(double a_rad) {
-    double a = std::remainder(a_rad, 2.0 * kPi);  // [−π, π]
-    if (a <= -kPi) a += 2.0 * kPi;
-    return a;
-}
-
 double walkingDirection(double left_yaw_rad, double right_yaw_rad) {
-    return wrapAngle(right_yaw_rad + 0.5 * wrapAngle(left_yaw_rad - right_yaw_rad));
+    return math::wrapAngle(right_yaw_rad + 0.5 * math::wrapAngle(left_yaw_rad - right_yaw_rad));
 }
 
 double directionTarget(double direction_rad) {
@@ -84,7 +80,7 @@ SteeringOutput steer(const SteeringParams& params, const SteeringTarget& target,
     out.active = true;
     // Eq. (50) with q0* = 0; wrapped, as directions 2π apart are the same direction (the paper's
     // C = 180° turn and the π branch of eq. 54 need it).
-    out.error_rad = wrapAngle(in.walking_direction_rad - out.target_rad);
+    out.error_rad = math::wrapAngle(in.walking_direction_rad - out.target_rad);
     out.saturated_rad = saturateDirectionError(out.error_rad, params.saturation_rad);
     out.turn_rad = -params.turn_gain * out.saturated_rad;
     return out;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "stride/math/rotations.hpp"
 #include "stride/planning/steering.hpp"
 
 namespace sp = stride::planning;
@@ -20,7 +21,7 @@ struct Unicycle {
     // One step: turn, then advance `step_m` along the new direction (a turn first is the gait's
     // order: the swing foot lands rotated, the next step goes along it).
     void step(double turn_rad, double step_m) {
-        q0 = sp::wrapAngle(q0 + turn_rad);
+        q0 = stride::math::wrapAngle(q0 + turn_rad);
         p += step_m * Eigen::Vector2d(std::cos(q0), std::sin(q0));
     }
 };
@@ -28,9 +29,9 @@ struct Unicycle {
 }  // namespace
 
 TEST(Steering, WrapAndWalkingDirectionEq39) {
-    EXPECT_NEAR(sp::wrapAngle(3 * kPi), kPi, 1e-12);
-    EXPECT_NEAR(sp::wrapAngle(-kPi), kPi, 1e-12);  // (−π, π]
-    EXPECT_NEAR(sp::wrapAngle(-3 * kPi / 2), kPi / 2, 1e-12);
+    EXPECT_NEAR(stride::math::wrapAngle(3 * kPi), kPi, 1e-12);
+    EXPECT_NEAR(stride::math::wrapAngle(-kPi), kPi, 1e-12);  // (−π, π]
+    EXPECT_NEAR(stride::math::wrapAngle(-3 * kPi / 2), kPi / 2, 1e-12);
     EXPECT_NEAR(sp::walkingDirection(0.2, 0.1), 0.15, 1e-12);
     // Across ±π the mean is the half-way direction, not 0.
     EXPECT_NEAR(std::abs(sp::walkingDirection(kPi - 0.1, -kPi + 0.1)), kPi, 1e-12);
@@ -57,7 +58,7 @@ TEST(Steering, DestinationQuadrantsEq54) {
     for (const auto& c : cases) {
         const double q = sp::destinationTarget(o + Eigen::Vector2d(c.dx, c.dy), o);
         EXPECT_NEAR(q, c.expected, 1e-12) << c.dx << "," << c.dy;
-        EXPECT_NEAR(sp::wrapAngle(q - std::atan2(c.dy, c.dx)), 0.0, 1e-12);
+        EXPECT_NEAR(stride::math::wrapAngle(q - std::atan2(c.dy, c.dx)), 0.0, 1e-12);
     }
     EXPECT_EQ(sp::destinationTarget(o, o), 0.0);
 }

@@ -58,8 +58,6 @@ struct SteeringOutput {
     double distance_m = 0.0;     ///< kDestination: distance to the destination
 };
 
-/// Wraps an angle to (−π, π].
-double wrapAngle(double a_rad);
 /// q0 = (q_l + q_r)/2, eq. (39), as the mean direction of the two foot yaws (well defined across
 /// ±π: the half-way angle from q_r to q_l along their shorter arc).
 double walkingDirection(double left_yaw_rad, double right_yaw_rad);
