@@ -3,6 +3,8 @@
 # m. For by-hand runs (not in the test suite):
 #   tools/stride launch sim --set SCENARIO=$PWD/config/scenarios/steer_destinations.yaml \
 #     --set CONFIG_OVERLAY=$PWD/config/overlays/closed-loop.yaml:$PWD/config/overlays/step-plan.yaml:$PWD/config/overlays/steering.yaml
+# Measured (2026-12-18, SIM_TRUTH base): no fall; (1.5, 0.5) passed at 0.027 m (t = 21.9 s),
+# (1.5, -0.5) at 0.134 m (t = 39.3 s); arrival radius 0.15 m.
 name: steer_destinations
 duration_s: 50
 end_after_fall_s: 1.0

@@ -3,6 +3,10 @@
 # walking direction to 0. For by-hand runs (not in the test suite):
 #   tools/stride launch sim --set SCENARIO=$PWD/config/scenarios/steer_door.yaml \
 #     --set CONFIG_OVERLAY=$PWD/config/overlays/closed-loop.yaml:$PWD/config/overlays/step-plan.yaml:$PWD/config/overlays/steering.yaml
+# Measured (2026-12-18, SIM_TRUTH base): no fall; base y over [22, 32] s mean -0.263 m (min
+# -0.366, max -0.172) for the line at -0.3 m; trunk yaw mean -10.2 deg, swinging about +-15 deg
+# (the trunk yaw is q0 here, not the feet's mean direction: the gait's drift to the right, issue
+# 19, shows as a yaw offset).
 name: steer_door
 duration_s: 32
 end_after_fall_s: 1.0
