@@ -66,7 +66,8 @@ TEST(Node, MalformedLengthsAreCountedNeverDecodedNorThrown) {
     m.utime = 1;
     m.num_joints = 2;
     m.name = {"a", "b"};
-    m.position_rad = m.velocity_rad_s = m.torque_nm = {0.0, 0.0};
+    m.position_rad = m.velocity_rad_s = m.torque_nm = m.command_torque_nm = {0.0, 0.0};
+    m.torque_saturated = {false, false};
     std::vector<uint8_t> good(m.getEncodedSize());
     m.encode(good.data(), 0, static_cast<int>(good.size()));
     auto put32 = [](std::vector<uint8_t>& b, std::size_t at, uint32_t v) {

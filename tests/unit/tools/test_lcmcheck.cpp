@@ -87,6 +87,8 @@ stride::joint_state_t jointState(int n) {
         m.position_rad.push_back(0.1 * i);
         m.velocity_rad_s.push_back(-0.2 * i);
         m.torque_nm.push_back(0.5);
+        m.command_torque_nm.push_back(0.0);
+        m.torque_saturated.push_back(false);
     }
     m.battery_voltage_v = 15.0;
     return m;
@@ -291,9 +293,16 @@ TEST(LcmCheck, FingerprintTruncationAndTrailingJunk) {
 
 TEST(LcmCheck, NumbersNotFiniteOrHugeAfterStructure) {
     const Bytes good = encode(jointState(2));
-    const auto doubles = slots(stride::joint_state_t::getHash(), good, ls::SlotRole::Value);
-    // The last value is battery_voltage_v.
-    const std::size_t at = doubles.back();
+    // battery_voltage_v: the only double outside an array, after name, position, velocity and
+    // torque (2 joints each) and before mode, command_torque_nm and torque_saturated.
+    std::vector<std::size_t> doubles;
+    testSchema().checker().walk(stride::joint_state_t::getHash(), good.data(), good.size(),
+                                [&](const ls::Slot& s) {
+                                    if (s.role == ls::SlotRole::Value && s.kind == ls::Kind::Double)
+                                        doubles.push_back(s.offset);
+                                });
+    ASSERT_EQ(doubles.size(), 9u);
+    const std::size_t at = doubles[6];
     for (const double x :
          {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
           -std::numeric_limits<double>::infinity()}) {
