@@ -51,56 +51,11 @@ LIMITS = {  # kind: (lower, upper, effort, velocity)
 }
 
 
-def box_inertia(m, sx, sy, sz):
-    return (m * (sy * sy + sz * sz) / 12.0, m * (sx * sx + sz * sz) / 12.0,
-            m * (sx * sx + sy * sy) / 12.0)
+import os
+import sys
 
-
-def f(v):
-    s = "%.6g" % v
-    return "0" if s in ("-0", "0") else s
-
-
-def vec(v):
-    return " ".join(f(x) for x in v)
-
-
-out = []
-total_mass = [0.0]
-
-
-def link(name, mass=None, com=(0, 0, 0), ibox=None, collisions=(), comment=None):
-    if comment:
-        out.append("  <!-- %s -->" % comment)
-    out.append('  <link name="%s">' % name)
-    if mass is not None:
-        ixx, iyy, izz = box_inertia(mass, *ibox)
-        total_mass[0] += mass
-        out.append("    <inertial>")
-        out.append('      <origin xyz="%s" rpy="0 0 0"/>' % vec(com))
-        out.append('      <mass value="%s"/>' % f(mass))
-        out.append('      <inertia ixx="%s" ixy="0" ixz="0" iyy="%s" iyz="0" izz="%s"/>' %
-                   (f(ixx), f(iyy), f(izz)))
-        out.append("    </inertial>")
-    for (xyz, size) in collisions:
-        out.append("    <collision>")
-        out.append('      <origin xyz="%s" rpy="0 0 0"/>' % vec(xyz))
-        out.append('      <geometry><box size="%s"/></geometry>' % vec(size))
-        out.append("    </collision>")
-    out.append("  </link>")
-
-
-def joint(name, kind, parent, child, xyz, axis=None, lim=None):
-    out.append('  <joint name="%s" type="%s">' % (name, kind))
-    out.append('    <parent link="%s"/>' % parent)
-    out.append('    <child link="%s"/>' % child)
-    out.append('    <origin xyz="%s" rpy="0 0 0"/>' % vec(xyz))
-    if axis is not None:
-        out.append('    <axis xyz="%s"/>' % vec(axis))
-    if lim is not None:
-        out.append('    <limit lower="%s" upper="%s" effort="%s" velocity="%s"/>' %
-                   tuple(f(x) for x in lim))
-    out.append("  </joint>")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from urdf_writer import f, joint, link, out, total_mass, vec  # noqa: E402
 
 
 X, Y, Z = (1, 0, 0), (0, 1, 0), (0, 0, 1)

@@ -16,56 +16,11 @@ LEG_EFFORT_NM, LEG_VEL = 8.0, 5.5  # MX-106 class
 ARM_EFFORT_NM, ARM_VEL = 3.0, 7.0  # MX-64 / MX-28 class (task: ~3 N m)
 
 
-def box_inertia(m, sx, sy, sz):
-    return (m * (sy * sy + sz * sz) / 12.0, m * (sx * sx + sz * sz) / 12.0,
-            m * (sx * sx + sy * sy) / 12.0)
+import os
+import sys
 
-
-def f(v):
-    s = "%.6g" % v
-    return "0" if s in ("-0", "0") else s
-
-
-def vec(v):
-    return " ".join(f(x) for x in v)
-
-
-out = []
-total_mass = [0.0]
-
-
-def link(name, mass=None, com=(0, 0, 0), ibox=None, collisions=(), comment=None):
-    if comment:
-        out.append("  <!-- %s -->" % comment)
-    out.append('  <link name="%s">' % name)
-    if mass is not None:
-        ixx, iyy, izz = box_inertia(mass, *ibox)
-        total_mass[0] += mass
-        out.append("    <inertial>")
-        out.append('      <origin xyz="%s" rpy="0 0 0"/>' % vec(com))
-        out.append('      <mass value="%s"/>' % f(mass))
-        out.append('      <inertia ixx="%s" ixy="0" ixz="0" iyy="%s" iyz="0" izz="%s"/>' %
-                   (f(ixx), f(iyy), f(izz)))
-        out.append("    </inertial>")
-    for (xyz, size) in collisions:
-        out.append("    <collision>")
-        out.append('      <origin xyz="%s" rpy="0 0 0"/>' % vec(xyz))
-        out.append('      <geometry><box size="%s"/></geometry>' % vec(size))
-        out.append("    </collision>")
-    out.append("  </link>")
-
-
-def joint(name, kind, parent, child, xyz, axis=None, lim=None, effort=None, vel=None):
-    out.append('  <joint name="%s" type="%s">' % (name, kind))
-    out.append('    <parent link="%s"/>' % parent)
-    out.append('    <child link="%s"/>' % child)
-    out.append('    <origin xyz="%s" rpy="0 0 0"/>' % vec(xyz))
-    if axis is not None:
-        out.append('    <axis xyz="%s"/>' % vec(axis))
-    if lim is not None:
-        out.append('    <limit lower="%s" upper="%s" effort="%s" velocity="%s"/>' %
-                   (f(lim[0]), f(lim[1]), f(effort), f(vel)))
-    out.append("  </joint>")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from urdf_writer import f, joint, link, out, total_mass, vec  # noqa: E402
 
 
 X, Y, Z = (1, 0, 0), (0, 1, 0), (0, 0, 1)
