@@ -13,6 +13,8 @@
 #include <CLI/CLI.hpp>
 #include <stride/walk_cmd_t.hpp>
 
+#include "stride/node/group_clock.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -24,12 +26,6 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) {
     g_stop = 1;
-}
-
-int64_t wallUs() {
-    return std::chrono::duration_cast<std::chrono::microseconds>(
-               std::chrono::system_clock::now().time_since_epoch())
-        .count();
 }
 
 struct RawTerminal {
@@ -77,10 +73,12 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, onSignal);
     const auto period = std::chrono::duration<double>(1.0 / rate_hz);
 
+    // Stamped in the group's clock: a lockstep group refuses wall-clock stamps as "future".
+    stride::node::GroupClock clock(lcm);
     stride::walk_cmd_t m{};
     m.source = "teleop";
     auto send = [&](bool walk, double x, double y, double z) {
-        m.utime = wallUs();
+        m.utime = clock.nowUs();
         m.walk = walk;
         m.vx_m_s = x;
         m.vy_m_s = y;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "stride/node/group_clock.hpp"
 #include "stride/node/node.hpp"
 #include "stride/node/robot_info.hpp"
 
@@ -214,4 +215,35 @@ TEST(RobotInfo, LoadsJointOrderLimitsAndHaltPose) {
         EXPECT_LE(c, 1.0);
     }
     EXPECT_THROW(node::loadRobotInfo("/nonexistent"), common::ConfigError);
+}
+
+TEST(GroupClock, StampsInTheGroupsSimulatedTimeWhileItsClockIsHeardElseWallTime) {
+    // A one-shot tool joining a lockstep group must stamp in simulated time (the processes refuse
+    // later stamps as CHANNEL/future); without a SIM_CLOCK it is a wall-clock group.
+    lcm::LCM lcm("memq://");
+    ASSERT_TRUE(lcm.good());
+    {
+        node::GroupClock wall(lcm, 0);
+        EXPECT_FALSE(wall.lockstep());
+        EXPECT_GT(wall.nowUs(), 1'600'000'000'000'000);  // CLOCK_REALTIME µs, after 2020
+    }
+    node::GroupClock clock(lcm, 0);
+    sim_clock_t c{};
+    c.utime = 5'000;
+    c.step = 5;
+    c.step_us = 1'000;
+    c.session = 7;
+    c.lockstep = true;
+    lcm.publish("SIM_CLOCK", &c);
+    EXPECT_EQ(clock.nowUs(), 5'000);
+    EXPECT_TRUE(clock.lockstep());
+    // Never backwards, and a malformed clock is ignored.
+    c.utime = 4'000;
+    lcm.publish("SIM_CLOCK", &c);
+    const uint8_t junk[3] = {1, 2, 3};
+    lcm.publish("SIM_CLOCK", junk, sizeof junk);
+    EXPECT_EQ(clock.nowUs(), 5'000);
+    c.utime = 6'000;
+    lcm.publish("SIM_CLOCK", &c);
+    EXPECT_EQ(clock.nowUs(), 6'000);
 }

@@ -6,6 +6,8 @@
 #include <lcm/lcm-cpp.hpp>
 #include <stride/nav_goal_t.hpp>
 
+#include "stride/node/group_clock.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,9 +42,6 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     stride::nav_goal_t m{};
-    m.utime = std::chrono::duration_cast<std::chrono::microseconds>(
-                  std::chrono::system_clock::now().time_since_epoch())
-                  .count();
     m.mode = mode == "direction"     ? stride::nav_goal_t::MODE_DIRECTION
              : mode == "door"        ? stride::nav_goal_t::MODE_DOOR
              : mode == "destination" ? stride::nav_goal_t::MODE_DESTINATION
@@ -69,6 +68,9 @@ int main(int argc, char** argv) {
                      url.empty() ? "LCM_DEFAULT_URL" : url.c_str());
         return 1;
     }
+    // Stamped in the group's clock: a lockstep group refuses wall-clock stamps as "future".
+    stride::node::GroupClock clock(lc);
+    m.utime = clock.nowUs();
     if (lc.publish(channel, &m) != 0) {
         std::fprintf(stderr, "stride-nav: publishing on %s failed\n", channel.c_str());
         return 1;

@@ -5,6 +5,8 @@
 #include <lcm/lcm-cpp.hpp>
 #include <stride/sim_control_t.hpp>
 
+#include "stride/node/group_clock.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,12 +41,6 @@ std::vector<double> parseList(const std::string& opt, const std::string& s, std:
                                             (max_n > min_n ? "-" + std::to_string(max_n) : "") +
                                             " comma-separated numbers, got '" + s + "'");
     return v;
-}
-
-int64_t wallUs() {
-    return std::chrono::duration_cast<std::chrono::microseconds>(
-               std::chrono::system_clock::now().time_since_epoch())
-        .count();
 }
 
 }  // namespace
@@ -122,8 +118,6 @@ int main(int argc, char** argv) {
     } catch (const CLI::Error& e) {
         return app.exit(e);
     }
-    m.utime = wallUs();
-
     if (dry_run) {
         std::printf("stride-push: would publish %s on %s\n", what.c_str(), channel.c_str());
         return 0;
@@ -136,6 +130,9 @@ int main(int argc, char** argv) {
                      url.empty() ? "LCM_DEFAULT_URL" : url.c_str());
         return 1;
     }
+    // Stamped in the group's clock: a lockstep group refuses wall-clock stamps as "future".
+    stride::node::GroupClock clock(lc);
+    m.utime = clock.nowUs();
     if (lc.publish(channel, &m) != 0) {
         std::fprintf(stderr, "stride-push: publishing on %s failed\n", channel.c_str());
         return 1;
