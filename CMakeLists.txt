@@ -23,6 +23,9 @@ if(STRIDE_SANITIZE)
   # fails UBSan's vptr check on every message, in code that is not ours.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
+  # GCC 12 reports false -Wmaybe-uninitialized inside <regex> (std::function in _State) when the
+  # sanitizers instrument it at -O1; the sanitizers themselves check such reads at run time.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
