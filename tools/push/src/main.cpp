@@ -122,21 +122,5 @@ int main(int argc, char** argv) {
         std::printf("stride-push: would publish %s on %s\n", what.c_str(), channel.c_str());
         return 0;
     }
-    lcm::LCM lc(url);
-    if (!lc.good()) {
-        std::fprintf(stderr,
-                     "stride-push: cannot open LCM (%s): check LCM_DEFAULT_URL and that a "
-                     "multicast route exists (or run inside the group's namespace)\n",
-                     url.empty() ? "LCM_DEFAULT_URL" : url.c_str());
-        return 1;
-    }
-    // Stamped in the group's clock: a lockstep group refuses wall-clock stamps as "future".
-    stride::node::GroupClock clock(lc);
-    m.utime = clock.nowUs();
-    if (lc.publish(channel, &m) != 0) {
-        std::fprintf(stderr, "stride-push: publishing on %s failed\n", channel.c_str());
-        return 1;
-    }
-    std::printf("stride-push: published %s on %s\n", what.c_str(), channel.c_str());
-    return 0;
+    return stride::node::publishOnce("stride-push", url, channel, m, what);
 }

@@ -8,6 +8,8 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
+#include <cstdio>
+#include <string>
 
 namespace stride::node {
 
@@ -30,5 +32,30 @@ class GroupClock {
     lcm::Subscription* sub_ = nullptr;
     int64_t sim_utime_ = -1;
 };
+
+// The one-shot tools' (push, nav) publish: opens LCM at `url` (empty: LCM_DEFAULT_URL), stamps
+// `msg` in the group's clock and publishes it once on `channel`. Returns the process exit code;
+// errors and the result are printed as "<tool>: ...", `what` describing the message.
+template <typename Msg>
+int publishOnce(const char* tool, const std::string& url, const std::string& channel, Msg& msg,
+                const std::string& what) {
+    lcm::LCM lc(url);
+    if (!lc.good()) {
+        std::fprintf(stderr,
+                     "%s: cannot open LCM (%s): check LCM_DEFAULT_URL and that a "
+                     "multicast route exists (or run inside the group's namespace)\n",
+                     tool, url.empty() ? "LCM_DEFAULT_URL" : url.c_str());
+        return 1;
+    }
+    // Stamped in the group's clock: a lockstep group refuses wall-clock stamps as "future".
+    GroupClock clock(lc);
+    msg.utime = clock.nowUs();
+    if (lc.publish(channel, &msg) != 0) {
+        std::fprintf(stderr, "%s: publishing on %s failed\n", tool, channel.c_str());
+        return 1;
+    }
+    std::printf("%s: published %s on %s\n", tool, what.c_str(), channel.c_str());
+    return 0;
+}
 
 }  // namespace stride::node
