@@ -30,8 +30,8 @@ LoopWindowReport LoopStats::takeWindow(int64_t window_duration_us) {
     LoopWindowReport r;
     r.ticks_in_window = static_cast<int64_t>(compute_us_.size());
     if (window_duration_us > 0) {
-        r.rate_achieved_hz = 1e6 * static_cast<double>(r.ticks_in_window) /
-                             static_cast<double>(window_duration_us);
+        r.rate_achieved_hz =
+            1e6 * static_cast<double>(r.ticks_in_window) / static_cast<double>(window_duration_us);
     }
     if (!compute_us_.empty()) {
         r.compute_mean_us = std::accumulate(compute_us_.begin(), compute_us_.end(), 0.0) /

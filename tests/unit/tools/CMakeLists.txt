@@ -95,3 +95,9 @@ add_test(NAME docs.CommandsAndArchitectureTable
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs.sh ${STRIDE_SOURCE_DIR}
                  $<TARGET_FILE_DIR:stride-launch>)
 set_tests_properties(docs.CommandsAndArchitectureTable PROPERTIES TIMEOUT 120 LABELS unit)
+
+# Lint: every tracked C++ file is clang-formatted (.clang-format); the message names the files and
+# the command that fixes them.
+add_test(NAME lint.ClangFormatWholeTree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/test_format.sh ${STRIDE_SOURCE_DIR})
+set_tests_properties(lint.ClangFormatWholeTree PROPERTIES TIMEOUT 300 LABELS unit)

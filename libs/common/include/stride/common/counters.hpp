@@ -8,7 +8,7 @@
 namespace stride::common {
 
 class Counters {
-public:
+  public:
     void increment(const std::string& name, int64_t by = 1) { counts_[name] += by; }
     int64_t get(const std::string& name) const {
         auto it = counts_.find(name);
@@ -21,7 +21,7 @@ public:
     }
     const std::map<std::string, int64_t>& all() const { return counts_; }
 
-private:
+  private:
     std::map<std::string, int64_t> counts_;
 };
 

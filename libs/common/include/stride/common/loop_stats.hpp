@@ -21,7 +21,7 @@ struct LoopWindowReport {
 };
 
 class LoopStats {
-public:
+  public:
     explicit LoopStats(int64_t period_us);
 
     // One tick: its deadline, when it actually started and when its work finished (all µs).
@@ -36,7 +36,7 @@ public:
     int64_t overruns() const { return overruns_; }
     int64_t periodUs() const { return period_us_; }
 
-private:
+  private:
     int64_t period_us_;
     int64_t ticks_ = 0;
     int64_t overruns_ = 0;
