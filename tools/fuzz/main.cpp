@@ -41,6 +41,7 @@
 #include "mutator.hpp"
 #include "stride/lcmschema/check.hpp"
 #include "stride/lcmtypes/checked.hpp"
+#include "stride/model/kid_robot.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -75,15 +76,6 @@ void publishEncoded(lcm::LCM& lc, const std::string& channel, const Msg& m, std:
     sent += 2;
 }
 
-std::vector<std::string> jointNames() {
-    return {"left_hip_yaw",         "left_hip_roll",       "left_hip_pitch",
-            "left_knee_pitch",      "left_ankle_pitch",    "left_ankle_roll",
-            "right_hip_yaw",        "right_hip_roll",      "right_hip_pitch",
-            "right_knee_pitch",     "right_ankle_pitch",   "right_ankle_roll",
-            "left_shoulder_pitch",  "left_shoulder_roll",  "left_elbow_pitch",
-            "right_shoulder_pitch", "right_shoulder_roll", "right_elbow_pitch"};
-}
-
 }  // namespace
 
 static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t seed) {
@@ -92,7 +84,7 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
         "IMU",         "SERVO_STATE", "SERVO_CMD", "JOINT_STATE", "JOINT_CMD",
         "EST_STATE",   "WALK_CMD",    "NAV_GOAL",  "STEP_PLAN",   "GAIT_STATE",
         "SIM_CONTROL", "CALIB_CMD",   "ESTOP",     "SIM_SYNC",    "SIM_CLOCK"};
-    const auto names = jointNames();
+    const auto names = stride::model::kidJointOrder();
     const int nj = static_cast<int>(names.size());
     long sent = 0;
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
