@@ -3,6 +3,11 @@ add_library(stride_walking_control_config STATIC feedback_config.cpp)
 target_include_directories(stride_walking_control_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stride_walking_control_config PUBLIC stride_common stride_gait)
 
-add_executable(stride-walking-control main.cpp pd_gravity.cpp)
-target_link_libraries(stride-walking-control PRIVATE stride_node stride_gait stride_model stride_planning
-                      stride_control stride_walking_control_config)
+# walking_control as a library (its controllers, hostable by the fast lockstep runner) and its
+# executable.
+add_library(stride_proc_walking_control STATIC walking_control.cpp pd_gravity.cpp)
+target_include_directories(stride_proc_walking_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stride_proc_walking_control PUBLIC stride_node stride_gait stride_model
+                      stride_planning stride_control stride_walking_control_config)
+add_executable(stride-walking-control main.cpp)
+target_link_libraries(stride-walking-control PRIVATE stride_proc_walking_control)

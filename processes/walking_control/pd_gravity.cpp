@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include "stride/model/robot_model.hpp"
 
@@ -45,8 +46,89 @@ std::string checkEst(const est_state_t& m, std::size_t joints) {
 
 }  // namespace
 
-int runPdGravity(const node::NodeOptions& opts, const node::RobotInfo& robot,
-                 const PdGravitySettings& settings) {
+namespace {
+
+class PdGravityControl : public node::Process {
+  public:
+    PdGravityControl(node::Node& n, node::RobotInfo robot, PdGravitySettings settings,
+                     std::shared_ptr<const model::RobotModel> model,
+                     const control::PdGravityHoldParams& hold_params)
+        : node_(n),
+          robot_(std::move(robot)),
+          settings_(std::move(settings)),
+          model_(std::move(model)),
+          hold_(*model_, hold_params,
+                Eigen::Map<const Eigen::VectorXd>(
+                    robot_.halt_positions_rad.data(),
+                    static_cast<Eigen::Index>(robot_.halt_positions_rad.size()))) {
+        const std::size_t nj = robot_.joint_names.size();
+        n.subscribe<est_state_t>(
+            "EST_STATE",
+            [this](const est_state_t& m) {
+                if (m.num_joints == 0) return;
+                // EST_STATE carries robot.yaml's joint order.
+                if (m.joint_name != robot_.joint_names)
+                    return node_.reject("EST_STATE", "joint_order");
+                est_ = m;
+                have_est_ = true;
+            },
+            [nj](const est_state_t& m) { return checkEst(m, nj); });
+        cmd_.num_joints = static_cast<int32_t>(nj);
+        cmd_.name = robot_.joint_names;
+        cmd_.mode = joint_cmd_t::MODE_TORQUE;
+        cmd_.acceleration_rad_s2.assign(nj, 0.0);
+        cmd_.compliance.assign(nj, 0.0);
+        cmd_.support_coeff_left = 0.5;
+        cmd_.support_coeff_right = 0.5;
+        cmd_.use_feedforward = false;
+        gs_.controller = "pd_gravity";
+        gs_.support_coeff_left = 0.5;
+        gs_.support_coeff_right = 0.5;
+        in_.support = Eigen::Vector2d(0.5, 0.5);
+    }
+
+    void tick(int64_t now) override {
+        const auto nj = static_cast<Eigen::Index>(robot_.joint_names.size());
+        const bool fresh = have_est_ && (now - est_.utime) * 1e-6 <= settings_.est_timeout_s;
+        if (fresh) {
+            in_.q = Eigen::Map<const Eigen::VectorXd>(est_.joint_pos_rad.data(), nj);
+            in_.world_from_trunk = Eigen::Quaterniond(est_.quat_wxyz[0], est_.quat_wxyz[1],
+                                                      est_.quat_wxyz[2], est_.quat_wxyz[3]);
+            const auto& out = hold_.step(in_);
+            const auto vec = [](const Eigen::VectorXd& v) {
+                return std::vector<double>(v.data(), v.data() + v.size());
+            };
+            cmd_.position_rad = vec(out.position_rad);
+            cmd_.velocity_rad_s = vec(out.velocity_rad_s);
+            cmd_.feedforward_torque_nm = vec(out.feedforward_torque_nm);
+            cmd_.stiffness_nm_rad = vec(out.stiffness_nm_rad);
+            cmd_.damping_nm_s_rad = vec(out.damping_nm_s_rad);
+            cmd_.utime = now;
+            cmd_.source_utime = est_.source_utime;
+            node_.publish("JOINT_CMD", cmd_);
+        }
+        node_.setState(fresh ? "ok" : "waiting for EST_STATE");
+        gs_.utime = now;
+        gs_.support_foot = est_.support_foot;
+        node_.publish("GAIT_STATE", gs_);
+    }
+
+  private:
+    node::Node& node_;
+    const node::RobotInfo robot_;
+    const PdGravitySettings settings_;
+    const std::shared_ptr<const model::RobotModel> model_;  // hold_ refers to it
+    control::PdGravityHold hold_;
+    est_state_t est_{};
+    bool have_est_ = false;
+    joint_cmd_t cmd_{};
+    gait_state_t gs_{};
+    control::PdGravityHoldInput in_;
+};
+
+}  // namespace
+
+ProcessFactory pdGravityFactory(const node::RobotInfo& robot, const PdGravitySettings& settings) {
     if (robot.control_mode != actuation::ControlMode::kTorque)
         throw common::ConfigError(
             "walking_control.controller: pd_gravity needs a torque-controlled robot (robot.yaml "
@@ -82,66 +164,16 @@ int runPdGravity(const node::NodeOptions& opts, const node::RobotInfo& robot,
             throw common::ConfigError("walking_control.pd_gravity.gains: joint '" +
                                       robot.joint_names[i] + "' has no gains");
     }
-    const auto model = model::RobotModel::fromUrdfFile(robot.urdf_path, robot.joint_names);
-    const Eigen::VectorXd halt = Eigen::Map<const Eigen::VectorXd>(robot.halt_positions_rad.data(),
-                                                                   static_cast<Eigen::Index>(nj));
-    control::PdGravityHold hold(model, hp, halt);
-
-    node::Node n(opts);
-    est_state_t est{};
-    bool have_est = false;
-    n.subscribe<est_state_t>(
-        "EST_STATE",
-        [&](const est_state_t& m) {
-            if (m.num_joints == 0) return;
-            // EST_STATE carries robot.yaml's joint order.
-            if (m.joint_name != robot.joint_names) return n.reject("EST_STATE", "joint_order");
-            est = m;
-            have_est = true;
-        },
-        [nj](const est_state_t& m) { return checkEst(m, nj); });
-
-    joint_cmd_t cmd{};
-    cmd.num_joints = static_cast<int32_t>(nj);
-    cmd.name = robot.joint_names;
-    cmd.mode = joint_cmd_t::MODE_TORQUE;
-    cmd.acceleration_rad_s2.assign(nj, 0.0);
-    cmd.compliance.assign(nj, 0.0);
-    cmd.support_coeff_left = 0.5;
-    cmd.support_coeff_right = 0.5;
-    cmd.use_feedforward = false;
-    gait_state_t gs{};
-    gs.controller = "pd_gravity";
-    gs.support_coeff_left = 0.5;
-    gs.support_coeff_right = 0.5;
-    control::PdGravityHoldInput in;
-    in.support = Eigen::Vector2d(0.5, 0.5);
-    n.run([&](int64_t now) {
-        const bool fresh = have_est && (now - est.utime) * 1e-6 <= settings.est_timeout_s;
-        if (fresh) {
-            in.q = Eigen::Map<const Eigen::VectorXd>(est.joint_pos_rad.data(),
-                                                     static_cast<Eigen::Index>(nj));
-            in.world_from_trunk = Eigen::Quaterniond(est.quat_wxyz[0], est.quat_wxyz[1],
-                                                     est.quat_wxyz[2], est.quat_wxyz[3]);
-            const auto& out = hold.step(in);
-            const auto vec = [](const Eigen::VectorXd& v) {
-                return std::vector<double>(v.data(), v.data() + v.size());
-            };
-            cmd.position_rad = vec(out.position_rad);
-            cmd.velocity_rad_s = vec(out.velocity_rad_s);
-            cmd.feedforward_torque_nm = vec(out.feedforward_torque_nm);
-            cmd.stiffness_nm_rad = vec(out.stiffness_nm_rad);
-            cmd.damping_nm_s_rad = vec(out.damping_nm_s_rad);
-            cmd.utime = now;
-            cmd.source_utime = est.source_utime;
-            n.publish("JOINT_CMD", cmd);
-        }
-        n.setState(fresh ? "ok" : "waiting for EST_STATE");
-        gs.utime = now;
-        gs.support_foot = est.support_foot;
-        n.publish("GAIT_STATE", gs);
-    });
-    return 0;
+    const auto model = std::make_shared<const model::RobotModel>(
+        model::RobotModel::fromUrdfFile(robot.urdf_path, robot.joint_names));
+    // The hold checks its parameters against the model: build one here so that a bad
+    // configuration fails before the node starts.
+    control::PdGravityHold check(
+        *model, hp,
+        Eigen::VectorXd::Map(robot.halt_positions_rad.data(), static_cast<Eigen::Index>(nj)));
+    return [robot, settings, model, hp](node::Node& n) -> std::unique_ptr<node::Process> {
+        return std::make_unique<PdGravityControl>(n, robot, settings, model, hp);
+    };
 }
 
 }  // namespace stride::walking_control

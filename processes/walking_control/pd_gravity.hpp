@@ -6,12 +6,15 @@
 // by servo_driver at 1 kHz) and GAIT_STATE. No EST_STATE, or one older than est_timeout_s: no
 // JOINT_CMD, so servo_driver's command timeout puts the drives in their damping mode.
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "stride/common/config.hpp"
 #include "stride/control/pd_gravity_hold.hpp"
 #include "stride/node/options.hpp"
+#include "stride/node/process.hpp"
 #include "stride/node/robot_info.hpp"
 
 namespace stride::walking_control {
@@ -35,9 +38,11 @@ struct PdGravitySettings {
 /// attitude, upright_trunk), `est_timeout_s`.
 PdGravitySettings pdGravitySettings(const common::Config& section);
 
-/// Runs the controller loop (returns when the node stops). Throws common::ConfigError when the
-/// gains do not cover the robot's joints or the robot is not torque-controlled.
-int runPdGravity(const node::NodeOptions& opts, const node::RobotInfo& robot,
-                 const PdGravitySettings& settings);
+using ProcessFactory = std::function<std::unique_ptr<node::Process>(node::Node&)>;
+
+/// The controller's factory (a stride::node::Process on the node it is given). Throws
+/// common::ConfigError when the gains do not cover the robot's joints or the robot is not
+/// torque-controlled.
+ProcessFactory pdGravityFactory(const node::RobotInfo& robot, const PdGravitySettings& settings);
 
 }  // namespace stride::walking_control
