@@ -3,8 +3,25 @@
 #include <Eigen/Cholesky>
 
 #include <algorithm>
+#include <cmath>
 
 namespace stride::hzd {
+
+namespace {
+
+// The new stance foot on flat ground: its touchdown pose with the tilt removed and z = 0.
+Eigen::Isometry3d onGround(const Eigen::Isometry3d& pose) {
+    Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+    g.linear() = Eigen::AngleAxisd(yawOf(pose), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    g.translation() << pose.translation().x(), pose.translation().y(), 0.0;
+    return g;
+}
+
+}  // namespace
+
+double yawOf(const Eigen::Isometry3d& pose) {
+    return std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
+}
 
 HybridWalker::HybridWalker(const model::RobotModel& model, const BipedRoles& roles,
                            const ReferenceGait& reference, const SoleGeometry& sole,
@@ -26,76 +43,220 @@ void HybridWalker::dynamics(int stance_link, const Eigen::VectorXd& q, const Eig
     qdd = model_.massMatrix(stance_link, q).ldlt().solve(tau - b);
 }
 
+double HybridWalker::swingSoleHeight(const StanceRoles& r, const Eigen::VectorXd& q) const {
+    // The mean of the corner heights is the height of the sole's centre: smooth in q (the lowest
+    // corner is not), and equal to every corner's for the flat foot the swing ankle law keeps.
+    return swingCornerHeights(model_, q, r.swing_foot_link, r.stance_foot_link, sole_).mean();
+}
+
+/// One RK4 step of length τ from a tick-start state, the first stage's torque given; the other
+/// stages re-evaluate the controller in per-stage mode. Returns false if the controller fails.
+struct HybridWalker::Integrator {
+    const HybridWalker& w;
+    const HybridWalker::Controller& controller;
+    int stance_link;
+    HybridState st;  // stance and time of the step start of the present sub-step
+    Eigen::VectorXd tau2, k1v, k2v, k3v, k4v;
+
+    bool torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t,
+                const Eigen::VectorXd& tau1, Eigen::VectorXd& tau) {
+        if (!w.params_.control_per_stage) {
+            tau = tau1;
+            return true;
+        }
+        st.q = q;
+        st.qd = qd;
+        st.time_in_step_s = t;
+        st.step_started = false;
+        return controller(st, tau);
+    }
+
+    bool advance(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0, double t0,
+                 const Eigen::VectorXd& tau1, double h, Eigen::VectorXd& q1, Eigen::VectorXd& v1) {
+        w.dynamics(stance_link, q0, v0, tau1, k1v);
+        const Eigen::VectorXd qa = q0 + 0.5 * h * v0, va = v0 + 0.5 * h * k1v;
+        if (!torque(qa, va, t0 + 0.5 * h, tau1, tau2)) return false;
+        w.dynamics(stance_link, qa, va, tau2, k2v);
+        const Eigen::VectorXd qb = q0 + 0.5 * h * va, vb = v0 + 0.5 * h * k2v;
+        if (!torque(qb, vb, t0 + 0.5 * h, tau1, tau2)) return false;
+        w.dynamics(stance_link, qb, vb, tau2, k3v);
+        const Eigen::VectorXd qc = q0 + h * vb, vc = v0 + h * k3v;
+        if (!torque(qc, vc, t0 + h, tau1, tau2)) return false;
+        w.dynamics(stance_link, qc, vc, tau2, k4v);
+        q1 = q0 + h / 6.0 * (v0 + 2.0 * va + 2.0 * vb + vc);
+        v1 = v0 + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        return q1.allFinite() && v1.allFinite();
+    }
+
+    /// The sub-step length τ in (0, h] at which g(state(τ)) = 0, given g(state(0)) < 0 and
+    /// g(state(h)) >= 0: regula falsi with the Illinois modification (superlinear, bracketed).
+    template <class G>
+    bool locate(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0, double t0,
+                const Eigen::VectorXd& tau1, double h, double g0, double gh, const G& g,
+                Eigen::VectorXd& q, Eigen::VectorXd& v, double& tau_s) {
+        double a = 0.0, b = h, ga = g0, gb = gh;
+        int side = 0;
+        tau_s = h;
+        for (int it = 0; it < 100 && b - a > w.params_.event_tolerance_s; ++it) {
+            const double c = (gb - ga) != 0.0 ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+            const double cc = std::clamp(c, a, b);
+            if (!advance(q0, v0, t0, tau1, cc, q, v)) return false;
+            const double gc = g(q, v);
+            if (gc == 0.0) {
+                a = b = cc;
+                break;
+            }
+            if (gc < 0.0) {
+                a = cc;
+                ga = gc;
+                if (side == -1) gb *= 0.5;
+                side = -1;
+            } else {
+                b = cc;
+                gb = gc;
+                if (side == 1) ga *= 0.5;
+                side = 1;
+            }
+        }
+        tau_s = b;  // the event has happened at b (g ≥ 0)
+        return advance(q0, v0, t0, tau1, tau_s, q, v);
+    }
+};
+
 std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::VectorXd qd,
                                                 Stance stance, int steps,
+                                                const Controller& controller) const {
+    HybridRunOptions opt;
+    opt.steps = steps;
+    return run(std::move(q), std::move(qd), stance, opt, controller);
+}
+
+std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::VectorXd qd,
+                                                Stance stance, const HybridRunOptions& options,
                                                 const Controller& controller) const {
     std::vector<HybridStepRecord> records;
     const Eigen::MatrixXd& E = roles_.legExchange();
     const double dt = params_.control_period_s;
     const double h = dt / params_.substeps;
     const Eigen::Vector3d g(0.0, 0.0, -model::kStandardGravity_m_s2);
-    Eigen::VectorXd tau, k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v, qdd;
-    for (int step = 0; step < steps; ++step) {
+    const double theta_section = thetaSection();
+    Eigen::Isometry3d stance_world = options.stance_foot_world;
+    Eigen::VectorXd tau, q1, v1, qdd0;
+    const int last = options.stop_at_final_section ? options.steps : options.steps - 1;
+    for (int step = 0; step <= last; ++step) {
         const StanceRoles& r = roles_.roles(stance);
         HybridStepRecord rec;
         rec.stance = stance;
-        const double theta_section = 0.4 * ref_.thetaStart() + 0.6 * ref_.thetaEnd();
-        HybridState st;
-        st.stance = stance;
-        st.step_started = true;
-        bool landed = false;
-        double prev_theta = r.theta_coeff.dot(q);
-        for (double t = 0.0; t < params_.max_step_duration_s; t += dt) {
+        rec.stance_foot_world = stance_world;
+        Integrator in{*this, controller, r.stance_foot_link, {}, {}, {}, {}, {}, {}};
+        in.st.stance = stance;
+        const bool final_step = options.stop_at_final_section && step == last;
+        const auto recordSection = [&](double t) {
+            rec.reached_section = true;
+            rec.time_section_s = t;
+            rec.q_section = stance == Stance::kRight ? Eigen::VectorXd(E * q) : q;
+            rec.qd_section = stance == Stance::kRight ? Eigen::VectorXd(E * qd) : qd;
+            rec.theta_rate_section = r.theta_coeff.dot(qd);
+            rec.swing_foot_world_section =
+                stance_world * model_.linkPose(q, r.swing_foot_link, r.stance_foot_link);
+            if (options.on_section) options.on_section(rec);
+        };
+        bool first_eval = !(step == 0 && options.start_mid_step);
+        if (step == 0 && options.start_mid_step &&
+            std::abs(r.theta_coeff.dot(q) - theta_section) < 1e-12) {
+            recordSection(0.0);
+        }
+        double t = 0.0;
+        bool failed = false;
+        while (t < params_.max_step_duration_s && !rec.landed && !failed) {
+            HybridState& st = in.st;
             st.q = q;
             st.qd = qd;
             st.time_in_step_s = t;
-            if (!controller(st, tau)) return records;
-            st.step_started = false;
+            st.step_started = first_eval;
+            first_eval = false;
+            if (!controller(st, tau)) {
+                failed = rec.controller_failed = true;
+                break;
+            }
             // Contact quality of this tick (the flat-foot assumption).
-            Eigen::VectorXd qdd0;
             dynamics(r.stance_foot_link, q, qd, tau, qdd0);
-            const GroundWrench w = zmp_.wrench(r.stance_foot_link, q, qd, qdd0, g);
-            rec.min_normal_force_n = std::min(rec.min_normal_force_n, w.force_n.z());
-            const Eigen::Vector2d p = zmp_.zmp(w);
+            const GroundWrench wr = zmp_.wrench(r.stance_foot_link, q, qd, qdd0, g);
+            rec.min_normal_force_n = std::min(rec.min_normal_force_n, wr.force_n.z());
+            const Eigen::Vector2d p = zmp_.zmp(wr);
             rec.min_zmp_margin_m =
                 std::min(rec.min_zmp_margin_m, std::isfinite(p.x()) ? sole_.margin(p) : -1.0);
-            for (int sub = 0; sub < params_.substeps; ++sub) {  // RK4, torque held
-                dynamics(r.stance_foot_link, q, qd, tau, k1v);
-                k1q = qd;
-                dynamics(r.stance_foot_link, q + 0.5 * h * k1q, qd + 0.5 * h * k1v, tau, k2v);
-                k2q = qd + 0.5 * h * k1v;
-                dynamics(r.stance_foot_link, q + 0.5 * h * k2q, qd + 0.5 * h * k2v, tau, k3v);
-                k3q = qd + 0.5 * h * k2v;
-                dynamics(r.stance_foot_link, q + h * k3q, qd + h * k3v, tau, k4v);
-                k4q = qd + h * k3v;
-                q += h / 6.0 * (k1q + 2 * k2q + 2 * k3q + k4q);
-                qd += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
-            }
-            const double theta = r.theta_coeff.dot(q);
-            if (!rec.reached_section && prev_theta < theta_section && theta >= theta_section) {
-                rec.reached_section = true;
-                rec.q_section = stance == Stance::kRight ? Eigen::VectorXd(E * q) : q;
-                rec.qd_section = stance == Stance::kRight ? Eigen::VectorXd(E * qd) : qd;
-                rec.theta_rate_section = r.theta_coeff.dot(qd);
-            }
-            prev_theta = theta;
-            // Impact: the swing sole reaches the ground after mid-step.
-            if (theta > ref_.thetaMid()) {
-                const double lowest =
-                    swingCornerHeights(model_, q, r.swing_foot_link, r.stance_foot_link, sole_)
-                        .minCoeff();
-                if (lowest <= 0.0) {
-                    rec.duration_s = t + dt;
-                    landed = true;
+            for (int sub = 0; sub < params_.substeps; ++sub) {
+                if (!in.advance(q, qd, t, tau, h, q1, v1)) {
+                    failed = rec.controller_failed = true;
                     break;
                 }
+                const double th0 = r.theta_coeff.dot(q), th1 = r.theta_coeff.dot(q1);
+                if (!rec.reached_section && th0 < theta_section && th1 >= theta_section) {
+                    // Section event: continue from it with a new tick (the event-based
+                    // controller's terms change here, §7.2).
+                    double ts = h;
+                    const auto gs = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd&) {
+                        return r.theta_coeff.dot(qq) - theta_section;
+                    };
+                    if (!in.locate(q, qd, t, tau, h, th0 - theta_section, th1 - theta_section, gs,
+                                   q1, v1, ts)) {
+                        failed = true;
+                        break;
+                    }
+                    q = q1;
+                    qd = v1;
+                    t += ts;
+                    recordSection(t);
+                    break;
+                }
+                // Touchdown: the swing sole reaches the ground after mid-step.
+                if (th1 > ref_.thetaMid()) {
+                    const double z1 = swingSoleHeight(r, q1);
+                    if (z1 <= 0.0) {
+                        const double z0 = swingSoleHeight(r, q);
+                        double ts = h;
+                        if (z0 > 0.0) {
+                            const auto gz = [&](const Eigen::VectorXd& qq,
+                                                const Eigen::VectorXd&) {
+                                return -swingSoleHeight(r, qq);
+                            };
+                            if (!in.locate(q, qd, t, tau, h, -z0, -z1, gz, q1, v1, ts)) {
+                                failed = true;
+                                break;
+                            }
+                        }
+                        q = q1;
+                        qd = v1;
+                        t += ts;
+                        rec.landed = true;
+                        break;
+                    }
+                }
+                q = q1;
+                qd = v1;
+                t += h;
             }
+            if (final_step && rec.reached_section) break;
         }
+        if (final_step && rec.reached_section) {
+            records.push_back(rec);
+            return records;
+        }
+        if (!rec.landed) {
+            records.push_back(rec);
+            return records;
+        }
+        rec.duration_s = t;
+        rec.q_minus = q;
+        rec.qd_minus = qd;
+        rec.touchdown_foot_world =
+            onGround(stance_world * model_.linkPose(q, r.swing_foot_link, r.stance_foot_link));
         records.push_back(rec);
-        if (!landed) return records;
         ImpactResult imp;
         impact_.compute(q, qd, r.stance_foot_link, r.swing_foot_link, imp);  // eq. (7)
         qd = imp.qd_plus;
+        stance_world = rec.touchdown_foot_world;
         stance = other(stance);
     }
     return records;

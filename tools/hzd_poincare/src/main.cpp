@@ -1,0 +1,182 @@
+// stride-hzd-poincare: the restricted Poincaré map of the steering paper (§5) on the rigid model.
+//   build/bin/stride-hzd-poincare                       # M1 default: x*, A^z, eigenvalues
+//   build/bin/stride-hzd-poincare --m1-zero             # M1 = 0
+//   build/bin/stride-hzd-poincare --study               # eigenvalues vs the difference step h
+//   build/bin/stride-hzd-poincare --sweep --out-dir /tmp/m1sweep   # Fig. 5: table + plot
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "stride/hzd/poincare_map.hpp"
+
+using namespace stride;
+using namespace stride::hzd;
+
+namespace {
+
+void printMatrix(const char* name, const Eigen::MatrixXd& A) {
+    std::printf("%s =\n", name);
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+        std::printf("  [");
+        for (Eigen::Index j = 0; j < A.cols(); ++j) std::printf(" %+.6f", A(i, j));
+        std::printf(" ]\n");
+    }
+}
+
+void printEigen(const Eigen::VectorXcd& ev) {
+    std::printf("eigenvalues:");
+    for (Eigen::Index i = 0; i < ev.size(); ++i) {
+        std::printf(" %+.5f%+.5fi (|%.5f|)", ev[i].real(), ev[i].imag(), std::abs(ev[i]));
+    }
+    std::printf("\n");
+}
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Restricted Poincare map, A^z and the M1 sweep of the steering paper (rigid model)"};
+    const std::string dir = std::string(STRIDE_SOURCE_DIR) + "/config/robots/adult/";
+    std::string urdf = dir + "robot.urdf", ref_path = dir + "reference_gait.txt";
+    std::string out_dir;
+    SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};  // robot.yaml of the adult robot
+    std::vector<double> m1;
+    bool m1_zero = false, study = false, sweep = false, newton = false;
+    double from = -8.0, to = 8.0, h = 1e-4;
+    int count = 17;
+    PoincareMapParams pm;
+    app.add_option("--urdf", urdf, "robot URDF");
+    app.add_option("--reference", ref_path, "reference gait file (stride-hzd-reference)");
+    app.add_option("--m1", m1, "the 10 components of M1 (URDF signs; default: the controller's)")
+        ->expected(10);
+    app.add_flag("--m1-zero", m1_zero, "M1 = 0");
+    app.add_option("--h", h, "central-difference step (rad, rad/s)");
+    app.add_option("--period", pm.walker.control_period_s, "RK4 step of the rigid model (s)");
+    app.add_flag("--newton", newton, "refine x* by Newton (default: A^z at the reference's x)");
+    app.add_flag("--study", study, "eigenvalues vs h = 1e-2 .. 1e-7");
+    app.add_flag("--sweep", sweep, "Fig. 5: max|lambda| vs each component of M1, others 0");
+    app.add_option("--from", from, "sweep start");
+    app.add_option("--to", to, "sweep end");
+    app.add_option("--count", count, "sweep values per component");
+    app.add_option("--out-dir", out_dir, "where the sweep writes m1_sweep.dat, .gp and .png");
+    CLI11_PARSE(app, argc, argv);
+
+    try {
+        const model::RobotModel model = model::RobotModel::fromUrdfFile(urdf);
+        const BipedRoles roles(model, LegNames::withPrefix("left_"),
+                               LegNames::withPrefix("right_"));
+        const ReferenceGait ref = ReferenceGait::readFile(ref_path);
+        ZmpControllerParams cp;
+        if (m1_zero) cp.partial_joint.m1.fill(0.0);
+        if (!m1.empty()) std::copy(m1.begin(), m1.end(), cp.partial_joint.m1.begin());
+
+        if (sweep) {
+            if (out_dir.empty()) out_dir = ".";
+            const std::string dat = out_dir + "/m1_sweep.dat";
+            std::ofstream f(dat);
+            f << "# component value max_abs_lambda status (0 ok)\n";
+            std::printf("%-4s %8s %12s  %s\n", "j", "M1(j)", "max|lambda|", "status");
+            for (int j = 1; j <= 10; ++j) {
+                for (int k = 0; k < count; ++k) {
+                    const double v = count > 1 ? from + (to - from) * k / (count - 1) : from;
+                    ZmpControllerParams c = cp;
+                    c.partial_joint.m1.fill(0.0);
+                    c.partial_joint.m1[static_cast<size_t>(j - 1)] = v;
+                    const PoincareMap map(model, roles, ref, sole, c, pm);
+                    const PoincareJacobian J = map.jacobian(map.referencePoint(), h);
+                    std::printf("%-4d %+8.3f %12.5f  %s\n", j, v,
+                                J.status == PoincareStatus::kOk ? J.max_abs_eigenvalue : NAN,
+                                toString(J.status));
+                    std::fflush(stdout);
+                    f << j << ' ' << v << ' '
+                      << (J.status == PoincareStatus::kOk ? J.max_abs_eigenvalue : NAN) << ' '
+                      << static_cast<int>(J.status) << '\n';
+                }
+                f << "\n\n";  // one gnuplot data block per component
+            }
+            f.close();
+            const std::string gp = out_dir + "/m1_sweep.gp";
+            std::ofstream g(gp);
+            g << "set terminal pngcairo size 1200,800\nset output '" << out_dir
+              << "/m1_sweep.png'\nset logscale y\nset grid\nset key outside right\n"
+                 "set xlabel 'M1(j) (URDF signs)'\nset ylabel 'max |lambda(A^z)|'\n"
+                 "set title 'Steering paper Fig. 5 on the adult robot: one component of M1 "
+                 "swept, the other nine 0'\n"
+                 "plot 1 with lines lw 2 lc 'black' title 'stability limit', \\\n";
+            for (int j = 1; j <= 10; ++j) {
+                g << "  '" << dat << "' index " << (j - 1) << " using 2:3 with linespoints title 'j = "
+                  << j << "'" << (j < 10 ? ", \\\n" : "\n");
+            }
+            g.close();
+            std::printf("wrote %s and %s\n", dat.c_str(), gp.c_str());
+            const std::string cmd = "gnuplot '" + gp + "'";
+            if (std::system(cmd.c_str()) == 0) std::printf("plot: %s/m1_sweep.png\n", out_dir.c_str());
+            return 0;
+        }
+
+        const PoincareMap map(model, roles, ref, sole, cp, pm);
+        std::printf("M1 =");
+        for (double v : cp.partial_joint.m1) std::printf(" %g", v);
+        std::printf("\ntheta* = %.6f rad\n", map.thetaSection());
+        Eigen::Vector3d x = map.referencePoint();
+        std::printf("reference x = [%+.8f %+.8f %+.8f]\n", x[0], x[1], x[2]);
+        auto t0 = std::chrono::steady_clock::now();
+        const PoincareStep s = map.step(x);
+        const double t_step = seconds(t0);
+        if (s.status != PoincareStatus::kOk) {
+            std::printf("P^z(x_ref): %s\n", toString(s.status));
+            return 1;
+        }
+        std::printf("P^z(x_ref) - x_ref = [%+.3e %+.3e %+.3e] (one map evaluation %.3f s)\n",
+                    s.x_next[0] - x[0], s.x_next[1] - x[1], s.x_next[2] - x[2], t_step);
+        if (newton) {
+            const PoincareFixedPoint fp = map.fixedPoint(x);
+            std::printf("Newton: %s after %d iterations, residual %.2e\n", toString(fp.status),
+                        fp.iterations, fp.residual);
+            x = fp.x;
+            std::printf("x* = [%+.8f %+.8f %+.8f]\n", x[0], x[1], x[2]);
+        }
+        if (study) {
+            std::printf("%8s  %-60s %s\n", "h", "eigenvalues of A^z", "max|lambda|");
+            for (double hh : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7}) {
+                const PoincareJacobian J = map.jacobian(x, hh);
+                if (J.status != PoincareStatus::kOk) {
+                    std::printf("%8.0e  %s\n", hh, toString(J.status));
+                    continue;
+                }
+                std::ostringstream os;
+                for (Eigen::Index i = 0; i < J.eigenvalues.size(); ++i) {
+                    char b[64];
+                    std::snprintf(b, sizeof b, "%+.5f%+.5fi ", J.eigenvalues[i].real(),
+                                  J.eigenvalues[i].imag());
+                    os << b;
+                }
+                std::printf("%8.0e  %-60s %.6f\n", hh, os.str().c_str(), J.max_abs_eigenvalue);
+            }
+            return 0;
+        }
+        t0 = std::chrono::steady_clock::now();
+        const PoincareJacobian J = map.jacobian(x, h);
+        const double t_jac = seconds(t0);
+        if (J.status != PoincareStatus::kOk) {
+            std::printf("A^z: %s\n", toString(J.status));
+            return 1;
+        }
+        printMatrix("A^z", J.A);
+        printEigen(J.eigenvalues);
+        std::printf("max |lambda| = %.5f (%s); one Jacobian (6 map evaluations) %.2f s\n",
+                    J.max_abs_eigenvalue, J.max_abs_eigenvalue < 1.0 ? "stable" : "unstable",
+                    t_jac);
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "stride-hzd-poincare: %s\n", e.what());
+        return 2;
+    }
+}
