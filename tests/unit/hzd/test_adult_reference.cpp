@@ -60,9 +60,10 @@ TEST(AdultReference, PeriodicZmpInSoleMonotoneThetaFlatImpact) {
 
 // Started exactly on the reference, the proposed law (default M1) on the rigid flat-foot model
 // repeats it: 10 steps, the state at the Poincaré section within a small bound of the
-// reference's, the ZMP at ZMP^d (inside the sole) every tick. The errors do not shrink to zero: the
-// impact is detected at the tick, which leaves a small error at every step (a nearby orbit with
-// T ≈ 0.407 s instead of 0.400 s). STRIDE_HZD_M1="j value" runs another M1 by hand.
+// reference's, the ZMP at ZMP^d (inside the sole) every tick. The errors do not shrink to zero:
+// the torque held over 0.25 ms ticks makes a sampled closed loop with its own nearby orbit
+// (T ≈ 0.407 s instead of 0.400 s); the continuous-time law's fixed point is within 2e-4 of the
+// reference's (test_poincare_map). STRIDE_HZD_M1="j value" runs another M1 by hand.
 TEST(AdultReference, ProposedLawRepeatsTheReferenceOnTheRigidModel) {
     const Adult& a = adult();
     ZmpControllerParams params;

@@ -1,0 +1,166 @@
+// Event-based yaw steering of the steering paper §7 on the rigid model: u_s (eq. 44–45), the
+// steered law against the plain one at β = 0, the linear design (A^e with its eigenvalue 1,
+// F, K by DLQR with r = 5, closed-loop eigenvalues) and a run: from an initial heading error the
+// steered model's walking direction returns to the x axis.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "adult_fixture.hpp"
+#include "stride/hzd/yaw_steering.hpp"
+
+namespace stride::hzd {
+namespace {
+
+using test::adult;
+
+TEST(EventSteeringTerm, ZeroUntilThetaSThenBetaAtThetaF) {
+    Eigen::VectorXd beta(10);
+    for (int k = 0; k < 10; ++k) beta[k] = 0.01 * (k - 4);
+    Eigen::VectorXd v, d1, d2, vp, vm, d1p, d1m, tmp;
+    const double ts = 0.04, tf = 0.14;
+    eventSteeringTerm(beta, ts, tf, ts - 0.01, v, d1, d2);
+    EXPECT_EQ(v.norm() + d1.norm() + d2.norm(), 0.0);
+    eventSteeringTerm(beta, ts, tf, ts, v, d1, d2);  // C² join (eq. 45)
+    EXPECT_EQ(v.norm() + d1.norm() + d2.norm(), 0.0);
+    eventSteeringTerm(beta, ts, tf, tf, v, d1, d2);
+    EXPECT_LT((v - beta).norm(), 1e-15);
+    const double th = 0.1, e = 1e-6;
+    eventSteeringTerm(beta, ts, tf, th, v, d1, d2);
+    eventSteeringTerm(beta, ts, tf, th + e, vp, d1p, tmp);
+    eventSteeringTerm(beta, ts, tf, th - e, vm, d1m, tmp);
+    EXPECT_LT((d1 - (vp - vm) / (2 * e)).norm(), 1e-8);
+    EXPECT_LT((d2 - (d1p - d1m) / (2 * e)).norm(), 1e-6);
+}
+
+TEST(SteeredZmpController, EqualsTheProposedLawWithoutBeta) {
+    const auto& a = adult();
+    const ZmpControllerParams p;
+    ZmpController plain(a.model, a.roles, a.ref, a.sole.height_m, p);
+    SteeredZmpController steered(a.model, a.roles, a.ref, a.sole.height_m, p);
+    TimeSample t;
+    for (double s : {0.0, 0.2, 0.5, 0.8}) {
+        a.ref.atPhase(s, t);
+        ZmpController::Input in;
+        in.q = t.q;
+        in.q[a.roles.roles(Stance::kLeft).q2] += 0.01;  // off the reference
+        in.qd = t.qd;
+        in.stance = Stance::kLeft;
+        in.step_started = s == 0.0;
+        const Eigen::VectorXd tau = plain.step(in).tau;
+        SteeredZmpController::Input si;
+        si.base = in;
+        const auto& out = steered.step(si);
+        ASSERT_EQ(out.status, ZmpControlStatus::kOk);
+        EXPECT_LT((out.tau - tau).norm(), 1e-9 * (1.0 + tau.norm())) << s;
+    }
+}
+
+// The design and the run share one fixture (each map evaluation is one rigid-model step).
+struct Steering {
+    ZmpControllerParams ctl;
+    PoincareMapParams pm;
+    YawSteeringParams ys;
+    PoincareMap map;
+    YawSteeringDesign design;
+    Steering()
+        : map(adult().model, adult().roles, adult().ref, adult().sole, ctl, pm,
+              steeredClosedLoop(adult().model, adult().roles, adult().ref, adult().sole.height_m,
+                                ctl)) {
+        const PoincareFixedPoint fp = map.fixedPoint(map.referencePoint());
+        design = designYawSteering(map, fp.x, ys);
+    }
+};
+
+const Steering& steering() {
+    static const Steering s;
+    return s;
+}
+
+void printEig(const char* name, const Eigen::VectorXcd& ev) {
+    std::printf("%s:", name);
+    for (Eigen::Index i = 0; i < ev.size(); ++i)
+        std::printf(" %+.4f%+.4fi", ev[i].real(), ev[i].imag());
+    std::printf("\n");
+}
+
+TEST(YawSteering, ExtendedMapHasEigenvalueOneAndTheDlqrGainStabilisesIt) {
+    const Steering& s = steering();
+    const YawSteeringDesign& d = s.design;
+    ASSERT_EQ(d.status, PoincareStatus::kOk) << toString(d.status);
+    printEig("eig A^e", d.eig_Ae);
+    printEig("eig (A_loc - F_loc K), per-stance map (run)", d.eig_closed);
+    printEig("eig (A^e - F K_paper), eq. (48) form", d.eig_paper);
+    double dist_to_one = 1e9, max_closed = 0.0, max_paper = 0.0;
+    for (Eigen::Index i = 0; i < 4; ++i) {
+        dist_to_one = std::min(dist_to_one, std::abs(d.eig_Ae[i] - 1.0));
+        max_closed = std::max(max_closed, std::abs(d.eig_closed[i]));
+        max_paper = std::max(max_paper, std::abs(d.eig_paper[i]));
+    }
+    EXPECT_LT(dist_to_one, 1e-12);  // eq. (42)
+    EXPECT_LT(max_closed, 1.0);
+    EXPECT_LT(max_paper, 1.0);
+    // The heading responds to β: F's last row is not zero (u_s turns the robot).
+    EXPECT_GT(d.F.row(3).norm(), 1e-3);
+    EXPECT_EQ(d.K.rows(), 10);
+    EXPECT_EQ(d.K.cols(), 4);
+}
+
+// Runs `steps` steps from the reference's start with the stance foot turned by `yaw0`; returns
+// the heading error q0 − q0*(stance) at each section.
+std::vector<double> headingErrors(bool steer, double yaw0, int steps) {
+    const auto& a = adult();
+    const Steering& s = steering();
+    HybridWalker walker(a.model, a.roles, a.ref, a.sole, s.pm.walker);
+    YawSteering law(a.model, a.roles, a.ref, a.sole.height_m, s.ctl, s.design, s.ys);
+    ZmpController plain(a.model, a.roles, a.ref, a.sole.height_m, s.ctl);
+    std::vector<double> errors;
+    HybridRunOptions opt;
+    opt.steps = steps;
+    opt.stance_foot_world.linear() =
+        Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    opt.on_section = [&](const HybridStepRecord& r) {
+        const double q0 =
+            walkingDirection(yawOf(r.stance_foot_world), yawOf(r.swing_foot_world_section));
+        const double sigma = r.stance == Stance::kLeft ? 1.0 : -1.0;
+        errors.push_back(q0 - sigma * s.design.w_star);
+        if (steer) law.onSection(r);
+    };
+    const HybridWalker::Controller plain_ctl = [&](const HybridState& st, Eigen::VectorXd& tau) {
+        ZmpController::Input in;
+        in.q = st.q;
+        in.qd = st.qd;
+        in.stance = st.stance;
+        in.step_started = st.step_started;
+        const auto& out = plain.step(in);
+        tau = out.tau;
+        return out.status == ZmpControlStatus::kOk;
+    };
+    TimeSample t0;
+    a.ref.atPhase(0.0, t0);
+    const auto recs = walker.run(t0.q, t0.qd, Stance::kLeft, opt, steer ? law.controller() : plain_ctl);
+    EXPECT_EQ(static_cast<int>(recs.size()), steps);
+    for (const auto& r : recs) EXPECT_GT(r.min_zmp_margin_m, 0.0);
+    return errors;
+}
+
+TEST(YawSteering, WalkingDirectionReturnsToTheXAxisOnTheModel) {
+    const double yaw0 = 6.0 * M_PI / 180.0;  // below Q_sat: the linear law
+    const int steps = 10;
+    const std::vector<double> free = headingErrors(false, yaw0, steps);
+    const std::vector<double> steered = headingErrors(true, yaw0, steps);
+    ASSERT_EQ(free.size(), static_cast<size_t>(steps));
+    ASSERT_EQ(steered.size(), static_cast<size_t>(steps));
+    for (int k = 0; k < steps; ++k) {
+        std::printf("step %d: heading error free %+.3f deg, steered %+.3f deg\n", k,
+                    free[k] * 180 / M_PI, steered[k] * 180 / M_PI);
+    }
+    // Without u_s the heading error stays (eigenvalue 1); with it, it goes to zero.
+    EXPECT_GT(std::abs(free.back()), 0.5 * yaw0);
+    EXPECT_LT(std::abs(steered.back()), 0.1 * yaw0);
+    EXPECT_LT(std::abs(steered[steps - 2]), 0.2 * yaw0);
+}
+
+}  // namespace
+}  // namespace stride::hzd
