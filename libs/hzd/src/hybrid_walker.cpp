@@ -217,8 +217,7 @@ std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::Vector
                         const double z0 = swingSoleHeight(r, q);
                         double ts = h;
                         if (z0 > 0.0) {
-                            const auto gz = [&](const Eigen::VectorXd& qq,
-                                                const Eigen::VectorXd&) {
+                            const auto gz = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd&) {
                                 return -swingSoleHeight(r, qq);
                             };
                             if (!in.locate(q, qd, t, tau, h, -z0, -z1, gz, q1, v1, ts)) {

@@ -13,7 +13,6 @@ namespace stride::hzd {
 
 namespace {
 
-
 double wrapAngle(double a) {
     return std::atan2(std::sin(a), std::cos(a));
 }
@@ -24,17 +23,16 @@ PoincareMap::ClosedLoop proposedLaw(const model::RobotModel& model, const BipedR
                                     const ZmpControllerParams& params) {
     return [&model, &roles, &ref, sole_height_m, params](const Eigen::VectorXd&) {
         auto ctl = std::make_shared<ZmpController>(model, roles, ref, sole_height_m, params);
-        return HybridWalker::Controller(
-            [ctl](const HybridState& st, Eigen::VectorXd& tau) {
-                ZmpController::Input in;
-                in.q = st.q;
-                in.qd = st.qd;
-                in.stance = st.stance;
-                in.step_started = st.step_started;
-                const ZmpController::Output& out = ctl->step(in);
-                tau = out.tau;
-                return out.status == ZmpControlStatus::kOk;
-            });
+        return HybridWalker::Controller([ctl](const HybridState& st, Eigen::VectorXd& tau) {
+            ZmpController::Input in;
+            in.q = st.q;
+            in.qd = st.qd;
+            in.stance = st.stance;
+            in.step_started = st.step_started;
+            const ZmpController::Output& out = ctl->step(in);
+            tau = out.tau;
+            return out.status == ZmpControlStatus::kOk;
+        });
     };
 }
 
@@ -42,13 +40,20 @@ PoincareMap::ClosedLoop proposedLaw(const model::RobotModel& model, const BipedR
 
 const char* toString(PoincareStatus s) {
     switch (s) {
-        case PoincareStatus::kOk: return "ok";
-        case PoincareStatus::kInvalidStart: return "invalid start";
-        case PoincareStatus::kControllerFailed: return "controller failed";
-        case PoincareStatus::kNoTouchdown: return "no touchdown";
-        case PoincareStatus::kNoSection: return "no section";
-        case PoincareStatus::kContactLost: return "contact lost";
-        case PoincareStatus::kNoConvergence: return "no convergence";
+        case PoincareStatus::kOk:
+            return "ok";
+        case PoincareStatus::kInvalidStart:
+            return "invalid start";
+        case PoincareStatus::kControllerFailed:
+            return "controller failed";
+        case PoincareStatus::kNoTouchdown:
+            return "no touchdown";
+        case PoincareStatus::kNoSection:
+            return "no section";
+        case PoincareStatus::kContactLost:
+            return "contact lost";
+        case PoincareStatus::kNoConvergence:
+            return "no convergence";
     }
     return "?";
 }

@@ -68,8 +68,8 @@ const ZmpController::Output& SteeredZmpController::step(const Input& input) {
             ddhj_[j] += us2_[k];
         }
     }
-    TrackingInput ai{&in.q, &in.qd, &sample_.h, &sample_.dh, &sample_.ddh, theta, theta_rate, &r,
-                     nullptr};
+    TrackingInput ai{&in.q, &in.qd,     &sample_.h, &sample_.dh, &sample_.ddh,
+                     theta, theta_rate, &r,         nullptr};
     TrackingInput ji{&in.q, &in.qd, &hj_, &dhj_, &ddhj_, theta, theta_rate, &r, nullptr};
     const bool new_step = in.step_started || !have_stance_ || in.stance != last_stance_;
     have_stance_ = true;
@@ -144,8 +144,8 @@ Eigen::Matrix<double, 10, 10> outputMirror(const BipedRoles& roles,
     const PartialJointController pj(params);
     const int n = roles.numDofs();
     const Eigen::MatrixXd CL = pj.outputMatrix(roles.roles(Stance::kLeft), n);
-    const Eigen::MatrixXd CRE = pj.outputMatrix(roles.roles(Stance::kRight), n) *
-                                roles.legExchange();
+    const Eigen::MatrixXd CRE =
+        pj.outputMatrix(roles.roles(Stance::kRight), n) * roles.legExchange();
     Eigen::Matrix<double, 10, 10> D = Eigen::Matrix<double, 10, 10>::Zero();
     for (int k = 0; k < 10; ++k) {
         D(k, k) = CRE(k, roles.roles(Stance::kLeft).Q[static_cast<size_t>(k)]) >= 0.0 ? 1.0 : -1.0;
@@ -164,14 +164,12 @@ PoincareMap::ClosedLoop steeredClosedLoop(const model::RobotModel& model, const 
                                           const ReferenceGait& ref, double sole_height_m,
                                           const ZmpControllerParams& params) {
     return [&model, &roles, &ref, sole_height_m, params](const Eigen::VectorXd& beta) {
-        auto ctl =
-            std::make_shared<SteeredZmpController>(model, roles, ref, sole_height_m, params);
-        return HybridWalker::Controller(
-            [ctl, beta](const HybridState& st, Eigen::VectorXd& tau) {
-                // β acts in the map's left stance step only (the next step is nominal).
-                static const Eigen::VectorXd kNone;
-                return runSteered(*ctl, st, st.stance == Stance::kLeft ? beta : kNone, tau);
-            });
+        auto ctl = std::make_shared<SteeredZmpController>(model, roles, ref, sole_height_m, params);
+        return HybridWalker::Controller([ctl, beta](const HybridState& st, Eigen::VectorXd& tau) {
+            // β acts in the map's left stance step only (the next step is nominal).
+            static const Eigen::VectorXd kNone;
+            return runSteered(*ctl, st, st.stance == Stance::kLeft ? beta : kNone, tau);
+        });
     };
 }
 
@@ -199,12 +197,12 @@ YawSteeringDesign designYawSteering(const PoincareMap& map, const Eigen::Vector3
     }
     d.w_star = s0.q0_start;
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(10);
-    const auto Jx = centralDifferenceJacobian(
-        [&](const Eigen::VectorXd& x) { return f(x, zero); }, x_star,
-        Eigen::Vector3d::Constant(map.params().jacobian_step));
-    const auto Jb = centralDifferenceJacobian(
-        [&](const Eigen::VectorXd& b) { return f(x_star, b); }, zero,
-        Eigen::VectorXd::Constant(10, params.beta_step));
+    const auto Jx =
+        centralDifferenceJacobian([&](const Eigen::VectorXd& x) { return f(x, zero); }, x_star,
+                                  Eigen::Vector3d::Constant(map.params().jacobian_step));
+    const auto Jb =
+        centralDifferenceJacobian([&](const Eigen::VectorXd& b) { return f(x_star, b); }, zero,
+                                  Eigen::VectorXd::Constant(10, params.beta_step));
     if (!Jx || !Jb) {
         d.status = failure;
         return d;

@@ -44,8 +44,9 @@ TEST(CentralDifferenceJacobian, ExactOnAffineAndQuadraticMaps) {
         return Eigen::VectorXd::Constant(1, x[0] * x[0] * x[0]);
     };
     const Eigen::VectorXd x1 = Eigen::VectorXd::Constant(1, 0.7);
-    const double e1 = (*centralDifferenceJacobian(cubic, x1, Eigen::VectorXd::Constant(1, 1e-2)))(
-                          0, 0) - 3 * 0.49;
+    const double e1 =
+        (*centralDifferenceJacobian(cubic, x1, Eigen::VectorXd::Constant(1, 1e-2)))(0, 0) -
+        3 * 0.49;
     EXPECT_NEAR(e1, 1e-4, 1e-12);  // h² (f''' = 6) / 6
     // A failing evaluation is reported, not differenced.
     const VectorMap failing = [](const Eigen::VectorXd& x) -> std::optional<Eigen::VectorXd> {
@@ -168,6 +169,25 @@ TEST(PoincareMap, ZeroM1IsUnstable) {
         prev = err;
         x = s.x_next;
     }
+}
+
+// The M1 sweep's choice (libs/hzd/README.md, Fig. 5 table): M1(6) = −3 (URDF signs; the swing hip
+// yaw absorbs the q2 error) has the smallest max|λ| on the j = 6 line, in the middle of its stable
+// interval [−4, −2]; the paper's value M1(6) = 5 (−5 here) is unstable on this reference.
+TEST(PoincareMap, SweepChoiceIsStableAndThePapersValueIsNot) {
+    const auto& a = adult();
+    const Maps m;
+    ZmpControllerParams chosen = m.zero, papers = m.zero;
+    chosen.partial_joint.m1[5] = -3.0;
+    papers.partial_joint.m1[5] = -5.0;
+    const PoincareMap good(a.model, a.roles, a.ref, a.sole, chosen, m.params);
+    const PoincareJacobian Jg = good.jacobian(good.referencePoint(), m.params.jacobian_step);
+    ASSERT_EQ(Jg.status, PoincareStatus::kOk);
+    EXPECT_LT(Jg.max_abs_eigenvalue, 0.75);  // measured 0.718 (0.02 ± 0.36i, 0.718)
+    const PoincareMap bad(a.model, a.roles, a.ref, a.sole, papers, m.params);
+    const PoincareJacobian Jb = bad.jacobian(bad.referencePoint(), m.params.jacobian_step);
+    ASSERT_EQ(Jb.status, PoincareStatus::kOk);
+    EXPECT_GT(Jb.max_abs_eigenvalue, 1.5);  // measured 2.09
 }
 
 TEST(PoincareMap, DominantEigenvalueIsStableOverTheDifferenceStep) {

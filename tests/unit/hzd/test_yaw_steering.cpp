@@ -139,7 +139,8 @@ std::vector<double> headingErrors(bool steer, double yaw0, int steps) {
     };
     TimeSample t0;
     a.ref.atPhase(0.0, t0);
-    const auto recs = walker.run(t0.q, t0.qd, Stance::kLeft, opt, steer ? law.controller() : plain_ctl);
+    const auto recs =
+        walker.run(t0.q, t0.qd, Stance::kLeft, opt, steer ? law.controller() : plain_ctl);
     EXPECT_EQ(static_cast<int>(recs.size()), steps);
     for (const auto& r : recs) EXPECT_GT(r.min_zmp_margin_m, 0.0);
     return errors;

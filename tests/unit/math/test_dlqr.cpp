@@ -11,7 +11,9 @@
 using namespace stride::math;
 
 namespace {
-Eigen::MatrixXd scalar(double v) { return Eigen::MatrixXd::Constant(1, 1, v); }
+Eigen::MatrixXd scalar(double v) {
+    return Eigen::MatrixXd::Constant(1, 1, v);
+}
 }  // namespace
 
 TEST(Dare, ScalarClosedForm) {

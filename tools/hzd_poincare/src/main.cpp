@@ -3,15 +3,18 @@
 //   build/bin/stride-hzd-poincare --m1-zero             # M1 = 0
 //   build/bin/stride-hzd-poincare --study               # eigenvalues vs the difference step h
 //   build/bin/stride-hzd-poincare --sweep --out-dir /tmp/m1sweep   # Fig. 5: table + plot
+//   build/bin/stride-hzd-poincare --yaw                 # §7.2: A^e, F, K, closed-loop eigenvalues
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 
 #include "stride/hzd/poincare_map.hpp"
+#include "stride/hzd/yaw_steering.hpp"
 
 using namespace stride;
 using namespace stride::hzd;
@@ -39,18 +42,23 @@ double seconds(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+double cpuSeconds(std::clock_t c0) {
+    return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Restricted Poincare map, A^z and the M1 sweep of the steering paper (rigid model)"};
+    CLI::App app{
+        "Restricted Poincare map, A^z and the M1 sweep of the steering paper (rigid model)"};
     const std::string dir = std::string(STRIDE_SOURCE_DIR) + "/config/robots/adult/";
     std::string urdf = dir + "robot.urdf", ref_path = dir + "reference_gait.txt";
     std::string out_dir;
     SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};  // robot.yaml of the adult robot
     std::vector<double> m1;
-    bool m1_zero = false, study = false, sweep = false, newton = false;
+    bool m1_zero = false, study = false, sweep = false, newton = false, yaw = false;
     double from = -8.0, to = 8.0, h = 1e-4;
-    int count = 17;
+    int count = 17, component = 0;
     PoincareMapParams pm;
     app.add_option("--urdf", urdf, "robot URDF");
     app.add_option("--reference", ref_path, "reference gait file (stride-hzd-reference)");
@@ -61,10 +69,13 @@ int main(int argc, char** argv) {
     app.add_option("--period", pm.walker.control_period_s, "RK4 step of the rigid model (s)");
     app.add_flag("--newton", newton, "refine x* by Newton (default: A^z at the reference's x)");
     app.add_flag("--study", study, "eigenvalues vs h = 1e-2 .. 1e-7");
+    app.add_flag("--yaw", yaw, "yaw steering design (sec. 7.2): A^e, F, K (r = 5), eigenvalues");
     app.add_flag("--sweep", sweep, "Fig. 5: max|lambda| vs each component of M1, others 0");
     app.add_option("--from", from, "sweep start");
     app.add_option("--to", to, "sweep end");
     app.add_option("--count", count, "sweep values per component");
+    app.add_option("--component", component, "sweep only this component (1..10; 0: all)")
+        ->check(CLI::Range(0, 10));
     app.add_option("--out-dir", out_dir, "where the sweep writes m1_sweep.dat, .gp and .png");
     CLI11_PARSE(app, argc, argv);
 
@@ -83,7 +94,8 @@ int main(int argc, char** argv) {
             std::ofstream f(dat);
             f << "# component value max_abs_lambda status (0 ok)\n";
             std::printf("%-4s %8s %12s  %s\n", "j", "M1(j)", "max|lambda|", "status");
-            for (int j = 1; j <= 10; ++j) {
+            const int j0 = component > 0 ? component : 1, j1 = component > 0 ? component : 10;
+            for (int j = j0; j <= j1; ++j) {
                 for (int k = 0; k < count; ++k) {
                     const double v = count > 1 ? from + (to - from) * k / (count - 1) : from;
                     ZmpControllerParams c = cp;
@@ -110,14 +122,16 @@ int main(int argc, char** argv) {
                  "set title 'Steering paper Fig. 5 on the adult robot: one component of M1 "
                  "swept, the other nine 0'\n"
                  "plot 1 with lines lw 2 lc 'black' title 'stability limit', \\\n";
-            for (int j = 1; j <= 10; ++j) {
-                g << "  '" << dat << "' index " << (j - 1) << " using 2:3 with linespoints title 'j = "
-                  << j << "'" << (j < 10 ? ", \\\n" : "\n");
+            for (int j = j0; j <= j1; ++j) {
+                g << "  '" << dat << "' index " << (j - j0)
+                  << " using 2:3 with linespoints title 'j = " << j << "'"
+                  << (j < j1 ? ", \\\n" : "\n");
             }
             g.close();
             std::printf("wrote %s and %s\n", dat.c_str(), gp.c_str());
             const std::string cmd = "gnuplot '" + gp + "'";
-            if (std::system(cmd.c_str()) == 0) std::printf("plot: %s/m1_sweep.png\n", out_dir.c_str());
+            if (std::system(cmd.c_str()) == 0)
+                std::printf("plot: %s/m1_sweep.png\n", out_dir.c_str());
             return 0;
         }
 
@@ -162,18 +176,39 @@ int main(int argc, char** argv) {
             }
             return 0;
         }
+        if (yaw) {
+            const PoincareMap smap(model, roles, ref, sole, cp, pm,
+                                   steeredClosedLoop(model, roles, ref, sole.height_m, cp));
+            const YawSteeringDesign d = designYawSteering(smap, x, YawSteeringParams{});
+            if (d.status != PoincareStatus::kOk) {
+                std::printf("yaw design: %s\n", toString(d.status));
+                return 1;
+            }
+            printMatrix("A^e (eq. 42)", d.Ae);
+            printMatrix("F^T (eq. 46, rows: beta_1..10)", d.F.transpose());
+            printMatrix("K (10x4, per-stance map)", d.K);
+            std::printf("w* (heading at the left-stance section) = %+.6f rad\n", d.w_star);
+            std::printf("eig A^e: ");
+            printEigen(d.eig_Ae);
+            std::printf("eig (D A^e - D F K), run per step: ");
+            printEigen(d.eig_closed);
+            std::printf("eig (A^e - F K_paper), eq. (48) form: ");
+            printEigen(d.eig_paper);
+            return 0;
+        }
         t0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
         const PoincareJacobian J = map.jacobian(x, h);
-        const double t_jac = seconds(t0);
+        const double t_jac = seconds(t0), c_jac = cpuSeconds(c0);
         if (J.status != PoincareStatus::kOk) {
             std::printf("A^z: %s\n", toString(J.status));
             return 1;
         }
         printMatrix("A^z", J.A);
         printEigen(J.eigenvalues);
-        std::printf("max |lambda| = %.5f (%s); one Jacobian (6 map evaluations) %.2f s\n",
-                    J.max_abs_eigenvalue, J.max_abs_eigenvalue < 1.0 ? "stable" : "unstable",
-                    t_jac);
+        std::printf(
+            "max |lambda| = %.5f (%s); one Jacobian (6 map evaluations): %.2f s wall, %.2f s CPU\n",
+            J.max_abs_eigenvalue, J.max_abs_eigenvalue < 1.0 ? "stable" : "unstable", t_jac, c_jac);
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "stride-hzd-poincare: %s\n", e.what());

@@ -74,7 +74,7 @@ struct HybridStepRecord {
     double duration_s = 0.0;  ///< step start (impact or run start) to touchdown
     bool reached_section = false;
     bool landed = false;
-    bool controller_failed = false;  ///< the controller returned no torque (the run ended)
+    bool controller_failed = false;         ///< the controller returned no torque (the run ended)
     Eigen::VectorXd q_section, qd_section;  ///< left-stance coordinates (E applied for right)
     double theta_rate_section = 0.0;
     double time_section_s = 0.0;  ///< from the step start

@@ -31,12 +31,12 @@ namespace stride::hzd {
 
 enum class PoincareStatus {
     kOk = 0,
-    kInvalidStart,       ///< no state on S_θ ∩ Z for this x (eq. 33 has no solution nearby)
-    kControllerFailed,   ///< the law gave no torque (A of eq. 30 singular or a bad state)
-    kNoTouchdown,        ///< the step did not end within max_step_duration_s (fallen)
-    kNoSection,          ///< the next step did not reach θ* (fell back)
-    kContactLost,        ///< ZMP left the sole or F_z ≤ 0: the flat-foot model is invalid
-    kNoConvergence,      ///< Newton on P^z(x) − x did not converge
+    kInvalidStart,      ///< no state on S_θ ∩ Z for this x (eq. 33 has no solution nearby)
+    kControllerFailed,  ///< the law gave no torque (A of eq. 30 singular or a bad state)
+    kNoTouchdown,       ///< the step did not end within max_step_duration_s (fallen)
+    kNoSection,         ///< the next step did not reach θ* (fell back)
+    kContactLost,       ///< ZMP left the sole or F_z ≤ 0: the flat-foot model is invalid
+    kNoConvergence,     ///< Newton on P^z(x) − x did not converge
 };
 const char* toString(PoincareStatus s);
 
@@ -83,7 +83,7 @@ struct PoincareStep {
 /// A^z and what it says about stability.
 struct PoincareJacobian {
     PoincareStatus status = PoincareStatus::kInvalidStart;
-    Eigen::MatrixXd A;          ///< ∂P/∂x (rows: outputs)
+    Eigen::MatrixXd A;  ///< ∂P/∂x (rows: outputs)
     Eigen::VectorXcd eigenvalues;
     double max_abs_eigenvalue = 0.0;
 };

@@ -83,11 +83,11 @@ struct YawSteeringDesign {
     PoincareStatus status = PoincareStatus::kInvalidStart;
     Eigen::Vector3d x_star = Eigen::Vector3d::Zero();
     double w_star = 0.0;  ///< the per-stance heading at the section on the orbit (left stance, rad)
-    Eigen::Matrix4d Ae = Eigen::Matrix4d::Zero();      ///< eq. (42), world heading
-    Eigen::MatrixXd F;                                 ///< 4 × 10, eq. (46)
-    Eigen::MatrixXd K;                                 ///< 10 × 4, on the per-stance map
-    Eigen::MatrixXd K_paper;                           ///< 10 × 4, dlqr(A^e, F)
-    Eigen::VectorXcd eig_Ae, eig_closed, eig_paper;    ///< eig A^e, A_loc − F_loc K, A^e − F K_p
+    Eigen::Matrix4d Ae = Eigen::Matrix4d::Zero();    ///< eq. (42), world heading
+    Eigen::MatrixXd F;                               ///< 4 × 10, eq. (46)
+    Eigen::MatrixXd K;                               ///< 10 × 4, on the per-stance map
+    Eigen::MatrixXd K_paper;                         ///< 10 × 4, dlqr(A^e, F)
+    Eigen::VectorXcd eig_Ae, eig_closed, eig_paper;  ///< eig A^e, A_loc − F_loc K, A^e − F K_p
     Eigen::Matrix<double, 10, 10> mirror = Eigen::Matrix<double, 10, 10>::Identity();  ///< D_u
 };
 

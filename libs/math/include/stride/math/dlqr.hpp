@@ -1,8 +1,8 @@
 // Discrete-time LQR (steering paper §7.2, eq. 46–47: K by "DLQR" for the event-based yaw
 // feedback): the stabilising solution of the discrete algebraic Riccati equation
 //   P = Aᵀ P A − Aᵀ P B (R + Bᵀ P B)⁻¹ Bᵀ P A + Q,
-// and the gain K = (R + Bᵀ P B)⁻¹ Bᵀ P A of u_k = −K x_k, which minimises Σ x_kᵀ Q x_k + u_kᵀ R u_k.
-// Next to the continuous-time solveCare of lqr.hpp.
+// and the gain K = (R + Bᵀ P B)⁻¹ Bᵀ P A of u_k = −K x_k, which minimises Σ x_kᵀ Q x_k + u_kᵀ R
+// u_k. Next to the continuous-time solveCare of lqr.hpp.
 #pragma once
 
 #include <Eigen/Dense>
