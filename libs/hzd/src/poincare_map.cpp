@@ -8,14 +8,11 @@
 
 #include "stride/hzd/partial_joint.hpp"
 #include "stride/hzd/swing_ankle.hpp"
+#include "stride/planning/steering.hpp"
 
 namespace stride::hzd {
 
 namespace {
-
-double wrapAngle(double a) {
-    return std::atan2(std::sin(a), std::cos(a));
-}
 
 // The plain closed loop: the proposed law (eq. 30–31) on the model, β unused.
 PoincareMap::ClosedLoop proposedLaw(const model::RobotModel& model, const BipedRoles& roles,
@@ -23,16 +20,10 @@ PoincareMap::ClosedLoop proposedLaw(const model::RobotModel& model, const BipedR
                                     const ZmpControllerParams& params) {
     return [&model, &roles, &ref, sole_height_m, params](const Eigen::VectorXd&) {
         auto ctl = std::make_shared<ZmpController>(model, roles, ref, sole_height_m, params);
-        return HybridWalker::Controller([ctl](const HybridState& st, Eigen::VectorXd& tau) {
-            ZmpController::Input in;
-            in.q = st.q;
-            in.qd = st.qd;
-            in.stance = st.stance;
-            in.step_started = st.step_started;
-            const ZmpController::Output& out = ctl->step(in);
-            tau = out.tau;
-            return out.status == ZmpControlStatus::kOk;
-        });
+        return HybridWalker::Controller(
+            [ctl, law = zmpLawController(*ctl)](const HybridState& st, Eigen::VectorXd& tau) {
+                return law(st, tau);
+            });
     };
 }
 
@@ -58,8 +49,23 @@ const char* toString(PoincareStatus s) {
     return "?";
 }
 
-double walkingDirection(double yaw_a, double yaw_b) {
-    return yaw_a + 0.5 * wrapAngle(yaw_b - yaw_a);
+HybridWalker::Controller zmpLawController(ZmpController& ctl) {
+    return [&ctl](const HybridState& st, Eigen::VectorXd& tau) {
+        ZmpController::Input in;
+        in.q = st.q;
+        in.qd = st.qd;
+        in.stance = st.stance;
+        in.step_started = st.step_started;
+        const ZmpController::Output& out = ctl.step(in);
+        tau = out.tau;
+        return out.status == ZmpControlStatus::kOk;
+    };
+}
+
+double sectionWalkingDirection(const HybridStepRecord& r) {
+    const double stance = yawOf(r.stance_foot_world), swing = yawOf(r.swing_foot_world_section);
+    return r.stance == Stance::kLeft ? planning::walkingDirection(stance, swing)
+                                     : planning::walkingDirection(swing, stance);
 }
 
 std::optional<Eigen::MatrixXd> centralDifferenceJacobian(const VectorMap& f,
@@ -231,11 +237,8 @@ PoincareStep PoincareMap::step(const Eigen::Vector3d& x, const Eigen::VectorXd& 
     const HybridStepRecord& n = recs[1];
     const int q2 = roles_.roles(Stance::kLeft).q2;
     out.x_next << n.q_section[q2], n.qd_section[q2], n.theta_rate_section;
-    const auto q0 = [](const HybridStepRecord& r) {
-        return walkingDirection(yawOf(r.stance_foot_world), yawOf(r.swing_foot_world_section));
-    };
-    out.q0_start = q0(recs.front());
-    out.q0_next = q0(n);
+    out.q0_start = sectionWalkingDirection(recs.front());
+    out.q0_next = sectionWalkingDirection(n);
     out.status = PoincareStatus::kOk;
     return out;
 }

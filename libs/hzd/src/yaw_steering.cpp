@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "stride/math/dlqr.hpp"
+#include "stride/math/rotations.hpp"
+#include "stride/planning/steering.hpp"
 
 namespace stride::hzd {
 
@@ -242,12 +244,10 @@ void YawSteering::onSection(const HybridStepRecord& rec) {
     Eigen::Vector4d dxe;
     dxe.head<3>() << rec.q_section[q2], rec.qd_section[q2], rec.theta_rate_section;
     dxe.head<3>() -= design_.x_star;  // the record is mirrored to left-stance coordinates
-    const double q0 =
-        walkingDirection(yawOf(rec.stance_foot_world), yawOf(rec.swing_foot_world_section));
     // eq. (50) in this stance's mirrored frame, then the saturation of eq. (51).
-    const double err = sigma * std::atan2(std::sin(q0 - c_rad_), std::cos(q0 - c_rad_));
+    const double err = sigma * math::wrapAngle(sectionWalkingDirection(rec) - c_rad_);
     last_dq0_ = err - design_.w_star;
-    dxe[3] = std::clamp(last_dq0_, -steering_.q_sat_rad, steering_.q_sat_rad);
+    dxe[3] = planning::saturateDirectionError(last_dq0_, steering_.q_sat_rad);
     const Eigen::VectorXd beta_left = -design_.K * dxe;  // eq. (52)
     beta_ = rec.stance == Stance::kLeft ? beta_left : Eigen::VectorXd(design_.mirror * beta_left);
     beta_stance_ = rec.stance;

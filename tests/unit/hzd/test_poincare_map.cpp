@@ -57,12 +57,6 @@ TEST(CentralDifferenceJacobian, ExactOnAffineAndQuadraticMaps) {
                                            Eigen::Vector3d::Constant(1e-3)));
 }
 
-TEST(WalkingDirection, BisectsTheFeetAcrossTheWrap) {
-    EXPECT_NEAR(walkingDirection(0.1, 0.3), 0.2, 1e-15);  // eq. (39)
-    EXPECT_NEAR(walkingDirection(3.1, -3.1), 3.1 + 0.5 * (2 * M_PI - 6.2), 1e-12);
-    EXPECT_NEAR(std::abs(walkingDirection(M_PI - 0.05, -M_PI + 0.05)), M_PI, 1e-12);
-}
-
 // The shared map objects of the adult tests (each evaluation of P^z is one rigid-model step).
 struct Maps {
     ZmpControllerParams nominal, zero;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "adult_fixture.hpp"
 #include "stride/hzd/yaw_steering.hpp"
@@ -107,13 +108,19 @@ TEST(YawSteering, ExtendedMapHasEigenvalueOneAndTheDlqrGainStabilisesIt) {
     EXPECT_EQ(d.K.cols(), 4);
 }
 
-// Runs `steps` steps from the reference's start with the stance foot turned by `yaw0`; returns
-// the heading error q0 − q0*(stance) at each section.
-std::vector<double> headingErrors(bool steer, double yaw0, int steps) {
+// Runs `steps` steps from the reference's start with the stance foot turned by `yaw0`, the target
+// direction C (eq. 49); returns the heading error q0 − (C + q0*(stance)) at each section and,
+// if given, the saturated error the law used (eq. 51).
+std::vector<double> headingErrors(bool steer, double yaw0, int steps, double c_rad = 0.0,
+                                  std::vector<double>* used = nullptr) {
     const auto& a = adult();
     const Steering& s = steering();
     HybridWalker walker(a.model, a.roles, a.ref, a.sole, s.pm.walker);
-    YawSteering law(a.model, a.roles, a.ref, a.sole.height_m, s.ctl, s.design, s.ys);
+    YawSteeringParams ys = s.ys;
+    if (const char* e = std::getenv("STRIDE_HZD_QSAT_DEG"))
+        ys.q_sat_rad = std::atof(e) * M_PI / 180;
+    YawSteering law(a.model, a.roles, a.ref, a.sole.height_m, s.ctl, s.design, ys);
+    law.setTarget(c_rad);
     ZmpController plain(a.model, a.roles, a.ref, a.sole.height_m, s.ctl);
     std::vector<double> errors;
     HybridRunOptions opt;
@@ -121,22 +128,15 @@ std::vector<double> headingErrors(bool steer, double yaw0, int steps) {
     opt.stance_foot_world.linear() =
         Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     opt.on_section = [&](const HybridStepRecord& r) {
-        const double q0 =
-            walkingDirection(yawOf(r.stance_foot_world), yawOf(r.swing_foot_world_section));
+        const double q0 = sectionWalkingDirection(r);
         const double sigma = r.stance == Stance::kLeft ? 1.0 : -1.0;
-        errors.push_back(q0 - sigma * s.design.w_star);
-        if (steer) law.onSection(r);
+        errors.push_back(q0 - c_rad - sigma * s.design.w_star);
+        if (steer) {
+            law.onSection(r);
+            if (used) used->push_back(law.lastHeadingError());
+        }
     };
-    const HybridWalker::Controller plain_ctl = [&](const HybridState& st, Eigen::VectorXd& tau) {
-        ZmpController::Input in;
-        in.q = st.q;
-        in.qd = st.qd;
-        in.stance = st.stance;
-        in.step_started = st.step_started;
-        const auto& out = plain.step(in);
-        tau = out.tau;
-        return out.status == ZmpControlStatus::kOk;
-    };
+    const HybridWalker::Controller plain_ctl = zmpLawController(plain);
     TimeSample t0;
     a.ref.atPhase(0.0, t0);
     const auto recs =
@@ -161,6 +161,23 @@ TEST(YawSteering, WalkingDirectionReturnsToTheXAxisOnTheModel) {
     EXPECT_GT(std::abs(free.back()), 0.5 * yaw0);
     EXPECT_LT(std::abs(steered.back()), 0.1 * yaw0);
     EXPECT_LT(std::abs(steered[steps - 2]), 0.2 * yaw0);
+}
+
+TEST(YawSteering, TurnsToANewDirectionUnderTheSaturation) {
+    // C = 25° (eq. 49) from a walk along x: the error exceeds Q_sat (5°) at first, so the law acts
+    // on ±Q_sat (eq. 51) and turns the robot step by step until the error is inside the linear
+    // range, the ZMP inside the sole throughout. STRIDE_HZD_QSAT_DEG=9 runs the paper's value by
+    // hand (a fall at the third step; 7°: the ZMP leaves the sole).
+    const double c = 25.0 * M_PI / 180.0;
+    const int steps = 14;
+    std::vector<double> used;
+    const std::vector<double> e = headingErrors(true, 0.0, steps, c, &used);
+    ASSERT_EQ(e.size(), static_cast<size_t>(steps));
+    for (int k = 0; k < steps; ++k) std::printf("step %d: error %+.3f deg\n", k, e[k] * 180 / M_PI);
+    EXPECT_NEAR(e.front(), -c, 0.02);
+    EXPECT_GT(std::abs(used.front()), steering().ys.q_sat_rad);  // saturated at the start
+    EXPECT_LT(std::abs(e.back()), 0.5 * M_PI / 180.0);
+    for (int k = 1; k < 4; ++k) EXPECT_LT(std::abs(e[k]), std::abs(e[k - 1]));  // turning
 }
 
 }  // namespace

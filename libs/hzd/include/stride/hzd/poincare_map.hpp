@@ -154,8 +154,10 @@ class PoincareMap {
     ClosedLoop closed_loop_;
 };
 
-/// q0 = (q_l + q_r)/2 (eq. 39) from the two feet's world yaws, the difference wrapped to (−π, π]
-/// so that the mean is the bisector of the two directions.
-double walkingDirection(double yaw_a, double yaw_b);
+/// The walker's controller for the proposed law (eq. 30–31): `ctl` must outlive it.
+HybridWalker::Controller zmpLawController(ZmpController& ctl);
+
+/// q0 (eq. 39, planning::walkingDirection) at a record's section, from the feet's world poses.
+double sectionWalkingDirection(const HybridStepRecord& record);
 
 }  // namespace stride::hzd

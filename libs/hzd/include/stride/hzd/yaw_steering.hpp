@@ -5,7 +5,7 @@
 // (eq. 40–42). The event-based term u_s (eq. 43–45) adds β ((θ − θ_s)/(θ_f − θ_s))³ to the
 // partial-joint reference from θ_s = θ* on (zero and C² at θ_s, β at θ_f), β ∈ R^10 set once
 // per step at the Poincaré section from δβ = −K δx^e (eq. 47, 52); F = ∂P/∂β numerically, K by
-// DLQR with r = 5 (eq. 46–47), δq0 saturated at Q_sat = 9° (eq. 51).
+// DLQR with r = 5 (eq. 46–47), δq0 saturated at Q_sat (eq. 51; 5° here, see the param).
 //
 // The leg symmetry (§7.3.1, "the corresponding states of the other leg"): the map is the left
 // stance step; a right stance step is its mirror image (BipedRoles::legExchange, y → −y), so at a
@@ -66,9 +66,12 @@ class SteeredZmpController {
 };
 
 struct YawSteeringParams {
-    double r = 5.0;                         ///< input weight of the DLQR cost (eq. 47 text)
-    double q_sat_rad = 9.0 * M_PI / 180.0;  ///< Q_sat of eq. (51)
-    double beta_step = 1e-4;                ///< central-difference step for F (rad)
+    double r = 5.0;  ///< input weight of the DLQR cost (eq. 47 text)
+    /// Q_sat of eq. (51). The paper's 9° loses the flat-foot contact on the adult robot's rigid
+    /// model with r = 5 (ZMP out of the sole at 7°, a fall at 9°, turning 25° from rest: the test
+    /// YawSteering.TurnsToANewDirection*, STRIDE_HZD_QSAT_DEG by hand); 5° turns it cleanly.
+    double q_sat_rad = 5.0 * M_PI / 180.0;
+    double beta_step = 1e-4;  ///< central-difference step for F (rad)
 
     template <class V>
     void describe(V& v) {
