@@ -201,7 +201,7 @@ std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::Vector
                     };
                     if (!in.locate(q, qd, t, tau, h, th0 - theta_section, th1 - theta_section, gs,
                                    q1, v1, ts)) {
-                        failed = true;
+                        failed = rec.controller_failed = true;
                         break;
                     }
                     q = q1;
@@ -221,7 +221,7 @@ std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::Vector
                                 return -swingSoleHeight(r, qq);
                             };
                             if (!in.locate(q, qd, t, tau, h, -z0, -z1, gz, q1, v1, ts)) {
-                                failed = true;
+                                failed = rec.controller_failed = true;
                                 break;
                             }
                         }
