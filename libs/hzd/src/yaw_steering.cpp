@@ -169,8 +169,7 @@ PoincareMap::ClosedLoop steeredClosedLoop(const model::RobotModel& model, const 
         auto ctl = std::make_shared<SteeredZmpController>(model, roles, ref, sole_height_m, params);
         return HybridWalker::Controller([ctl, beta](const HybridState& st, Eigen::VectorXd& tau) {
             // β acts in the map's left stance step only (the next step is nominal).
-            static const Eigen::VectorXd kNone;
-            return runSteered(*ctl, st, st.stance == Stance::kLeft ? beta : kNone, tau);
+            return runSteered(*ctl, st, st.stance == Stance::kLeft ? beta : Eigen::VectorXd(), tau);
         });
     };
 }
@@ -255,9 +254,8 @@ void YawSteering::onSection(const HybridStepRecord& rec) {
 
 HybridWalker::Controller YawSteering::controller() {
     return [this](const HybridState& st, Eigen::VectorXd& tau) {
-        static const Eigen::VectorXd kNone;
         // β is set at this step's section; before it (and in the next step) u_s is zero.
-        return runSteered(ctl_, st, st.stance == beta_stance_ ? beta_ : kNone, tau);
+        return runSteered(ctl_, st, st.stance == beta_stance_ ? beta_ : Eigen::VectorXd(), tau);
     };
 }
 
