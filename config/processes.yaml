@@ -48,40 +48,13 @@ servo_driver:
       a3_rad_v: 0.54             # static 0.04 N m / K
 
 state_estimator:
+  # Every parameter, its default, range, unit and doc: estimation::StateEstimatorParams and
+  # processes::StateEstimatorProcessParams (describe()); listed here only what differs from the
+  # defaults (checked by StateEstimatorConfig.ProcessesYamlListsOnlyWhatDiffersFromTheDefaults).
   rate_hz: 500                   # EST_STATE; the attitude filter runs on every IMU sample
   calibration_file: ""           # "": <robot>/calibration.yaml (read at start-up, CALIB_CMD writes it)
-  publish_baseline: true         # EST_STATE_BASELINE: plain complementary filter (accuracy baseline)
   attitude:                      # nonlinear passive complementary filter (fused-angle paper [14])
-    kp_per_s: 2.2
-    ti_s: 2.65
-    kp_quick_per_s: 10.0
-    ti_quick_s: 1.25
-    quick_learning_time_s: 3.0
     acc_trust_band_m_s2: 2.0     # accelerometer weight 1 - ||a| - g| / band: foot impacts ignored
-  acceleration_compensation:     # IMU linear acceleration from the leg kinematics, removed from the
-    enabled: true                # accelerometer before the attitude filter (walking sway)
-    cutoff_hz: 20.0              # two second-order state-variable filters: gait 1-2 Hz passes
-    damping: 0.7071
-    max_accel_m_s2: 6.0
-    only_while_walking: true     # GAIT_STATE.walking: a robot held in the air has no fixed foot
-    gait_state_timeout_s: 0.2
-  baseline:
-    time_constant_s: 0.5
-  bias_calibration:              # rest detection -> gyro bias (§IV)
-    enabled: true
-    nominal_rate_hz: 1000        # IMU rate
-    window_s: 0.5
-    max_gyro_std_rad_s: 0.25     # per axis; sensor noise at 1 kHz is ~0.005
-    max_acc_std_m_s2: 0.3        # per axis; MEMS accelerometer noise at 1 kHz is ~0.13
-    min_rest_duration_s: 1.0
-    apply_after_averaged_s: 1.0  # rest averaged before the estimator takes the bias
-  stance_frame:                  # EST_STATE joint state, stance-foot frame, odometry and theta (eq. 8
-    enabled: true                # of the steering paper) for torque controllers (StanceFrame)
-  kinematics:
-    com_height_m: 0.0            # z0 of omega0 = sqrt(g / z0); 0: CoM height of the halt pose
-    support_hysteresis_m: 0.005
-    contact_height_m: 0.01
-    velocity_time_constant_s: 0.02
 
 step_planner:
   rate_hz: 200

@@ -10,9 +10,19 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "stride/estimation/gyro_bias_calibration.hpp"
 #include "stride/math/rotations.hpp"
 
 namespace stride::testing {
+
+/// Gyro bias auto-calibration parameters for the 500 Hz ImuModel of these tests (the library's
+/// defaults are those of the robots' 1 kHz IMU, whose accelerometer noise is larger).
+inline estimation::GyroBiasAutoCalibrationParams biasParams500Hz() {
+    estimation::GyroBiasAutoCalibrationParams p;
+    p.nominal_rate_hz = 500.0;
+    p.max_acc_std_m_s2 = 0.1;
+    return p;
+}
 
 /// One scalar channel: piecewise quintic smoothsteps between waypoints plus sinusoids.
 /// Value and derivative are analytic.

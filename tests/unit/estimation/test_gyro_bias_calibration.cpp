@@ -65,7 +65,7 @@ TEST(GyroBiasAutoCalibration, LowNoiseImuConvergesWithin10sOfRest) {
     m.gyro_noise_density_rad_s_sqrt_hz = 2.5e-4;
     m.gyro_bias_rad_s = Vector3d(0.02, -0.015, 0.01);
     st::ImuSim imu(m, 31);
-    se::GyroBiasAutoCalibrator cal;
+    se::GyroBiasAutoCalibrator cal(st::biasParams500Hz());
     const double tol = 0.1 * m.gyro_bias_rad_s.norm();
     double last_bad = 0.0;
     bool rest_seen_while_moving = false;
@@ -98,7 +98,7 @@ TEST(GyroBiasAutoCalibration, BriefNoiseReachesTheStatisticalLimit) {
     double worst_sigma = 0.0;
     for (std::uint64_t seed = 40; seed < 50; ++seed) {
         st::ImuSim imu(m, seed);
-        se::GyroBiasAutoCalibrator cal;
+        se::GyroBiasAutoCalibrator cal(st::biasParams500Hz());
         run(cal, imu, {{4.0, true}, {10.0, false}}, [](double, const auto&, bool) {});
         const se::GyroBiasAutoCalibrationState s10 = cal.state();
         run(cal, imu, {{30.0, false}}, [](double, const auto&, bool) {});
@@ -127,7 +127,7 @@ TEST(GyroBiasAutoCalibration, MotionIsNeverTakenForRestAndDoesNotMoveTheBias) {
     st::ImuModel m;
     m.gyro_bias_rad_s = Vector3d(-0.01, 0.02, 0.005);
     st::ImuSim imu(m, 32);
-    se::GyroBiasAutoCalibrator cal;
+    se::GyroBiasAutoCalibrator cal(st::biasParams500Hz());
     Vector3d bias_at_motion_start = Vector3d::Zero();
     double max_bias_change_moving = 0.0;
     int latency = 0, max_latency = 0;
@@ -161,7 +161,7 @@ TEST(GyroBiasAutoCalibration, ConstantRateTurnIsNotRest) {
     // tells it apart.
     st::ImuModel m;
     st::ImuSim imu(m, 33);
-    se::GyroBiasAutoCalibrator cal;
+    se::GyroBiasAutoCalibrator cal(st::biasParams500Hz());
     for (int i = 0; i < 10 * 500; ++i) {
         const double t = i * kDt;
         const st::ImuSample s =
@@ -178,7 +178,7 @@ TEST(GyroBiasAutoCalibration, FollowsASuddenBiasChange) {
     m.gyro_noise_density_rad_s_sqrt_hz = 1e-3;
     m.gyro_bias_rad_s = Vector3d(0.01, 0.01, 0.01);
     st::ImuSim imu(m, 34);
-    se::GyroBiasAutoCalibrator cal;
+    se::GyroBiasAutoCalibrator cal(st::biasParams500Hz());
     run(cal, imu, {{40.0, false}}, [](double, const auto&, bool) {});
     EXPECT_LT((cal.state().bias_rad_s - m.gyro_bias_rad_s).norm(), 5e-4);
     EXPECT_EQ(cal.state().confidence, 1.0);
@@ -207,7 +207,7 @@ TEST(GyroBiasAutoCalibration, FollowsASuddenBiasChange) {
 }
 
 TEST(GyroBiasAutoCalibration, BadSamplesAndParams) {
-    se::GyroBiasAutoCalibrator cal({}, Vector3d(0.01, 0, 0));
+    se::GyroBiasAutoCalibrator cal(st::biasParams500Hz(), Vector3d(0.01, 0, 0));
     EXPECT_EQ(cal.state().bias_rad_s, Vector3d(0.01, 0, 0));
     EXPECT_EQ(cal.state().confidence, 0.0);
     EXPECT_TRUE(std::isinf(cal.state().bias_std_rad_s.x()));
@@ -232,10 +232,10 @@ TEST(GyroBiasAutoCalibration, BadSamplesAndParams) {
     EXPECT_FALSE(cal.state().resting);
     EXPECT_EQ(cal.state().bias_rad_s, Vector3d::Zero());
 
-    se::GyroBiasAutoCalibrationParams p;
+    se::GyroBiasAutoCalibrationParams p = st::biasParams500Hz();
     p.window_s = 0.001;
     EXPECT_THROW(se::GyroBiasAutoCalibrator{p}, std::invalid_argument);
-    p = {};
+    p = st::biasParams500Hz();
     p.max_gyro_std_rad_s = -1.0;
     EXPECT_THROW(se::GyroBiasAutoCalibrator{p}, std::invalid_argument);
 }

@@ -129,7 +129,7 @@ TEST(GyroScaleCalibration, OneWayTurnWithAutoCalibratedBias) {
     m.gyro_gain = 0.97;
     m.gyro_bias_rad_s = Vector3d(-0.015, 0.01, 0.02);
     st::ImuSim imu(m, 12);
-    se::GyroBiasAutoCalibrator bias_cal;
+    se::GyroBiasAutoCalibrator bias_cal(st::biasParams500Hz());
     for (int i = 0; i < 15 * 500; ++i) {
         const st::ImuSample s = imu.sample(Quaterniond::Identity(), Vector3d::Zero(), kDt);
         bias_cal.update(kDt, s.gyro, s.acc);

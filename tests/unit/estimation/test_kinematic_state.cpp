@@ -4,49 +4,32 @@
 #include <cmath>
 #include <string>
 
+#include "kid_model.hpp"
 #include "stride/estimation/kinematic_state.hpp"
 #include "stride/math/fused_angles.hpp"
-#include "stride/model/kid_robot.hpp"
+#include "stride/math/rotations.hpp"
 #include "stride/model/robot_model.hpp"
 
 namespace se = stride::estimation;
 namespace sm = stride::model;
+namespace st = stride::testing;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
 namespace {
 
-const sm::RobotModel& kid() {
-    static const sm::RobotModel m = sm::RobotModel::fromUrdfFile(
-        std::string(STRIDE_SOURCE_DIR) + "/config/robots/kid/robot.urdf", sm::kidJointOrder());
-    return m;
-}
-
-int idx(const std::string& n) {
-    return kid().jointIndex(n);
-}
-
-// Halt pose of config/robots/kid/robot.yaml (bent knees, flat feet, upright trunk).
-VectorXd haltPose() {
-    VectorXd q = VectorXd::Zero(kid().numDofs());
-    for (const char* side : {"left", "right"}) {
-        const std::string s(side);
-        q[idx(s + "_hip_pitch")] = -0.25;
-        q[idx(s + "_knee_pitch")] = 0.5;
-        q[idx(s + "_ankle_pitch")] = -0.25;
-    }
-    return q;
-}
+using st::haltPose;
+using st::idx;
+using st::kid;
 
 Vector3d sole(const VectorXd& q, const char* link) {
     return kid().linkPose(q, kid().linkIndex(link)) * Vector3d(0, 0, -0.039);
 }
 
+// Rz(y) Ry(p) Rx(r) (libs/math ZYX Euler angles).
 Quaterniond rpy(double r, double p, double y) {
-    return Quaterniond(Eigen::AngleAxisd(y, Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(p, Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(r, Vector3d::UnitX()));
+    return stride::math::quatFromEuler({y, p, r});
 }
 
 }  // namespace

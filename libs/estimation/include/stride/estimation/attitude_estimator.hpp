@@ -42,6 +42,21 @@ struct AttitudeEstimatorParams {
     double acc_trust_band_m_s2 = 0.0;
     double gravity_m_s2 = 9.80665;  ///< g of the trust band
     double max_dt_s = 0.1;          ///< longer steps (stalls, dropped samples) are clamped
+
+    // The keys of the state_estimator config section attitude (common::readParams).
+    template <class V>
+    void describe(V& v) {
+        v.param("kp_per_s", kp_per_s, {0.0, 100.0}, "1/s", "Kp, nominal proportional gain");
+        v.param("ti_s", ti_s, {1e-3, 1e12}, "s",
+                "Ti, nominal integral time (Ki = Kp / Ti); 1e12: no bias learning");
+        v.param("kp_quick_per_s", kp_quick_per_s, {0.0, 100.0}, "1/s",
+                "Kp during quick learning (start-up)");
+        v.param("ti_quick_s", ti_quick_s, {1e-3, 1e12}, "s", "Ti during quick learning");
+        v.param("quick_learning_time_s", quick_learning_time_s, {0.0, 60.0}, "s",
+                "T_QL: blend from the quick to the nominal gains; 0: off");
+        v.param("acc_trust_band_m_s2", acc_trust_band_m_s2, {0.0, 100.0}, "m/s^2",
+                "accelerometer weight 1 - ||a| - g| / band (foot impacts ignored); 0: off");
+    }
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.

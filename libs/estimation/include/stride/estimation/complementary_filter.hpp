@@ -21,6 +21,13 @@ struct ComplementaryFilterParams {
                                      ///< (alpha = 0.98 at 100 Hz)
     double min_acc_norm_m_s2 = 1.0;  ///< |a| below this: gyro only
     double max_dt_s = 0.1;           ///< longer steps are clamped
+
+    // The key of the state_estimator config section baseline (common::readParams).
+    template <class V>
+    void describe(V& v) {
+        v.param("time_constant_s", time_constant_s, {1e-3, 100.0}, "s",
+                "tau, crossover between gyro and accelerometer");
+    }
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.

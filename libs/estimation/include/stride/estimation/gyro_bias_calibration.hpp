@@ -35,17 +35,31 @@
 namespace stride::estimation {
 
 struct GyroBiasAutoCalibrationParams {
-    double nominal_rate_hz = 500.0;            ///< IMU rate; sets the window length in samples
+    double nominal_rate_hz = 1000.0;           ///< IMU rate; sets the window length in samples
     double window_s = 0.5;                     ///< rest detection window
     double min_rest_duration_s = 1.0;          ///< quiet windows in a row before "resting"
     double max_gyro_std_rad_s = 0.25;          ///< per axis, above the sensor noise
-    double max_acc_std_m_s2 = 0.1;             ///< per axis
+    double max_acc_std_m_s2 = 0.3;             ///< per axis (MEMS noise at 1 kHz is ~0.13)
     double max_gyro_mean_change_rad_s = 0.08;  ///< between the window halves, per axis
     double max_bias_rad_s = 0.2;               ///< |window gyro mean| above this is motion
     double averaging_time_s = 30.0;            ///< rest time averaged before low-passing
     double forget_time_s = 300.0;              ///< decay of the averaged weight while moving
     double change_test_time_s = 1.0;           ///< rest averaged before testing for a sudden change
     double change_threshold_sigma = 5.0;       ///< a larger difference is a sudden change
+
+    // The keys of the state_estimator config section bias_calibration (common::readParams).
+    // Defaults: the robots' 1 kHz IMU (the simulated one of config/robots/*/robot.yaml).
+    template <class V>
+    void describe(V& v) {
+        v.param("nominal_rate_hz", nominal_rate_hz, {1.0, 1e5}, "Hz", "IMU sample rate");
+        v.param("window_s", window_s, {0.01, 60.0}, "s", "rest detection window");
+        v.param("max_gyro_std_rad_s", max_gyro_std_rad_s, {0.0, 10.0}, "rad/s",
+                "rest: gyro standard deviation per axis below this");
+        v.param("max_acc_std_m_s2", max_acc_std_m_s2, {0.0, 10.0}, "m/s^2",
+                "rest: accelerometer standard deviation per axis below this");
+        v.param("min_rest_duration_s", min_rest_duration_s, {0.0, 60.0}, "s",
+                "quiet windows in a row before the robot counts as resting");
+    }
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.

@@ -40,6 +40,18 @@ struct KinematicAccelerationParams {
     double max_accel_m_s2 = 6.0;  ///< clamp on |a|
     double max_dt_s = 0.05;       ///< longer gaps restart the filter at rest
     Eigen::Vector3d imu_position_m = Eigen::Vector3d::Zero();  ///< IMU origin, trunk frame
+
+    // The keys of the state_estimator config section acceleration_compensation
+    // (common::readParams; imu_position_m comes from robot.yaml).
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "remove the kinematic acceleration from the accelerometer");
+        v.param("cutoff_hz", cutoff_hz, {0.1, 100.0}, "Hz",
+                "w_c / 2 pi of the two state-variable filters: gait 1-2 Hz passes");
+        v.param("damping", damping, {0.1, 5.0}, "", "zeta of each filter stage");
+        v.param("max_accel_m_s2", max_accel_m_s2, {0.0, 50.0}, "m/s^2",
+                "clamp on the compensated acceleration (a slipping foot, a fall)");
+    }
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.

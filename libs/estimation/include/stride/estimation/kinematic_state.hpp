@@ -31,6 +31,20 @@ struct KinematicStateParams {
     double contact_height_m = 0.01;          ///< a sole this close to the lower one is in contact
     double velocity_time_constant_s = 0.02;  ///< first-order low-pass of the CoM velocity; 0: raw
     double max_dt_s = 0.1;                   ///< longer gaps restart the velocity estimate
+
+    // The keys of the state_estimator config section kinematics (common::readParams;
+    // sole_below_ankle_m comes from robot.yaml).
+    template <class V>
+    void describe(V& v) {
+        v.param("com_height_m", com_height_m, {0.0, 5.0}, "m",
+                "z0 of omega0 = sqrt(g / z0); 0: the CoM height of the halt pose");
+        v.param("support_hysteresis_m", support_hysteresis_m, {0.0, 0.2}, "m",
+                "the other sole must be this much lower to become the support foot");
+        v.param("contact_height_m", contact_height_m, {0.0, 0.2}, "m",
+                "a sole this close to the lower one is in contact");
+        v.param("velocity_time_constant_s", velocity_time_constant_s, {0.0, 10.0}, "s",
+                "first-order low-pass of the CoM velocity; 0: raw");
+    }
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.
