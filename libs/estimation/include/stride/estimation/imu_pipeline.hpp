@@ -25,7 +25,6 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
