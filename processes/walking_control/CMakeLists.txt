@@ -1,11 +1,12 @@
-# walking_control.feedback.* parsing, a library of its own so that a unit test can check it.
-add_library(stride_walking_control_config STATIC feedback_config.cpp)
+# walking_control's configuration parsing (feedback, CPG), a library of its own so that a unit
+# test can check it.
+add_library(stride_walking_control_config STATIC feedback_config.cpp cpg_config.cpp)
 target_include_directories(stride_walking_control_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stride_walking_control_config PUBLIC stride_common stride_gait)
+target_link_libraries(stride_walking_control_config PUBLIC stride_common stride_gait stride_planning)
 
 # walking_control as a library (its controllers, hostable by the fast lockstep runner) and its
 # executable.
-add_library(stride_proc_walking_control STATIC walking_control.cpp pd_gravity.cpp)
+add_library(stride_proc_walking_control STATIC walking_control.cpp cpg_control.cpp pd_gravity.cpp)
 target_include_directories(stride_proc_walking_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stride_proc_walking_control PUBLIC stride_node stride_gait stride_model
                       stride_planning stride_control stride_walking_control_config)

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "stride/model/robot_model.hpp"
+#include "stride/node/message_checks.hpp"
 
 namespace stride::walking_control {
 
@@ -37,16 +38,15 @@ PdGravitySettings pdGravitySettings(const common::Config& section) {
 
 namespace {
 
-// num_joints 0: the estimator has no joint state yet (not an error; the message is skipped).
+// The shared EST_STATE check and the joints. num_joints 0: the estimator has no joint state yet
+// (not an error; the message is skipped).
 std::string checkEst(const est_state_t& m, std::size_t joints) {
-    if (!node::allFinite(m.quat_wxyz, 4) || !node::allFinite(m.joint_pos_rad)) return "nan";
+    const std::string why = node::checkEstState(m);
+    if (!why.empty()) return why;
+    if (!node::allFinite(m.joint_pos_rad)) return "nan";
     if (m.num_joints != 0 && static_cast<std::size_t>(m.num_joints) != joints) return "size";
     return "";
 }
-
-}  // namespace
-
-namespace {
 
 class PdGravityControl : public node::Process {
   public:

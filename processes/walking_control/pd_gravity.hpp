@@ -16,6 +16,7 @@
 #include "stride/node/options.hpp"
 #include "stride/node/process.hpp"
 #include "stride/node/robot_info.hpp"
+#include "walking_control.hpp"
 
 namespace stride::walking_control {
 
@@ -37,8 +38,6 @@ struct PdGravitySettings {
 /// controller runs: the kid robot's group never selects it). `gravity_reference` (feet_flat,
 /// attitude, upright_trunk), `est_timeout_s`.
 PdGravitySettings pdGravitySettings(const common::Config& section);
-
-using ProcessFactory = std::function<std::unique_ptr<node::Process>(node::Node&)>;
 
 /// The controller's factory (a stride::node::Process on the node it is given). Throws
 /// common::ConfigError when the gains do not cover the robot's joints or the robot is not

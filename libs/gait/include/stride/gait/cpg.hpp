@@ -84,8 +84,12 @@ struct CpgParams {
     double lean_acc_time_constant_s = 0.1;  ///< low-pass of dv_g/dt (keeps leaning C1)
 
     // start / stop
-    double start_blend_phase_rad = 3.14159265358979;  ///< blend-in length (one step)
-    double stop_blend_phase_rad = 3.14159265358979;   ///< blend-out length, from a step boundary
+    // The blends as the kid's group has always run them (π and 2π to six digits, from
+    // config/processes.yaml before it stopped repeating the defaults): the same JOINT_CMD.
+    double start_blend_phase_rad = 3.14159;  ///< blend-in length (one step)
+    /// Blend-out length, from a step boundary: two steps, a gentler halt after fast or turning
+    /// walking.
+    double stop_blend_phase_rad = 6.28318;
     double stopping_gcv_norm = 0.02;                  ///< |v_g| below which stopping may begin
 
     GaitCommandLimiterParams command;

@@ -26,6 +26,17 @@ struct DcmLimitCycleParams {
     double learning_rate = 0.05;   ///< EW weight of a new sample in its bin (per visit)
     int warmup_visits = 20;        ///< samples per bin before the cycle is applied (fades in)
     double max_deviation_m = 0.2;  ///< samples further off (a push, a fall) are not learned
+
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "plan on the DCM minus the learned deviation from the LIPM's");
+        v.param("bins", bins, {1, 1000}, "", "phase bins over the nominal step, per stance foot");
+        v.param("learning_rate", learning_rate, {1e-4, 1.0}, "",
+                "EW weight of a new sample per visit of its bin (0.05: ~20 steps of memory)");
+        v.param("warmup_visits", warmup_visits, {0, 1e6}, "", "samples per bin before applied");
+        v.param("max_deviation_m", max_deviation_m, {1e-3, 2.0}, "m",
+                "larger deviations (a push) are not learned");
+    }
 };
 
 void validate(const DcmLimitCycleParams& p);

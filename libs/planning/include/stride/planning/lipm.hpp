@@ -11,6 +11,12 @@ struct LipmParams {
     double gravity_m_s2 = 9.81;  ///< g
     /// ω0 = sqrt(g / z0), eq. (1).
     double omega() const { return std::sqrt(gravity_m_s2 / com_height_m); }
+
+    template <class V>
+    void describe(V& v) {
+        v.param("com_height_m", com_height_m, {0.1, 2.0}, "m", "z0, the constant CoM height");
+        v.param("gravity_m_s2", gravity_m_s2, {1.0, 20.0}, "m/s^2", "g");
+    }
 };
 
 /// Horizontal CoM position and velocity (the CoM height is the constant z0).

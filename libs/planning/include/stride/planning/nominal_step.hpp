@@ -43,6 +43,18 @@ struct NominalStepParams {
     StepLimits limits;
     double pelvis_width_m = 0.2;  ///< l_p, default lateral foot separation (§IV-A: 20 cm)
     LateralTimingBound lateral_timing_bound = LateralTimingBound::kFootSeparation;
+
+    /// The numbers (lateral_timing_bound is an enumeration: read by its user).
+    template <class V>
+    void describe(V& v) {
+        v.param("pelvis_width_m", pelvis_width_m, {0.0, 1.0}, "m", "l_p, nominal foot separation");
+        v.param("step_length_min_m", limits.step_length_min_m, {-2.0, 0.0}, "m", "L_min");
+        v.param("step_length_max_m", limits.step_length_max_m, {0.0, 2.0}, "m", "L_max");
+        v.param("step_width_min_m", limits.step_width_min_m, {0.0, 2.0}, "m", "W_min");
+        v.param("step_width_max_m", limits.step_width_max_m, {0.0, 2.0}, "m", "W_max");
+        v.param("step_duration_min_s", limits.step_duration_min_s, {0.01, 5.0}, "s", "T_min");
+        v.param("step_duration_max_s", limits.step_duration_max_s, {0.01, 5.0}, "s", "T_max");
+    }
 };
 
 struct NominalStep {

@@ -40,6 +40,17 @@ struct SteeringParams {
     /// kDestination: within this distance of the destination it counts as reached and the
     /// steering stops turning (eq. 54 is singular at the destination and flips by π past it), m.
     double arrival_radius_m = 0.15;
+
+    template <class V>
+    void describe(V& v) {
+        v.param("saturation_rad", saturation_rad,
+                {0.1 * 3.14159265358979323846 / 180.0, 90.0 * 3.14159265358979323846 / 180.0},
+                "rad", "Q_sat of eq. (51): the largest turn per step (paper 9 deg)");
+        v.param("turn_gain", turn_gain, {0.01, 1.0}, "",
+                "fraction of the saturated direction error turned per step");
+        v.param("arrival_radius_m", arrival_radius_m, {0.0, 10.0}, "m",
+                "destination: reached within this, then no more turning");
+    }
 };
 
 /// The robot at the Poincaré section of step k.

@@ -44,6 +44,17 @@ struct SwingParams {
     double weight_apex = 1.0;             ///< on (Z(T/2) − Z_des)², 1/m²
     double weight_acceleration = 1e-5;    ///< on ∫ (d²Z/dσ²)² dσ over the step (smoothness)
     double weight_regularisation = 1e-9;  ///< on the coefficients, keeps H positive definite
+
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "plan a swing foot trajectory (eq. 15-17)");
+        v.param("apex_height_m", apex_height_m, {0.0, 1.0}, "m", "Z_des, wanted at T/2");
+        v.param("max_height_m", max_height_m, {0.0, 1.0}, "m", "Z_max of eq. (17)");
+        v.param("height_samples", height_samples, {1, 64}, "", "sampled 0 <= Z <= Z_max rows");
+        v.param("weight_apex", weight_apex, {0.0, 1e9}, "1/m^2", "on (Z(T/2) - Z_des)^2");
+        v.param("weight_acceleration", weight_acceleration, {0.0, 1e9}, "",
+                "on the integral of (d^2 Z / d sigma^2)^2 (smoothness)");
+    }
 };
 
 inline constexpr int kSwingExtraRows = 12;

@@ -1,0 +1,182 @@
+// The step planner beside a gait: the step-timing paper's DCM planner (DcmStepPlanner, stage 1 at
+// every step start, stage 2 every cycle) driven by what a walking robot measures.
+//
+//   - walking starts with reset() on the support foot the gait's phase gives (the estimator's
+//     without a gait), in a world frame at that stance foot;
+//   - support switching (`switch_on_gait_phase`): when the gait's phase enters the other foot's
+//     support (touchdown at mu = 0 right, mu = π left, supportFootFromPhase); without a walking
+//     gait, or with the option off, at the planned touchdown (the LIPM's rule). Each new stance
+//     foot is placed at the planned landing point;
+//   - the measured DCM is relative to the estimator's support foot: the planner's stance foot or,
+//     when the estimator already switched (or has not yet), the swing foot's desired position;
+//     it is turned into the world by the measured trunk yaw (`heading_from_estimator`) or by the
+//     planned heading (straight walking);
+//   - limit cycle: the planner plans on the measured DCM minus the gait's learned deviation from
+//     the LIPM's nominal DCM at this phase of the step (DcmLimitCycle), so the undisturbed plan is
+//     nominal and only disturbances are answered;
+//   - steering (steering paper §7): at each step start the saturated direction error from the
+//     feet's midpoint (SupportOdometry) and the trunk yaw as q0 is that step's yaw change,
+//     replacing the commanded yaw rate;
+//   - swing samples: `swing_samples` points of this cycle's swing polynomials from now to the
+//     touchdown, in the stance frame (z above the stance sole).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "stride/planning/dcm_limit_cycle.hpp"
+#include "stride/planning/steering.hpp"
+#include "stride/planning/step_planner.hpp"
+#include "stride/planning/support_odometry.hpp"
+
+namespace stride::planning {
+
+/// The kid robot's planner (0.9 m tall, CoM 0.45 m high, 0.44 m legs; the library's defaults are
+/// the step-timing paper's 1.6 m, 60 kg robot): Table I scaled by leg length (L, W) and by
+/// sqrt(z0) (T).
+inline StepPlannerParams kidRobotStepPlanner() {
+    StepPlannerParams p;
+    p.lipm.com_height_m = 0.45;  // z0 (paper 0.8 m): omega0 = 4.67 rad/s
+    // l_p, the nominal foot separation: the hips are 0.11 m apart, but the 0.13 m wide feet
+    // (centre 12 mm outward) touch below 0.106 m.
+    p.nominal.pelvis_width_m = 0.15;
+    auto& l = p.nominal.limits;
+    l.step_length_min_m = -0.15;  // L_min (paper -0.5; ~1/3 of the 0.44 m leg)
+    l.step_length_max_m = 0.15;   // L_max (paper 0.5)
+    l.step_width_min_m = 0.11;    // W_min: feet 4 mm apart (paper 0.1)
+    l.step_width_max_m = 0.26;    // W_max (paper 0.4, 2 l_p)
+    l.step_duration_min_s = 0.3;  // T_min (paper 0.2 s; servo bandwidth of the kid's legs)
+    // T_max (paper 0.8 s ~ sqrt(0.45 / 0.8) scaled 0.6); with [0.3, 0.7] stage 1 gives
+    // T_nom = 0.5 s (the CPG's 2 steps/s) for forward walking up to L_max / 0.7 = 0.21 m/s.
+    l.step_duration_max_s = 0.7;
+    p.swing.apex_height_m = 0.05;  // Z_des at T/2 (the CPG's step_height)
+    p.swing.max_height_m = 0.08;   // Z_max of eq. (17)
+    return p;
+}
+
+/// Stage 2's weights and margins (StepAdaptationParams, eq. 14), described for the config.
+struct StepAdaptationDescription {
+    StepAdaptationParams& p;
+    template <class V>
+    void describe(V& v) {
+        v.flag("timing_adaptation_enabled", p.timing_adaptation_enabled, "adapt T");
+        v.flag("location_adaptation_enabled", p.location_adaptation_enabled, "adapt u_T");
+        v.param("weight_step_x", p.weight_step_x, {1e-6, 1e9}, "1/m^2", "alpha1");
+        v.param("weight_step_y", p.weight_step_y, {1e-6, 1e9}, "1/m^2", "alpha2");
+        v.param("weight_tau", p.weight_tau, {1e-6, 1e9}, "", "alpha3 (tau = exp(omega0 T))");
+        v.param("weight_offset_x", p.weight_offset_x, {1e-6, 1e9}, "1/m^2", "alpha4, on b");
+        v.param("weight_offset_y", p.weight_offset_y, {1e-6, 1e9}, "1/m^2", "alpha5, on b");
+        v.param("min_time_to_touchdown_s", p.min_time_to_touchdown_s, {0.0, 1.0}, "s",
+                "T >= t + this: never land in the past");
+        v.param("offset_tolerance_m", p.offset_tolerance_m, {0.0, 1.0}, "m",
+                "|b - b_nom| above this: the nominal offset reported as not met");
+    }
+};
+
+struct GaitStepPlannerParams {
+    StepPlannerParams planner = kidRobotStepPlanner();
+    bool switch_on_gait_phase = true;  ///< false: at the planned touchdown (timer)
+    int swing_samples = 10;            ///< swing foot samples from now to touchdown
+    DcmLimitCycleParams limit_cycle;
+    bool heading_from_estimator = false;  ///< step frames and DCM from the measured trunk yaw
+    bool steering_enabled = false;        ///< needs heading_from_estimator (q0 is measured)
+    SteeringParams steering;
+
+    /// The numbers and flags (switch_on_gait_phase and the nominal step's lateral timing bound
+    /// are enumerations in the config: read by the process).
+    template <class V>
+    void describe(V& v) {
+        v.param("swing_samples", swing_samples, {0, 100}, "", "swing samples in STEP_PLAN");
+        v.flag("heading_from_estimator", heading_from_estimator,
+               "each step's frame from the trunk yaw at touchdown, the DCM turned by the yaw; "
+               "false: the planned heading (straight walking)");
+        v.section("limit_cycle", limit_cycle);
+        v.section("lipm", planner.lipm);
+        v.section("nominal", planner.nominal);
+        StepAdaptationDescription adaptation{planner.adaptation};
+        v.section("adaptation", adaptation);
+        v.section("swing", planner.swing);
+        Steering st{steering_enabled, steering};
+        v.section("steering", st);
+    }
+
+  private:
+    struct Steering {
+        bool& enabled;
+        SteeringParams& p;
+        template <class V>
+        void describe(V& v) {
+            v.flag("enabled", enabled, "NAV_GOAL -> per-step turn (steering paper §7)");
+            p.describe(v);
+        }
+    };
+};
+
+/// Throws std::invalid_argument for inconsistent parameters (steering without the measured
+/// heading, a negative sample count).
+void validate(const GaitStepPlannerParams& p);
+
+struct GaitStepPlannerInput {
+    double time_s = 0.0;
+    bool walking = false;        ///< a fresh command to walk
+    bool have_estimate = false;  ///< a fresh state estimate (the fields below)
+    bool new_estimate = false;   ///< the estimate is a sample not given before (odometry)
+    Foot estimate_support = Foot::kLeft;
+    Eigen::Vector2d dcm_m = Eigen::Vector2d::Zero();  ///< relative to estimate_support, yaw frame
+    Eigen::Vector2d com_m = Eigen::Vector2d::Zero();  ///< relative to estimate_support, yaw frame
+    double yaw_rad = 0.0;                             ///< trunk yaw, world
+    bool gait_walking = false;  ///< a fresh gait state that walks (its phase tells touchdowns)
+    double gait_phase_rad = 0.0;
+    Eigen::Vector2d velocity_m_s = Eigen::Vector2d::Zero();  ///< commanded, heading frame
+    double yaw_rate_rad_s = 0.0;                             ///< commanded
+    SteeringTarget target;                                   ///< steering target (mode kNone: none)
+};
+
+enum class GaitStepPlannerStatus {
+    kStanding,        ///< no command to walk: no plan
+    kNoEstimate,      ///< walking without a fresh estimate: no plan
+    kWalkingOnTimer,  ///< switch_on_gait_phase, but the gait does not walk: timer switching
+    kWalking,
+    kSteering,
+    kDestinationReached,
+};
+const char* toString(GaitStepPlannerStatus s);
+
+struct GaitStepPlannerOutput {
+    bool valid = false;  ///< a plan this cycle (walking with an estimate)
+    GaitStepPlannerStatus status = GaitStepPlannerStatus::kStanding;
+    bool steered_step = false;  ///< a new step was steered this cycle
+    StepPlan plan;              ///< valid only
+    /// The measured DCM and the one planned on (minus the limit cycle), stance frame.
+    Eigen::Vector2d measured_dcm_m = Eigen::Vector2d::Zero();
+    Eigen::Vector2d planned_dcm_m = Eigen::Vector2d::Zero();
+    std::vector<double> swing_time_s;          ///< from now
+    std::vector<Eigen::Vector3d> swing_pos_m;  ///< stance frame
+};
+
+class GaitStepPlanner {
+  public:
+    explicit GaitStepPlanner(const GaitStepPlannerParams& params = {});
+
+    const GaitStepPlannerOutput& step(const GaitStepPlannerInput& in);
+    const GaitStepPlannerOutput& output() const { return out_; }
+    const GaitStepPlannerParams& params() const { return params_; }
+
+  private:
+    void steerStep(const GaitStepPlannerInput& in, double heading_rad, double step_duration_s);
+    double yawRate(const GaitStepPlannerInput& in) const;
+    void sampleSwing();
+
+    GaitStepPlannerParams params_;
+    DcmStepPlanner planner_;
+    DcmLimitCycle limit_cycle_;
+    SupportOdometry odometry_;
+    bool active_ = false;
+    bool steer_on_ = false;
+    double steer_yaw_rate_rad_s_ = 0.0;
+    SteeringOutput steering_;
+    GaitStepPlannerOutput out_;
+};
+
+}  // namespace stride::planning

@@ -1,0 +1,64 @@
+#pragma once
+// One validator per message type, shared by every process that subscribes to it (node::Validator:
+// "" accepts, otherwise the reject reason counted in PROC_STATUS, "nan" or "range"). Each checks
+// what the message itself promises (finite numbers, enumerations in range, bounds every consumer
+// relies on); what only one consumer needs (e.g. the step planner's DCM within reach) stays with
+// that consumer. Header-only: the checks are a few comparisons each.
+
+#include <stride/est_state_t.hpp>
+#include <stride/gait_state_t.hpp>
+#include <stride/step_plan_t.hpp>
+#include <stride/walk_cmd_t.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "stride/node/node.hpp"
+
+namespace stride::node {
+
+// WALK_CMD: finite; |vx|, |vy| <= 2 m/s and |wz| <= 5 rad/s, beyond any biped's walking and the
+// range the scenario player accepts (walk.wz_rad_s in [-5, 5]).
+inline std::string checkWalkCmd(const walk_cmd_t& m) {
+    if (!std::isfinite(m.vx_m_s) || !std::isfinite(m.vy_m_s) || !std::isfinite(m.wz_rad_s))
+        return "nan";
+    if (std::abs(m.vx_m_s) > 2.0 || std::abs(m.vy_m_s) > 2.0 || std::abs(m.wz_rad_s) > 5.0)
+        return "range";
+    return "";
+}
+
+// EST_STATE: the attitude, fused angles, CoM, DCM and omega0 finite; support_foot 0 or 1;
+// omega0 = sqrt(g / z0) in [0, 100] rad/s (z0 >= 1 mm).
+inline std::string checkEstState(const est_state_t& m) {
+    if (!allFinite(m.quat_wxyz, 4) || !allFinite(m.com_pos_m, 3) || !allFinite(m.com_vel_m_s, 3) ||
+        !allFinite(m.dcm_m, 3) || !std::isfinite(m.omega0_rad_s) ||
+        !std::isfinite(m.fused_yaw_rad) || !std::isfinite(m.fused_pitch_rad) ||
+        !std::isfinite(m.fused_roll_rad))
+        return "nan";
+    if ((m.support_foot != 0 && m.support_foot != 1) || m.omega0_rad_s < 0.0 ||
+        m.omega0_rad_s > 100.0)
+        return "range";
+    return "";
+}
+
+// GAIT_STATE: the phase (in [-pi, pi]) and the step frequency finite; support_foot 0 or 1.
+inline std::string checkGaitState(const gait_state_t& m) {
+    if (!std::isfinite(m.phase_rad) || !std::isfinite(m.gait_frequency_hz)) return "nan";
+    if (std::abs(m.phase_rad) > std::numbers::pi + 1e-6 ||
+        (m.support_foot != 0 && m.support_foot != 1))
+        return "range";
+    return "";
+}
+
+// STEP_PLAN: the timing, landing and offset finite; the per-step yaw within a half turn.
+inline std::string checkStepPlan(const step_plan_t& m) {
+    if (!std::isfinite(m.step_duration_s) || !std::isfinite(m.time_to_touchdown_s) ||
+        !allFinite(m.landing_pos_m, 2) || !allFinite(m.dcm_offset_m, 2) ||
+        !std::isfinite(m.landing_yaw_rad) || !std::isfinite(m.nominal_step_duration_s))
+        return "nan";
+    if (std::abs(m.landing_yaw_rad) > 3.2) return "range";
+    return "";
+}
+
+}  // namespace stride::node
