@@ -92,6 +92,13 @@ step_planner:
   # (libs/planning/include/stride/planning/gait_step_planner.hpp); list here only what differs.
   # Besides: support_switching (gait | timer), nominal.lateral_timing_bound (foot_separation |
   # paper_eq7). heading_from_estimator and steering.enabled: on in config/overlays/steering.yaml.
+  # The sections, empty: where to override (the tests' writeConfig and STRIDE_TEST_SET need them).
+  limit_cycle: {}
+  lipm: {}
+  nominal: {}
+  adaptation: {}
+  swing: {}
+  steering: {}
 
 walking_control:
   rate_hz: 200
@@ -101,7 +108,11 @@ walking_control:
   # acceleration_filter_s in gait::JointCommandParams, command_map (WALK_CMD m/s, rad/s = v_g *
   # these, calibrated in test_walking) in gait::MetricCommandMapParams, step_plan (walk on
   # STEP_PLAN; enabled in config/overlays/step-plan.yaml) in planning::StepPlanFollowerParams;
-  # read in processes/walking_control/cpg_config.cpp.
+  # read in processes/walking_control/cpg_config.cpp. The sections, empty: where to override
+  # (the tests' writeConfig and STRIDE_TEST_SET need them).
+  cpg: {}
+  command_map: {}
+  step_plan: {}
   feedback:
     enabled: false               # fused angle feedback (§V), tuned in tests/integration/test_feedback.cpp;
                                  # on in config/overlays/closed-loop.yaml (the demo)

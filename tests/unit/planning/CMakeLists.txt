@@ -10,3 +10,9 @@ stride_add_gtest(NAME test_planning
 stride_add_gtest(NAME test_planning_no_alloc SOURCES test_no_alloc.cpp DEPS stride_planning)
 target_link_options(test_planning_no_alloc PRIVATE
   -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+
+# step_planner's configuration (processes/step_planner/step_planner_config.*).
+if(TARGET stride_proc_step_planner)
+  stride_add_gtest(NAME test_step_planner_config SOURCES test_step_planner_config.cpp
+                   DEPS stride_proc_step_planner)
+endif()
