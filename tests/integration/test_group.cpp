@@ -261,9 +261,10 @@ TEST(Harness, StrideTestSetIsRefusedInCiAndAnnouncedOtherwise) {
     const std::string cfg = writeConfig("harness-test-set", {});
     EXPECT_EQ(YAML::LoadFile(cfg)["walking_control"]["cpg"]["step_height"].as<double>(), 0.04);
     unsetenv("STRIDE_TEST_SET");
-    EXPECT_NE(YAML::LoadFile(
-                  writeConfig("harness-no-test-set", {}))["walking_control"]["cpg"]["step_height"]
-                  .as<double>(),
-              0.04);
+    // Without it the key keeps the shipped file's state (processes.yaml lists only what differs
+    // from the defaults: absent).
+    const YAML::Node plain =
+        YAML::LoadFile(writeConfig("harness-no-test-set", {}))["walking_control"]["cpg"];
+    EXPECT_TRUE(!plain["step_height"] || plain["step_height"].as<double>() != 0.04);
     if (old_ci) setenv("CI", saved_ci.c_str(), 1);
 }

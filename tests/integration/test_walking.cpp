@@ -61,15 +61,8 @@ std::string writeScenario(const std::string& name, const std::vector<Segment>& s
 
 // config/processes.yaml with the actuator control scheme switched off.
 std::string writeConfigWithoutFeedforward() {
-    std::string s = readFile(sourceDir() + "/config/processes.yaml");
-    for (const std::string key : {"use_feedforward: true", "feedforward_torques: true"}) {
-        const auto at = s.find(key);
-        if (at == std::string::npos) throw std::runtime_error("processes.yaml lacks '" + key + "'");
-        s.replace(at, key.size(), key.substr(0, key.find(':')) + ": false");
-    }
-    const std::string path = runDir() + "/processes-no-feedforward.yaml";
-    std::ofstream(path) << s;
-    return path;
+    return writeConfig("no-feedforward", {{"walking_control.use_feedforward", "false"},
+                                          {"walking_control.feedforward_torques", "false"}});
 }
 
 double yawOf(const double q[4]) {
@@ -370,15 +363,9 @@ TEST_F(Walking, ForwardSpeedProbe) {
     if (!env) GTEST_SKIP() << "set STRIDE_WALK_PROBE_GRADS";
     std::stringstream ss(env);
     std::string item;
-    const std::string base = readFile(sourceDir() + "/config/processes.yaml");
-    const std::string key = "sag_swing_grad_fwd_rad: ";
     while (std::getline(ss, item, ',')) {
-        std::string s = base;
-        const auto at = s.find(key);
-        ASSERT_NE(at, std::string::npos);
-        s.replace(at, s.find('\n', at) - at, key + item);
-        const std::string cfg = runDir() + "/processes-probe-" + item + ".yaml";
-        std::ofstream(cfg) << s;
+        const std::string cfg =
+            writeConfig("probe-" + item, {{"walking_control.cpg.sag_swing_grad_fwd_rad", item}});
         // 1 m/s saturates v_g.x at the norm limit 1.
         walk("walk_probe_" + item, {{1.0, 0, 0}}, {"CONFIG=" + cfg});
     }
