@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "stride/common/params.hpp"
+
 namespace stride::walking_control {
 
 namespace {
@@ -17,43 +19,11 @@ double rd(const common::Config& c, const std::string& k, double v, double lo, do
 gait::FusedAngleFeedbackParams feedbackParams(const common::Config& f) {
     gait::FusedAngleFeedbackParams p;
 
-    const auto lc = f.optionalSection("limit_cycle");  // §V-A expected fused angles
-    auto& l = p.limit_cycle;
-    l.roll_offset_rad = rd(lc, "roll_offset_rad", l.roll_offset_rad, -0.5, 0.5);
-    l.roll_magnitude_rad = rd(lc, "roll_magnitude_rad", l.roll_magnitude_rad, 0.0, 0.5);
-    l.roll_phase_rad = rd(lc, "roll_phase_rad", l.roll_phase_rad, -7.0, 7.0);
-    l.pitch_offset_rad = rd(lc, "pitch_offset_rad", l.pitch_offset_rad, -0.5, 0.5);
-    l.pitch_magnitude_rad = rd(lc, "pitch_magnitude_rad", l.pitch_magnitude_rad, 0.0, 0.5);
-    l.pitch_phase_rad = rd(lc, "pitch_phase_rad", l.pitch_phase_rad, -7.0, 7.0);
-    l.include_gait_lean = lc.get<bool>("include_gait_lean", l.include_gait_lean);
-
-    const auto pc = f.optionalSection("proportional");  // eq. (11)
-    auto& P = p.proportional;
-    P.enabled = pc.get<bool>("enabled", P.enabled);
-    P.mean_filter_s = rd(pc, "mean_filter_s", P.mean_filter_s, 0.0, 10.0);
-    P.deadband_lat_rad = rd(pc, "deadband_lat_rad", P.deadband_lat_rad, 0.0, 1.0);
-    P.deadband_sag_rad = rd(pc, "deadband_sag_rad", P.deadband_sag_rad, 0.0, 1.0);
-    P.gain_lat = rd(pc, "gain_lat", P.gain_lat, -100.0, 100.0);
-    P.gain_sag = rd(pc, "gain_sag", P.gain_sag, -100.0, 100.0);
-
-    const auto dc = f.optionalSection("derivative");  // WLBF slope
-    auto& D = p.derivative;
-    D.enabled = dc.get<bool>("enabled", D.enabled);
-    D.wlbf_window_s = rd(dc, "wlbf_window_s", D.wlbf_window_s, 0.0, 10.0);
-    D.deadband_lat_rad_s = rd(dc, "deadband_lat_rad_s", D.deadband_lat_rad_s, 0.0, 10.0);
-    D.deadband_sag_rad_s = rd(dc, "deadband_sag_rad_s", D.deadband_sag_rad_s, 0.0, 10.0);
-    D.gain_lat = rd(dc, "gain_lat", D.gain_lat, -100.0, 100.0);
-    D.gain_sag = rd(dc, "gain_sag", D.gain_sag, -100.0, 100.0);
-
-    const auto ic = f.optionalSection("integral");  // eq. (12)-(14)
-    auto& I = p.integral;
-    I.enabled = ic.get<bool>("enabled", I.enabled);
-    I.half_life_s = rd(ic, "half_life_s", I.half_life_s, 0.0, 1e6);
-    I.mean_filter_s = rd(ic, "mean_filter_s", I.mean_filter_s, 0.0, 10.0);
-    I.gain_lat = rd(ic, "gain_lat", I.gain_lat, -100.0, 100.0);
-    I.gain_sag = rd(ic, "gain_sag", I.gain_sag, -100.0, 100.0);
-    I.freeze_after_s = rd(ic, "freeze_after_s", I.freeze_after_s, 0.0, 60.0);
-    I.decay_after_s = rd(ic, "decay_after_s", I.decay_after_s, 0.0, 1e6);
+    // The mechanisms' numbers as declared (each params struct's describe()).
+    p.limit_cycle = common::readParams(f.optionalSection("limit_cycle"), p.limit_cycle);  // §V-A
+    p.proportional = common::readParams(f.optionalSection("proportional"), p.proportional);
+    p.derivative = common::readParams(f.optionalSection("derivative"), p.derivative);
+    p.integral = common::readParams(f.optionalSection("integral"), p.integral);
 
     const auto ac = f.optionalSection("actions");  // eq. (9)
     auto& A = p.actions;
@@ -83,34 +53,9 @@ gait::FusedAngleFeedbackParams feedbackParams(const common::Config& f) {
         if (!found) ac.fail("disabled", "unknown corrective action '" + d + "'");
     }
 
-    const auto sf = f.optionalSection("support_fade");
-    p.support_fade.double_support_phase_rad =
-        rd(sf, "double_support_phase_rad", p.support_fade.double_support_phase_rad, 0.0, 3.2);
-    p.support_fade.fade_phase_rad =
-        rd(sf, "fade_phase_rad", p.support_fade.fade_phase_rad, 0.0, 3.2);
-
-    const auto tc = f.optionalSection("timing");  // eq. (15)-(17)
-    auto& T = p.timing;
-    T.enabled = tc.get<bool>("enabled", T.enabled);
-    T.mean_filter_s = rd(tc, "mean_filter_s", T.mean_filter_s, 0.0, 10.0);
-    T.weight_factor = rd(tc, "weight_factor", T.weight_factor, 1.0, 100.0);
-    T.double_support_phase_rad =
-        rd(tc, "double_support_phase_rad", T.double_support_phase_rad, 0.0, 3.2);
-    T.deadband_rad = rd(tc, "deadband_rad", T.deadband_rad, 0.0, 1.0);
-    T.gain_speed_up = rd(tc, "gain_speed_up", T.gain_speed_up, 0.0, 1000.0);
-    T.gain_slow_down = rd(tc, "gain_slow_down", T.gain_slow_down, 0.0, 1000.0);
-    T.min_frequency_steps_s = rd(tc, "min_frequency_steps_s", T.min_frequency_steps_s, 0.0, 10.0);
-    T.max_frequency_steps_s = rd(tc, "max_frequency_steps_s", T.max_frequency_steps_s, 0.1, 10.0);
-
-    const auto vc = f.optionalSection("virtual_slope");  // §V-E
-    auto& V = p.virtual_slope;
-    V.enabled = vc.get<bool>("enabled", V.enabled);
-    V.min_angle_rad = rd(vc, "min_angle_rad", V.min_angle_rad, 0.0, 1.0);
-    V.gain_ascending_m_per_rad =
-        rd(vc, "gain_ascending_m_per_rad", V.gain_ascending_m_per_rad, -10.0, 10.0);
-    V.gain_descending_m_per_rad =
-        rd(vc, "gain_descending_m_per_rad", V.gain_descending_m_per_rad, -10.0, 10.0);
-    V.swing_leg_only = vc.get<bool>("swing_leg_only", V.swing_leg_only);
+    p.support_fade = common::readParams(f.optionalSection("support_fade"), p.support_fade);
+    p.timing = common::readParams(f.optionalSection("timing"), p.timing);  // eq. (15)-(17)
+    p.virtual_slope = common::readParams(f.optionalSection("virtual_slope"), p.virtual_slope);
 
     const auto ec = f.optionalSection("excitation");  // §VI tuning (tools/tune)
     auto& E = p.excitation;

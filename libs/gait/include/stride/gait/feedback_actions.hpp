@@ -124,6 +124,12 @@ CorrectivePoseOffsets toPoseOffsets(const CorrectiveActions& u);
 struct SupportFootFadeParams {
     double double_support_phase_rad = 0.6;
     double fade_phase_rad = 0.5;
+
+    template <class V>
+    void describe(V& v) {
+        v.param("double_support_phase_rad", double_support_phase_rad, {0.0, 3.2}, "rad", "");
+        v.param("fade_phase_rad", fade_phase_rad, {0.0, 3.2}, "rad", "");
+    }
 };
 
 /// Fade factor in [0, 1] of a leg's support foot angle offsets at gait phase mu (any real value,

@@ -17,6 +17,16 @@ struct DerivativeFeedbackParams {
     double deadband_sag_rad_s = 0.08;
     double gain_lat = 0.2;
     double gain_sag = 0.2;
+
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "e_D: WLBF slope");
+        v.param("wlbf_window_s", wlbf_window_s, {0.0, 10.0}, "s", "line fit window");
+        v.param("deadband_lat_rad_s", deadband_lat_rad_s, {0.0, 10.0}, "rad/s", "");
+        v.param("deadband_sag_rad_s", deadband_sag_rad_s, {0.0, 10.0}, "rad/s", "");
+        v.param("gain_lat", gain_lat, {-100.0, 100.0}, "", "");
+        v.param("gain_sag", gain_sag, {-100.0, 100.0}, "", "");
+    }
 };
 
 class DerivativeFeedback {

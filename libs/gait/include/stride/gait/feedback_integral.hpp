@@ -23,6 +23,17 @@ struct IntegralFeedbackParams {
     double gain_sag = 1.0;
     double freeze_after_s = 0.1;
     double decay_after_s = 20.0;
+
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "e_I, eq. (12)-(14)");
+        v.param("half_life_s", half_life_s, {0.0, 1e6}, "s", "EW integrator half-life");
+        v.param("mean_filter_s", mean_filter_s, {0.0, 10.0}, "s", "");
+        v.param("gain_lat", gain_lat, {-100.0, 100.0}, "", "");
+        v.param("gain_sag", gain_sag, {-100.0, 100.0}, "", "");
+        v.param("freeze_after_s", freeze_after_s, {0.0, 60.0}, "s", "");
+        v.param("decay_after_s", decay_after_s, {0.0, 1e6}, "s", "");
+    }
 };
 
 class IntegralFeedback {

@@ -24,6 +24,17 @@ struct LimitCycleParams {
     /// walking forward) to the expected pitch: a commanded lean is not a disturbance, and the
     /// integral feedback would otherwise wind up against it.
     bool include_gait_lean = true;
+
+    template <class V>
+    void describe(V& v) {
+        v.param("roll_offset_rad", roll_offset_rad, {-0.5, 0.5}, "rad", "expected roll: offset");
+        v.param("roll_magnitude_rad", roll_magnitude_rad, {0.0, 0.5}, "rad", "... + magnitude");
+        v.param("roll_phase_rad", roll_phase_rad, {-7.0, 7.0}, "rad", "... sin(mu + phase)");
+        v.param("pitch_offset_rad", pitch_offset_rad, {-0.5, 0.5}, "rad", "expected pitch");
+        v.param("pitch_magnitude_rad", pitch_magnitude_rad, {0.0, 0.5}, "rad", "");
+        v.param("pitch_phase_rad", pitch_phase_rad, {-7.0, 7.0}, "rad", "");
+        v.flag("include_gait_lean", include_gait_lean, "the CPG's commanded lean is expected");
+    }
 };
 
 class ExpectedLimitCycle {

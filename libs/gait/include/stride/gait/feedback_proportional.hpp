@@ -18,6 +18,16 @@ struct ProportionalFeedbackParams {
     double deadband_sag_rad = 0.035;
     double gain_lat = 1.0;
     double gain_sag = 1.0;
+
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "e_P, eq. (11)");
+        v.param("mean_filter_s", mean_filter_s, {0.0, 10.0}, "s", "mean filter window");
+        v.param("deadband_lat_rad", deadband_lat_rad, {0.0, 1.0}, "rad", "smooth deadband");
+        v.param("deadband_sag_rad", deadband_sag_rad, {0.0, 1.0}, "rad", "smooth deadband");
+        v.param("gain_lat", gain_lat, {-100.0, 100.0}, "", "");
+        v.param("gain_sag", gain_sag, {-100.0, 100.0}, "", "");
+    }
 };
 
 class ProportionalFeedback {

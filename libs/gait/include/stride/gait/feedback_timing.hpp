@@ -27,6 +27,19 @@ struct TimingFeedbackParams {
     double gain_slow_down = 10.3;        ///< K_sd, (steps/s) per rad
     double min_frequency_steps_s = 0.0;  ///< eq. (17) lower limit
     double max_frequency_steps_s = 3.2;  ///< f_max
+
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "eq. (15)-(17)");
+        v.param("mean_filter_s", mean_filter_s, {0.0, 10.0}, "s", "");
+        v.param("weight_factor", weight_factor, {1.0, 100.0}, "", "K_tw");
+        v.param("double_support_phase_rad", double_support_phase_rad, {0.0, 3.2}, "rad", "mu_ds");
+        v.param("deadband_rad", deadband_rad, {0.0, 1.0}, "rad", "");
+        v.param("gain_speed_up", gain_speed_up, {0.0, 1000.0}, "steps/s/rad", "K_su");
+        v.param("gain_slow_down", gain_slow_down, {0.0, 1000.0}, "steps/s/rad", "K_sd");
+        v.param("min_frequency_steps_s", min_frequency_steps_s, {0.0, 10.0}, "steps/s", "");
+        v.param("max_frequency_steps_s", max_frequency_steps_s, {0.1, 10.0}, "steps/s", "f_max");
+    }
 };
 
 struct TimingFeedbackOutput {

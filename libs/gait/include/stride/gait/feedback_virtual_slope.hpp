@@ -30,6 +30,15 @@ struct VirtualSlopeParams {
     double gain_ascending_m_per_rad = 0.08;
     double gain_descending_m_per_rad = 0.08;
     bool swing_leg_only = false;  ///< false: both legs follow the slope (paper); see above
+
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "§V-E");
+        v.param("min_angle_rad", min_angle_rad, {0.0, 1.0}, "rad", "");
+        v.param("gain_ascending_m_per_rad", gain_ascending_m_per_rad, {-10.0, 10.0}, "m/rad", "");
+        v.param("gain_descending_m_per_rad", gain_descending_m_per_rad, {-10.0, 10.0}, "m/rad", "");
+        v.flag("swing_leg_only", swing_leg_only, "lift the swinging foot only");
+    }
 };
 
 struct VirtualSlopeOutput {
