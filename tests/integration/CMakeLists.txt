@@ -13,14 +13,16 @@ foreach(_t ${_tests})
   if(_n STREQUAL "test_fuzz")
     set(_labels "integration;sanitize")
   endif()
-  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes stride_lcmtypes_checked PkgConfig::LCM yaml-cpp Eigen3::Eigen
+  stride_add_gtest(NAME integration_${_n} SOURCES ${_t} DEPS stride_lcmtypes stride_lcmtypes_checked stride_logdiff PkgConfig::LCM yaml-cpp Eigen3::Eigen
                    LABELS "${_labels}" TIMEOUT 600)
   set_target_properties(integration_${_n} PROPERTIES CROSSCOMPILING_EMULATOR ${_netns})
   # The group's programs must be built before the test runs.
   add_dependencies(integration_${_n} stride-sim stride-servo-driver stride-state-estimator
                    stride-step-planner stride-walking-control stride-scenario stride-launch stride-fuzz stride-lcm-count
-                   stride-spy stride-teleop stride-push stride-nav)
+                   stride-spy stride-teleop stride-push stride-nav stride-fast stride-logdiff)
   if(TARGET stride_lcmtypes_jar)  # lcm-spy's types (test_live_tools)
     add_dependencies(integration_${_n} stride_lcmtypes_jar)
   endif()
 endforeach()
+# The fast runner's test also checks its exec-line splitting directly.
+target_link_libraries(integration_test_fast_runner PRIVATE stride_fast_runner)

@@ -26,6 +26,7 @@
 #include <numeric>
 
 #include "harness.hpp"
+#include "stride/logdiff/log_compare.hpp"
 
 using namespace stride::testing;
 
@@ -43,6 +44,13 @@ void expectRate(const LogReader& log, const std::string& channel, double rate_hz
     const double r = log.rateHz<Msg>(channel, t0, t1);
     EXPECT_NEAR(r, rate_hz, 0.02 * rate_hz)
         << channel << " at " << r << " Hz, configured " << rate_hz;
+}
+
+// A channel's encoded messages, in log order.
+std::vector<stride::logdiff::Payload> payloads(const LogReader& log, const std::string& channel) {
+    std::vector<stride::logdiff::Payload> out;
+    for (const auto& e : log.events(channel)) out.push_back(e.data);
+    return out;
 }
 
 std::map<std::string, std::vector<stride::proc_status_t>> statusByProcess(const LogReader& log) {
@@ -174,57 +182,24 @@ TEST(Group, TwoLockstepRunsAreIdentical) {
     LogReader la(a.logPath()), lb(b.logPath());
     expectWalkedAndPushed(la, "run a");
     expectWalkedAndPushed(lb, "run b");
-    // Messages are matched by their time stamp (utime, the first field: bytes 8..15 after the
-    // type fingerprint), not by position: lcm-logger 1.3.1 can still lose a datagram now and then
-    // (LoggerConfig::realtime_priority), and one lost message must not shift every later
-    // comparison. Every message present in both logs must be byte-identical; at most 1 % may be
-    // missing from one. After the scenario ends the group shuts down on the wall clock, so only the
-    // time span both runs cover is compared; it must hold 99 % of the messages the channel's rate
-    // gives over it (config/processes.yaml).
-    auto utimeOf = [](const LogEvent& e) {
-        int64_t t = 0;
-        for (int k = 8; k < 16 && k < static_cast<int>(e.data.size()); ++k)
-            t = (t << 8) | static_cast<uint8_t>(e.data[static_cast<std::size_t>(k)]);
-        return t;
-    };
+    // Every message present in both logs must be byte-identical (matched by utime per channel,
+    // over the span both runs cover: stride::logdiff::compareChannel); at most 1 % may be missing
+    // from one (lcm-logger 1.3.1 can still lose a datagram now and then,
+    // LoggerConfig::realtime_priority). The span must hold 99 % of the messages the channel's
+    // rate gives over it (config/processes.yaml).
     const std::pair<const char*, double> channels[] = {
         {"JOINT_CMD", 200},  {"SERVO_CMD", 1000}, {"EST_STATE", 500}, {"STEP_PLAN", 200},
         {"GAIT_STATE", 200}, {"SIM_TRUTH", 1000}, {"IMU", 1000}};
     for (const auto& [ch, rate_hz] : channels) {
-        const auto& ea = la.events(ch);
-        const auto& eb = lb.events(ch);
-        ASSERT_GT(ea.size(), 100u) << ch;
-        ASSERT_GT(eb.size(), 100u) << ch;
-        std::map<int64_t, const LogEvent*> by_time;
-        for (const auto& e : eb) by_time[utimeOf(e)] = &e;
-        const int64_t begin = std::max(utimeOf(ea.front()), utimeOf(eb.front()));
-        const int64_t end = std::min(utimeOf(ea.back()), utimeOf(eb.back()));
-        std::size_t compared = 0, differing = 0, missing = 0;
-        for (const auto& e : ea) {
-            const int64_t t = utimeOf(e);
-            if (t < begin) continue;
-            if (t > end) break;
-            auto it = by_time.find(t);
-            if (it == by_time.end()) {
-                ++missing;
-                continue;
-            }
-            ++compared;
-            differing += e.data != it->second->data;
-        }
-        const std::size_t in_b =
-            static_cast<std::size_t>(std::count_if(eb.begin(), eb.end(), [&](const LogEvent& e) {
-                return utimeOf(e) >= begin && utimeOf(e) <= end;
-            }));
-        const double span_s = (end - begin) * 1e-6;
-        std::printf(
-            "%s: %zu messages compared over %.2f s (%.0f at %.0f Hz), %zu differ, %zu only in "
-            "run b, %zu only in run a\n",
-            ch, compared, span_s, rate_hz * span_s, rate_hz, differing, in_b - compared, missing);
-        EXPECT_GT(span_s, 6.0) << ch << ": the runs do not cover the scenario";
-        EXPECT_GE(static_cast<double>(compared), 0.99 * rate_hz * span_s) << ch;
-        EXPECT_EQ(differing, 0u) << ch << ": payloads differ between two lockstep runs";
-        EXPECT_LE(missing + (in_b - compared), compared / 100) << ch << ": too many messages lost";
+        ASSERT_GT(la.count(ch), 100u) << ch;
+        ASSERT_GT(lb.count(ch), 100u) << ch;
+        const auto c = stride::logdiff::compareChannel(ch, payloads(la, ch), payloads(lb, ch));
+        std::printf("%s (%.0f expected at %.0f Hz)\n", stride::logdiff::describe(c).c_str(),
+                    rate_hz * c.spanS(), rate_hz);
+        EXPECT_GT(c.spanS(), 6.0) << ch << ": the runs do not cover the scenario";
+        EXPECT_GE(static_cast<double>(c.compared), 0.99 * rate_hz * c.spanS()) << ch;
+        EXPECT_EQ(c.differing, 0u) << ch << ": payloads differ between two lockstep runs";
+        EXPECT_LE(c.only_a + c.only_b, c.compared / 100) << ch << ": too many messages lost";
     }
 }
 

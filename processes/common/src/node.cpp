@@ -45,6 +45,13 @@ int64_t realUs() {
     return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
 }
 
+void checkRate(const NodeOptions& o) {
+    if (!(o.rate_hz > 0.0) || o.rate_hz > 20000.0) {
+        throw std::runtime_error(o.name + ": rate_hz " + std::to_string(o.rate_hz) +
+                                 " is out of range (0, 20000]");
+    }
+}
+
 }  // namespace
 
 bool allFinite(const double* v, std::size_t n) {
@@ -60,22 +67,38 @@ Node::Node(NodeOptions options)
       stats_(period_us_),
       clock_gap_us_(std::max<int64_t>(period_us_, kReplayClockGapUs)),
       clock_filter_(common::SimClockFilterParams{5, clock_gap_us_}) {
-    if (!(opts_.rate_hz > 0.0) || opts_.rate_hz > 20000.0) {
-        throw std::runtime_error(opts_.name + ": rate_hz " + std::to_string(opts_.rate_hz) +
-                                 " is out of range (0, 20000]");
-    }
-    lcm_ = std::make_unique<lcm::LCM>(opts_.lcm_url);
+    checkRate(opts_);
+    own_lcm_ = std::make_unique<lcm::LCM>(opts_.lcm_url);
+    lcm_ = own_lcm_.get();
     if (!lcm_->good()) {
         throw std::runtime_error(
             opts_.name + ": cannot open LCM (url '" + opts_.lcm_url +
             "'). LCM needs a multicast route: run inside `tools/netns/stride-netns` or add "
             "`ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo`.");
     }
+    init();
+}
+
+Node::Node(NodeOptions options, lcm::LCM& shared)
+    : opts_(std::move(options)),
+      period_us_(static_cast<int64_t>(std::llround(1e6 / opts_.rate_hz))),
+      stats_(period_us_),
+      clock_gap_us_(std::max<int64_t>(period_us_, kReplayClockGapUs)),
+      clock_filter_(common::SimClockFilterParams{5, clock_gap_us_}) {
+    checkRate(opts_);
+    lcm_ = &shared;
+    if (!lcm_->good()) throw std::runtime_error(opts_.name + ": the shared LCM is not open");
+    init();
+}
+
+void Node::init() {
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     if (opts_.clock == ClockMode::Sim) {
         subscribe<stride::sim_clock_t>("SIM_CLOCK", [this](const stride::sim_clock_t& m) {
             onSimClock({m.utime, m.step, m.step_us, m.session});
+            // Hosted: the tick belongs to the handling of its clock message (see node.hpp).
+            if (hosted_tick_) serviceSimClock(hosted_tick_);
         });
     }
     if (opts_.realtime) {
@@ -92,7 +115,30 @@ Node::Node(NodeOptions options)
     }
 }
 
-Node::~Node() = default;
+Node::~Node() {
+    // A shared LCM outlives this Node: nothing of it may call back into it.
+    if (own_lcm_ == nullptr) {
+        for (auto* sub : lcm_subs_) lcm_->unsubscribe(sub);
+    }
+}
+
+void Node::host(std::function<void(int64_t)> tick) {
+    if (own_lcm_ != nullptr || opts_.clock != ClockMode::Sim)
+        throw std::logic_error(opts_.name + ": host() needs a shared LCM and the sim clock");
+    hosted_tick_ = [this, tick = std::move(tick)](int64_t now_us) {
+        if (!failure_.empty()) return;
+        try {
+            tick(now_us);
+        } catch (const std::exception& e) {
+            failure_ = e.what();
+            stop_requested_ = true;
+        } catch (...) {
+            failure_ = "unknown exception";
+            stop_requested_ = true;
+        }
+    };
+    sendSync(-1);  // hello: the clock master waits for it
+}
 
 int64_t Node::nowUs() const {
     if (opts_.clock == ClockMode::Sim) return sim_clock_us_ < 0 ? 0 : sim_clock_us_;
@@ -282,22 +328,26 @@ void Node::runSim(const std::function<void(int64_t)>& tick) {
         }
         // One message at a time: a tick must run before anything published after its clock.
         lcm_->handleTimeout(50);
-        if (sim_clock_pending_) {
-            sim_clock_pending_ = false;
-            const int64_t now = sim_clock_us_;
-            if (next_due_us_ < 0 || now >= next_due_us_) {
-                const int64_t deadline = next_due_us_ < 0 ? now : next_due_us_;
-                if (next_due_us_ >= 0 && now - next_due_us_ >= period_us_) stats_.recordOverrun();
-                doTick(tick, now, deadline);
-                last_sim_tick_us_ = now;
-                next_due_us_ = common::nextGridTime(now, period_us_);
-                sendSync(now);
-            }
+        serviceSimClock(tick);
+    }
+}
+
+void Node::serviceSimClock(const std::function<void(int64_t)>& tick) {
+    if (sim_clock_pending_) {
+        sim_clock_pending_ = false;
+        const int64_t now = sim_clock_us_;
+        if (next_due_us_ < 0 || now >= next_due_us_) {
+            const int64_t deadline = next_due_us_ < 0 ? now : next_due_us_;
+            if (next_due_us_ >= 0 && now - next_due_us_ >= period_us_) stats_.recordOverrun();
+            doTick(tick, now, deadline);
+            last_sim_tick_us_ = now;
+            next_due_us_ = common::nextGridTime(now, period_us_);
+            sendSync(now);
         }
-        if (sim_clock_repeat_) {
-            sim_clock_repeat_ = false;
-            sendSync(sim_clock_us_);
-        }
+    }
+    if (sim_clock_repeat_) {
+        sim_clock_repeat_ = false;
+        sendSync(sim_clock_us_);
     }
 }
 

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <regex>
@@ -542,6 +543,20 @@ void emitMap(YAML::Emitter& e, const std::map<std::string, std::string>& m) {
     e << YAML::EndMap;
 }
 }  // namespace
+
+std::map<std::string, std::string> builtinVars(const std::string& group_file,
+                                               const std::string& run_dir,
+                                               const std::string& bin_dir,
+                                               const std::string& source_root) {
+    namespace fs = std::filesystem;
+    std::string root = source_root;
+    if (const char* r = std::getenv("STRIDE_ROOT"); r != nullptr && *r != '\0') root = r;
+    return {{"BIN", bin_dir},
+            {"ROOT", root},
+            {"CONFIG_DIR", (fs::path(root) / "config").string()},
+            {"GROUP_DIR", fs::absolute(group_file).parent_path().string()},
+            {"RUNDIR", run_dir}};
+}
 
 std::string dumpGroupConfig(const GroupConfig& cfg) {
     YAML::Emitter e;

@@ -107,20 +107,10 @@ std::string checkProgram(const ProcessConfig& p) {
     return "program '" + w + "' not found in PATH (exec: " + p.exec + ")";
 }
 
-std::map<std::string, std::string> builtinVars(const fs::path& group_file,
-                                               const fs::path& run_dir) {
-    std::string root = STRIDE_LAUNCH_SOURCE_DIR;
-    if (const char* r = std::getenv("STRIDE_ROOT"); r != nullptr && *r != '\0') root = r;
-    return {{"BIN", selfDir()},
-            {"ROOT", root},
-            {"CONFIG_DIR", (fs::path(root) / "config").string()},
-            {"GROUP_DIR", fs::absolute(group_file).parent_path().string()},
-            {"RUNDIR", run_dir.string()}};
-}
-
 GroupConfig loadChecked(const std::string& file, const fs::path& run_dir,
                         const std::vector<std::string>& sets) {
-    GroupConfig cfg = loadGroupConfig(file, builtinVars(file, run_dir), sets);
+    GroupConfig cfg = loadGroupConfig(
+        file, builtinVars(file, run_dir.string(), selfDir(), STRIDE_LAUNCH_SOURCE_DIR), sets);
     for (const auto& p : cfg.processes) {
         const std::string problem = checkProgram(p);
         if (!problem.empty())

@@ -22,6 +22,14 @@
 //   SIM_CLOCK/inconsistent, /not_next, /foreign, /resync   lockstep clock integrity
 //                         (stride::common::SimClockFilter)
 // A rejected message never reaches the handler.
+//
+// Hosted mode (the fast lockstep runner, processes/fast_runner): several Nodes share one
+// lcm::LCM over LCM's in-process provider (memq://) in one thread. The host (the simulator's
+// ClockMaster) handles the shared queue one message at a time; a hosted lockstep Node ticks
+// inside the handling of its SIM_CLOCK message and answers SIM_SYNC at once, which is the
+// multi-process ordering rule (a tick sees exactly the messages published before its clock), so
+// the payloads are byte-identical to a multi-process lockstep run. Validators, counters and
+// PROC_STATUS are the same code.
 
 #include <lcm/lcm-cpp.hpp>
 #include <stride/sim_clock_t.hpp>
@@ -59,6 +67,8 @@ using Validator = std::function<std::string(const Msg&)>;
 class Node {
   public:
     explicit Node(NodeOptions options);
+    // Hosted: on `shared` (owned by the host, outliving the Node) instead of an own LCM.
+    Node(NodeOptions options, lcm::LCM& shared);
     ~Node();
     Node(const Node&) = delete;
     Node& operator=(const Node&) = delete;
@@ -76,6 +86,13 @@ class Node {
     // loop's time: CLOCK_REALTIME µs (wall) or simulated µs (sim).
     void run(const std::function<void(int64_t now_us)>& tick);
     void stop() { stop_requested_ = true; }
+    // Hosted lockstep (clock sim, shared LCM): from now on `tick` runs whenever a handled
+    // SIM_CLOCK reaches the next multiple of the period, followed by the SIM_SYNC answer; says
+    // hello (SIM_SYNC) now. An exception from `tick` stops this Node (stopRequested(), failure()).
+    void host(std::function<void(int64_t now_us)> tick);
+    bool hosted() const { return own_lcm_ == nullptr; }
+    // Why a hosted tick failed ("" while none did).
+    const std::string& failure() const { return failure_; }
 
     int64_t nowUs() const;
     int64_t periodUs() const { return period_us_; }
@@ -109,6 +126,10 @@ class Node {
 
     void runWall(const std::function<void(int64_t)>& tick);
     void runSim(const std::function<void(int64_t)>& tick);
+    // Lockstep: acts on a clock handled since the last call (tick if due, then SIM_SYNC) and on
+    // a re-sent one (SIM_SYNC again).
+    void serviceSimClock(const std::function<void(int64_t)>& tick);
+    void init();
     void doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us);
     void publishStatus(int64_t now_us);
     void onSimClock(const common::SimClockFilter::Input& clock);
@@ -122,8 +143,12 @@ class Node {
 
     NodeOptions opts_;
     int64_t period_us_;
-    std::unique_ptr<lcm::LCM> lcm_;
+    std::unique_ptr<lcm::LCM> own_lcm_;  // null when hosted on a shared LCM
+    lcm::LCM* lcm_ = nullptr;
     std::vector<std::unique_ptr<SubscriptionBase>> subs_;
+    std::vector<lcm::Subscription*> lcm_subs_;  // to unsubscribe from a shared LCM
+    std::function<void(int64_t)> hosted_tick_;
+    std::string failure_;
     common::Counters counters_;
     common::LoopStats stats_;
     std::string state_ = "ok";
@@ -201,6 +226,7 @@ void Node::subscribe(const std::string& channel, std::function<void(const Msg&)>
     s->sub = lcm_->subscribe(channel, &Subscription<Msg>::onMessage, s.get());
     // Latest-state loops: keep every queued message so none is lost between ticks.
     s->sub->setQueueCapacity(0);
+    lcm_subs_.push_back(s->sub);
     subs_.push_back(std::move(s));
 }
 

@@ -98,6 +98,13 @@ GroupConfig parseGroupConfig(const std::string& yaml_text, const std::string& or
                              const std::map<std::string, std::string>& builtin_vars,
                              const std::vector<std::string>& sets);
 
+// The built-in variables of a group file: BIN (bin_dir), ROOT (source_root, or $STRIDE_ROOT when
+// set), CONFIG_DIR (ROOT/config), GROUP_DIR (the group file's folder), RUNDIR (run_dir).
+std::map<std::string, std::string> builtinVars(const std::string& group_file,
+                                               const std::string& run_dir,
+                                               const std::string& bin_dir,
+                                               const std::string& source_root);
+
 // The resolved configuration as YAML (every default written out; loadable again).
 std::string dumpGroupConfig(const GroupConfig& cfg);
 
