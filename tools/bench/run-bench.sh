@@ -16,18 +16,21 @@ prog="run-bench"
 usage() {
     cat >&2 <<'USAGE'
 usage: run-bench.sh [--kernels-only | --system-only] [--repetitions N] [--filter REGEX]
-                    [--rt-duration S] [--out DIR]
+                    [--rt-duration S] [--out DIR] [--mpudpm] [--no-realtime]
   --repetitions N   Google Benchmark repetitions (default 5; aggregates only are printed)
   --filter REGEX    --benchmark_filter for the kernels
   --rt-duration S   length of the real-time run (default 15 s)
   --out DIR         folder for the system runs (default runs/bench-<YYYYmmdd-HHMMSS>)
+  --mpudpm          also the multi-process lockstep on LCM's multi-port provider (mpudpm://)
+  --no-realtime     skip the real-time (wall clock) run
 Tools are taken from $STRIDE_BUILD_DIR/bin (default <root>/build/bin); $STRIDE_BIN is searched
 first for stride-bench-report.
 USAGE
     exit "${1:-2}"  # --help: 0; a usage error: 2
 }
 
-kernels=1 system=1 reps=5 filter="" rt_s=15 out=""
+kernels=1 system=1 reps=5 filter="" rt_s=15 out="" mpudpm=0 realtime=1
+MPUDPM_URL="mpudpm://239.255.76.67:7667?ttl=0"
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --kernels-only) system=0; shift ;;
@@ -36,6 +39,8 @@ while [[ $# -gt 0 ]]; do
         --filter) [[ $# -ge 2 ]] || usage; filter="$2"; shift 2 ;;
         --rt-duration) [[ $# -ge 2 && "$2" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage; rt_s="$2"; shift 2 ;;
         --out) [[ $# -ge 2 ]] || usage; out="$2"; shift 2 ;;
+        --mpudpm) mpudpm=1; shift ;;
+        --no-realtime) realtime=0; shift ;;
         -h|--help) usage 0 ;;
         *) echo "$prog: unknown argument '$1'" >&2; usage ;;
     esac
@@ -93,12 +98,14 @@ if [[ $system -eq 1 ]]; then
     mkdir -p "$out"
     out="$(cd "$out" && pwd)"
 
-    # run_group NAME GROUP SCENARIO: runs the group into $out/NAME, sets $wall_s; 1 on failure.
+    # run_group NAME GROUP SCENARIO [launcher args]: runs the group into $out/NAME, sets $wall_s;
+    # 1 on failure.
     run_group() {
         local name="$1" group="$2" scenario="$3" t_start t_end rc
+        shift 3
         echo "running $group ($scenario) -> $out/$name ..."
         t_start=$(date +%s.%N)
-        "$LAUNCH" run "$group" --out "$out/$name" --set "SCENARIO=$scenario" >"$out/$name.launch.log" 2>&1
+        "$LAUNCH" run "$group" --out "$out/$name" --set "SCENARIO=$scenario" "$@" >"$out/$name.launch.log" 2>&1
         rc=$?
         t_end=$(date +%s.%N)
         wall_s=$(awk -v a="$t_start" -v b="$t_end" 'BEGIN { printf "%.3f", b - a }')
@@ -133,16 +140,73 @@ if [[ $system -eq 1 ]]; then
     echo " compiles — lowers the real-time factor and raises jitter and latency)"
     echo
 
-    if run_group lockstep "$ROOT/config/groups/sim.yaml" "$ROOT/config/scenarios/stand.yaml"; then
-        "$REPORT" "$out/lockstep/log.lcmlog" --wall-s "$wall_s" \
-            --title "lockstep: config/groups/sim.yaml, stand.yaml (10 s standing)" |
-            tee "$out/lockstep.report.txt"
-    else
-        status=1
-        [[ -s "$out/lockstep/log.lcmlog" ]] && "$REPORT" "$out/lockstep/log.lcmlog" --wall-s "$wall_s" \
-            --title "lockstep run WITH CRASHES (not valid)" >"$out/lockstep.report.txt"
+    # Lockstep: the multi-process group (stride-launch, one OS process each, LCM over UDP) and the
+    # fast runner (stride-fast: the same classes in one OS process over memq://), standing
+    # (stand.yaml, 10 s) and walking the demo course closed loop (demo.yaml, 40 s).
+    FAST="$BIN/stride-fast"
+    stand="$ROOT/config/scenarios/stand.yaml" demo="$ROOT/config/scenarios/demo.yaml"
+    closed="$ROOT/config/overlays/closed-loop.yaml"
+    # lockstep_run NAME stride-launch|stride-fast SCENARIO OVERLAY [--set ...]: runs and reports.
+    lockstep_run() {
+        local name="$1" runner="$2" scen="$3" overlay="$4"
+        shift 4
+        if [[ $runner == stride-fast ]]; then
+            echo "running stride-fast config/groups/sim.yaml ($(basename "$scen")) -> $out/$name ..."
+            local t_start t_end rc
+            t_start=$(date +%s.%N)
+            "$FAST" "$ROOT/config/groups/sim.yaml" --out "$out/$name" --set "SCENARIO=$scen" \
+                --set "CONFIG_OVERLAY=$overlay" "$@" >"$out/$name.launch.log" 2>&1
+            rc=$?
+            t_end=$(date +%s.%N)
+            wall_s=$(awk -v a="$t_start" -v b="$t_end" 'BEGIN { printf "%.3f", b - a }')
+            if [[ $rc -ne 0 || ! -s "$out/$name/log.lcmlog" ]]; then
+                echo "$prog: the $name run failed (exit $rc); see $out/$name.launch.log" >&2
+                tail -n 5 "$out/$name.launch.log" >&2
+                status=1
+                return 1
+            fi
+        elif ! run_group "$name" "$ROOT/config/groups/sim.yaml" "$scen" --set "CONFIG_OVERLAY=$overlay" "$@"; then
+            status=1
+            return 1
+        fi
+        "$REPORT" "$out/$name/log.lcmlog" --wall-s "$wall_s" \
+            --title "lockstep, $runner: config/groups/sim.yaml, $(basename "$scen")${overlay:+ + $(basename "$overlay")} $*" |
+            tee "$out/$name.report.txt"
+        echo
+    }
+    lockstep_run lockstep-stand stride-launch "$stand" ""
+    lockstep_run fast-stand stride-fast "$stand" ""
+    lockstep_run lockstep-demo stride-launch "$demo" "$closed"
+    lockstep_run fast-demo stride-fast "$demo" "$closed"
+    if [[ $mpudpm -eq 1 ]]; then
+        lockstep_run mpudpm-stand stride-launch "$stand" "" --set "env.LCM_DEFAULT_URL=$MPUDPM_URL"
+        lockstep_run mpudpm-demo stride-launch "$demo" "$closed" --set "env.LCM_DEFAULT_URL=$MPUDPM_URL"
     fi
+    # The summary: one figure per line, from the reports above.
+    figure() {  # figure REPORT PATTERN FIELD
+        [[ -s "$out/$1.report.txt" ]] || { echo "-"; return; }
+        awk -v p="$2" -v f="$3" 'index($0, p) { print $f; exit }' "$out/$1.report.txt"
+    }
+    servo() {  # servo REPORT: "mean/p99 us"
+        [[ -s "$out/$1.report.txt" ]] || { echo "-"; return; }
+        awk '$1 == "servo_driver" { printf "%s / %s us (%.1f %%)", $5, $6, 100 * $6 / 1000; exit }' "$out/$1.report.txt"
+    }
+    echo "=================== lockstep summary ==================="
+    printf '%-44s %14s %14s\n' "real-time factor (SIM_CLOCK span of the log)" "stand 10 s" "demo walk 40 s"
+    printf '%-44s %14s %14s\n' "  multi-process (stride-launch, udpm)" "$(figure lockstep-stand 'RTF, SIM_CLOCK span' 5)" "$(figure lockstep-demo 'RTF, SIM_CLOCK span' 5)"
+    if [[ $mpudpm -eq 1 ]]; then
+        printf '%-44s %14s %14s\n' "  multi-process (stride-launch, mpudpm)" "$(figure mpudpm-stand 'RTF, SIM_CLOCK span' 5)" "$(figure mpudpm-demo 'RTF, SIM_CLOCK span' 5)"
+    fi
+    printf '%-44s %14s %14s\n' "  fast runner (stride-fast, memq)" "$(figure fast-stand 'RTF, SIM_CLOCK span' 5)" "$(figure fast-demo 'RTF, SIM_CLOCK span' 5)"
+    printf '%-44s %14s %14s\n' "  compute-only bound, multi-process compute" "$(figure lockstep-stand 'compute-only bound' 3)" "$(figure lockstep-demo 'compute-only bound' 3)"
+    printf '%-44s %14s %14s\n' "  compute-only bound, fast-runner compute" "$(figure fast-stand 'compute-only bound' 3)" "$(figure fast-demo 'compute-only bound' 3)"
+    printf '%-44s %14s %14s\n' "servo driver compute mean / p99 per tick" "" ""
+    printf '%-44s %s | %s\n' "  multi-process (stand | demo)" "$(servo lockstep-stand)" "$(servo lockstep-demo)"
+    printf '%-44s %s | %s\n' "  fast runner (stand | demo)" "$(servo fast-stand)" "$(servo fast-demo)"
+    echo "(targets: fast >= 10x walking, within 25 % of its compute-only bound; multi-process >= 1.5x;"
+    echo " servo driver p99 <= 2 % of its 1 ms period)"
     echo
+    [[ $realtime -eq 1 ]] || { echo "runs and reports in $out"; exit $status; }
 
     # The real-time run: stand for rt_s seconds (a generated scenario, same as stand.yaml but longer).
     scen="$out/stand-realtime.yaml"

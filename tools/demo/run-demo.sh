@@ -12,7 +12,9 @@ prog="run-demo"
 
 usage() {
     cat >&2 <<'USAGE'
-usage: run-demo.sh [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST]
+usage: run-demo.sh [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST] [--fast]
+  --fast           the group hosted in one OS process (stride-fast, memq://): the same payloads
+                   as the multi-process lockstep, many times faster; no per-process logs
   --out DIR        run folder (default runs/<YYYYmmdd-HHMMSS>)
   --scenario FILE  scenario (default config/scenarios/demo.yaml, else stand.yaml)
   --duration S     stop the group after S wall seconds even if the scenario has not ended
@@ -25,7 +27,7 @@ USAGE
     exit "${1:-2}"  # --help: 0; a usage error: 2
 }
 
-out="" scenario="" duration=""
+out="" scenario="" duration="" fast=0
 overlay="$ROOT/config/overlays/closed-loop.yaml"
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -33,6 +35,7 @@ while [[ $# -gt 0 ]]; do
         --scenario) [[ $# -ge 2 ]] || usage; scenario="$2"; shift 2 ;;
         --duration) [[ $# -ge 2 && "$2" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage; duration="$2"; shift 2 ;;
         --overlay) [[ $# -ge 2 ]] || usage; overlay="$2"; shift 2 ;;
+        --fast) fast=1; shift ;;
         -h|--help) usage 0 ;;
         *) echo "$prog: unknown argument '$1'" >&2; usage ;;
     esac
@@ -93,6 +96,11 @@ for f in "${overlay_files[@]}"; do
 done
 echo "$prog: group config/groups/sim.yaml, scenario ${scenario#"$ROOT"/}, config overlay '${overlay//"$ROOT"\//}', run folder $out"
 args=(run "$ROOT/config/groups/sim.yaml" --out "$out" --set "SCENARIO=$scenario" --set "CONFIG_OVERLAY=$overlay")
+if ((fast)); then
+    LAUNCH="$BIN/stride-fast"
+    [[ -x "$LAUNCH" ]] || { echo "$prog: $LAUNCH is missing: build first (tools/stride build)" >&2; exit 1; }
+    args=("${args[@]:1}")  # stride-fast GROUP ... (no "run")
+fi
 [[ -n "$duration" ]] && args+=(--duration "$duration")
 t_start=$(date +%s.%N)
 # Live: crashes (the first two of each process), failures and the end of the run.

@@ -215,6 +215,18 @@ int main(int argc, char** argv) {
     std::printf(
         "  (frac = compute p99 / period; jitter = |start - deadline|; in lockstep the "
         "jitter is on the simulated clock)\n");
+    // Compute-only bound: what lockstep would reach if moving messages and waiting cost nothing,
+    // 1 / (the processes' compute per simulated second) = 1 / sum(compute_mean * rate).
+    double compute_s_per_s = 0.0;
+    for (const auto& [name, p] : procs) {
+        const double mean_us = quantile(p.cmean, 0.5);
+        if (std::isfinite(mean_us)) compute_s_per_s += mean_us * 1e-6 * p.rate_target_hz;
+    }
+    if (lockstep && compute_s_per_s > 0.0)
+        std::printf(
+            "  compute-only bound                  %.3f x real time (sum of compute_mean x rate = "
+            "%.1f ms per simulated s)\n",
+            1.0 / compute_s_per_s, 1e3 * compute_s_per_s);
 
     std::printf(
         "\nLatency, utime - source_utime (source = the IMU sample the chain started "
