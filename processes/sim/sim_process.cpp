@@ -133,16 +133,30 @@ class Sim : public node::Process, public node::ClockMaster {
 
     ClockMaster* clockMaster() override { return this; }
 
-    // Lockstep: the simulator owns time (see node::ClockMaster).
+    // Lockstep: the simulator owns time (see node::ClockMaster). The order of operations is
+    // publish(k), answers(k), advance, publish(k+1), ...: the world advances past step k only
+    // once every participant answered its clock. Advancing and publishing the next step are one
+    // tick, so PROC_STATUS's compute time of the simulator includes the physics.
     bool step() override {
-        if (timeUp()) return false;
-        const int64_t t_us = world_.stepCount() * step_us_;
+        const bool advance = outputs_published_ && !paused_;
+        const int64_t t_us = (world_.stepCount() + (advance ? 1 : 0)) * step_us_;
+        bool over = false;
         if (!paused_) {
             pace(t_us);
-            node_.runTick([&](int64_t now) { publishOutputs(now); }, t_us, t_us);
+            node_.runTick(
+                [&](int64_t now) {
+                    if (advance) world_.step();
+                    if (timeUp()) {
+                        over = true;
+                        return;
+                    }
+                    publishOutputs(now);
+                    outputs_published_ = true;
+                },
+                t_us, t_us);
         }
+        if (over) return false;
         waitForBarrier(t_us);
-        if (!paused_) world_.step();
         return true;
     }
 
@@ -421,6 +435,7 @@ class Sim : public node::Process, public node::ClockMaster {
     SimSettings settings_;
     common::LockstepBarrier barrier_;
     bool paused_ = false;
+    bool outputs_published_ = false;  // lockstep: the current step's outputs went out
     // The clock's sender identity: step size and a random non-zero id of this run.
     const int64_t step_us_ = static_cast<int64_t>(std::llround(world_.timeStep_s() * 1e6));
     const int64_t session_ = newSession();
