@@ -11,6 +11,8 @@
 #include "scenario.hpp"
 #include "servo_driver.hpp"
 #include "sim_process.hpp"
+#include "step_planner.hpp"
+#include "walking_control.hpp"
 
 namespace stride::fast {
 namespace {
@@ -122,6 +124,15 @@ const std::vector<Hostable>& hostablePrograms() {
         {"stride-servo-driver",
          [](const std::vector<std::string>& argv) {
              return specFromCommandLine("Stride servo driver", argv, processes::servoDriverSpec);
+         }},
+        {"stride-step-planner",
+         [](const std::vector<std::string>& argv) {
+             return specFromCommandLine("Stride step planner", argv, processes::stepPlannerSpec);
+         }},
+        {"stride-walking-control",
+         [](const std::vector<std::string>& argv) {
+             return specFromCommandLine("Stride walking control", argv,
+                                        walking_control::walkingControlSpec);
          }},
         {"stride-scenario",
          [](const std::vector<std::string>& argv) {

@@ -90,14 +90,43 @@ inline GroupRun runGroupWhile(const std::string& name, const std::string& scenar
     return run;
 }
 
+// The same run on the fast lockstep runner (stride-fast: the group hosted in one OS process,
+// byte-identical payloads, no network): the command of launchCommand with stride-fast.
+inline std::string fastCommand(const GroupRun& run, const std::string& scenario,
+                               const std::vector<std::string>& sets, const std::string& group) {
+    std::string cmd = launchCommand(run, scenario, sets, group);
+    const std::string launch = binDir() + "/stride-launch run ";
+    cmd.replace(cmd.find(launch), launch.size(), binDir() + "/stride-fast ");
+    return cmd;
+}
+
+// STRIDE_RUNNER=fast: runGroup (not runGroupWhile, whose live tools need the network) runs on
+// stride-fast, for long by-hand tables and sweeps that do not test the transport, e.g.
+//   STRIDE_RUNNER=fast STRIDE_S8_TABLE=1 build/bin/integration_test_push_recovery
+inline bool fastRunnerRequested() {
+    const char* r = std::getenv("STRIDE_RUNNER");
+    return r != nullptr && std::string(r) == "fast";
+}
+
 // Runs config/groups/<group>.yaml with the given scenario (a file under config/scenarios or a
 // path) into <build>/test-runs/<name>, in the foreground, until the scenario ends.
 inline GroupRun runGroup(const std::string& name, const std::string& scenario,
                          const std::vector<std::string>& sets = {},
                          const std::string& group = "sim") {
     GroupRun run = prepareRun(name);
+    const std::string cmd = fastRunnerRequested() ? fastCommand(run, scenario, sets, group)
+                                                  : launchCommand(run, scenario, sets, group);
+    run.exit_code = shell(cmd + " > " + run.launcherLog() + " 2>&1");
+    return run;
+}
+
+// Always on stride-fast (tests of the fast runner itself).
+inline GroupRun runFast(const std::string& name, const std::string& scenario,
+                        const std::vector<std::string>& sets = {},
+                        const std::string& group = "sim") {
+    GroupRun run = prepareRun(name);
     run.exit_code =
-        shell(launchCommand(run, scenario, sets, group) + " > " + run.launcherLog() + " 2>&1");
+        shell(fastCommand(run, scenario, sets, group) + " > " + run.launcherLog() + " 2>&1");
     return run;
 }
 

@@ -18,18 +18,6 @@ using namespace stride::testing;
 
 namespace {
 
-// config/groups/<group>.yaml on stride-fast into <build>/test-runs/<name>.
-GroupRun runFast(const std::string& name, const std::string& scenario,
-                 const std::vector<std::string>& sets = {}, const std::string& group = "sim") {
-    GroupRun run = prepareRun(name);
-    std::string cmd = launchCommand(run, scenario, sets, group);
-    // The same group file, variables and run folder as stride-launch run.
-    const std::string launch = binDir() + "/stride-launch run ";
-    cmd.replace(cmd.find(launch), launch.size(), binDir() + "/stride-fast ");
-    run.exit_code = shell(cmd + " > " + run.launcherLog() + " 2>&1");
-    return run;
-}
-
 // Walks forward closed loop on the step plan, pushed sideways while walking, then stops.
 std::string walkScenario(const std::string& name) {
     const std::string scen = runDir() + "/" + name + ".scenario.yaml";
@@ -74,7 +62,10 @@ TEST(FastRunner, GivesTheMultiProcessLockstepsPayloadsByteForByte) {
     const std::string cfg =
         writeConfig("fast-vs-multi", {{"walking_control.feedback.enabled", "true"},
                                       {"walking_control.step_plan.enabled", "true"}});
-    auto multi = runGroup("fast-vs-multi-launch", scen, {"CONFIG=" + cfg});
+    // The multi-process lockstep whatever STRIDE_RUNNER says.
+    GroupRun multi = prepareRun("fast-vs-multi-launch");
+    multi.exit_code = shell(launchCommand(multi, scen, {"CONFIG=" + cfg}, "sim") + " > " +
+                            multi.launcherLog() + " 2>&1");
     auto fast = runFast("fast-vs-multi-fast", scen, {"CONFIG=" + cfg});
     ASSERT_EQ(multi.exit_code, 0) << readFile(multi.launcherLog());
     ASSERT_EQ(fast.exit_code, 0) << readFile(fast.launcherLog());

@@ -98,14 +98,15 @@ if [[ $system -eq 1 ]]; then
     mkdir -p "$out"
     out="$(cd "$out" && pwd)"
 
-    # run_group NAME GROUP SCENARIO [launcher args]: runs the group into $out/NAME, sets $wall_s;
-    # 1 on failure.
+    # run_group NAME GROUP SCENARIO [launcher args]: runs the group into $out/NAME with
+    # "${RUNNER[@]}" (stride-launch run, or stride-fast), sets $wall_s; 1 on failure.
+    RUNNER=("$LAUNCH" run)
     run_group() {
         local name="$1" group="$2" scenario="$3" t_start t_end rc
         shift 3
-        echo "running $group ($scenario) -> $out/$name ..."
+        echo "running $(basename "${RUNNER[0]}") $group ($scenario) -> $out/$name ..."
         t_start=$(date +%s.%N)
-        "$LAUNCH" run "$group" --out "$out/$name" --set "SCENARIO=$scenario" "$@" >"$out/$name.launch.log" 2>&1
+        "${RUNNER[@]}" "$group" --out "$out/$name" --set "SCENARIO=$scenario" "$@" >"$out/$name.launch.log" 2>&1
         rc=$?
         t_end=$(date +%s.%N)
         wall_s=$(awk -v a="$t_start" -v b="$t_end" 'BEGIN { printf "%.3f", b - a }')
@@ -150,25 +151,11 @@ if [[ $system -eq 1 ]]; then
     lockstep_run() {
         local name="$1" runner="$2" scen="$3" overlay="$4"
         shift 4
-        if [[ $runner == stride-fast ]]; then
-            echo "running stride-fast config/groups/sim.yaml ($(basename "$scen")) -> $out/$name ..."
-            local t_start t_end rc
-            t_start=$(date +%s.%N)
-            "$FAST" "$ROOT/config/groups/sim.yaml" --out "$out/$name" --set "SCENARIO=$scen" \
-                --set "CONFIG_OVERLAY=$overlay" "$@" >"$out/$name.launch.log" 2>&1
-            rc=$?
-            t_end=$(date +%s.%N)
-            wall_s=$(awk -v a="$t_start" -v b="$t_end" 'BEGIN { printf "%.3f", b - a }')
-            if [[ $rc -ne 0 || ! -s "$out/$name/log.lcmlog" ]]; then
-                echo "$prog: the $name run failed (exit $rc); see $out/$name.launch.log" >&2
-                tail -n 5 "$out/$name.launch.log" >&2
-                status=1
-                return 1
-            fi
-        elif ! run_group "$name" "$ROOT/config/groups/sim.yaml" "$scen" --set "CONFIG_OVERLAY=$overlay" "$@"; then
-            status=1
-            return 1
-        fi
+        local rc=0
+        [[ $runner == stride-fast ]] && RUNNER=("$FAST")
+        run_group "$name" "$ROOT/config/groups/sim.yaml" "$scen" --set "CONFIG_OVERLAY=$overlay" "$@" || rc=1
+        RUNNER=("$LAUNCH" run)
+        ((rc == 0)) || { status=1; return 1; }
         "$REPORT" "$out/$name/log.lcmlog" --wall-s "$wall_s" \
             --title "lockstep, $runner: config/groups/sim.yaml, $(basename "$scen")${overlay:+ + $(basename "$overlay")} $*" |
             tee "$out/$name.report.txt"

@@ -45,13 +45,6 @@ int64_t realUs() {
     return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
 }
 
-void checkRate(const NodeOptions& o) {
-    if (!(o.rate_hz > 0.0) || o.rate_hz > 20000.0) {
-        throw std::runtime_error(o.name + ": rate_hz " + std::to_string(o.rate_hz) +
-                                 " is out of range (0, 20000]");
-    }
-}
-
 }  // namespace
 
 bool allFinite(const double* v, std::size_t n) {
@@ -61,33 +54,33 @@ bool allFinite(const double* v, std::size_t n) {
     return true;
 }
 
-Node::Node(NodeOptions options)
-    : opts_(std::move(options)),
-      period_us_(static_cast<int64_t>(std::llround(1e6 / opts_.rate_hz))),
-      stats_(period_us_),
-      clock_gap_us_(std::max<int64_t>(period_us_, kReplayClockGapUs)),
-      clock_filter_(common::SimClockFilterParams{5, clock_gap_us_}) {
-    checkRate(opts_);
-    own_lcm_ = std::make_unique<lcm::LCM>(opts_.lcm_url);
-    lcm_ = own_lcm_.get();
-    if (!lcm_->good()) {
-        throw std::runtime_error(
-            opts_.name + ": cannot open LCM (url '" + opts_.lcm_url +
-            "'). LCM needs a multicast route: run inside `tools/netns/stride-netns` or add "
-            "`ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo`.");
-    }
-    init();
-}
+Node::Node(NodeOptions options) : Node(std::move(options), nullptr) {}
 
-Node::Node(NodeOptions options, lcm::LCM& shared)
+Node::Node(NodeOptions options, lcm::LCM& shared) : Node(std::move(options), &shared) {}
+
+Node::Node(NodeOptions options, lcm::LCM* shared)
     : opts_(std::move(options)),
       period_us_(static_cast<int64_t>(std::llround(1e6 / opts_.rate_hz))),
       stats_(period_us_),
       clock_gap_us_(std::max<int64_t>(period_us_, kReplayClockGapUs)),
       clock_filter_(common::SimClockFilterParams{5, clock_gap_us_}) {
-    checkRate(opts_);
-    lcm_ = &shared;
-    if (!lcm_->good()) throw std::runtime_error(opts_.name + ": the shared LCM is not open");
+    if (!(opts_.rate_hz > 0.0) || opts_.rate_hz > 20000.0) {
+        throw std::runtime_error(opts_.name + ": rate_hz " + std::to_string(opts_.rate_hz) +
+                                 " is out of range (0, 20000]");
+    }
+    if (shared != nullptr) {
+        lcm_ = shared;
+        if (!lcm_->good()) throw std::runtime_error(opts_.name + ": the shared LCM is not open");
+    } else {
+        own_lcm_ = std::make_unique<lcm::LCM>(opts_.lcm_url);
+        lcm_ = own_lcm_.get();
+        if (!lcm_->good()) {
+            throw std::runtime_error(
+                opts_.name + ": cannot open LCM (url '" + opts_.lcm_url +
+                "'). LCM needs a multicast route: run inside `tools/netns/stride-netns` or add "
+                "`ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo`.");
+        }
+    }
     init();
 }
 

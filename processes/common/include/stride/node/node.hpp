@@ -129,6 +129,7 @@ class Node {
     // Lockstep: acts on a clock handled since the last call (tick if due, then SIM_SYNC) and on
     // a re-sent one (SIM_SYNC again).
     void serviceSimClock(const std::function<void(int64_t)>& tick);
+    Node(NodeOptions options, lcm::LCM* shared);  // shared == nullptr: an own LCM
     void init();
     void doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us);
     void publishStatus(int64_t now_us);
