@@ -11,6 +11,7 @@
 #include "scenario.hpp"
 #include "servo_driver.hpp"
 #include "sim_process.hpp"
+#include "state_estimator.hpp"
 #include "step_planner.hpp"
 #include "walking_control.hpp"
 
@@ -124,6 +125,11 @@ const std::vector<Hostable>& hostablePrograms() {
         {"stride-servo-driver",
          [](const std::vector<std::string>& argv) {
              return specFromCommandLine("Stride servo driver", argv, processes::servoDriverSpec);
+         }},
+        {"stride-state-estimator",
+         [](const std::vector<std::string>& argv) {
+             return specFromCommandLine("Stride state estimator", argv,
+                                        processes::stateEstimatorSpec);
          }},
         {"stride-step-planner",
          [](const std::vector<std::string>& argv) {
