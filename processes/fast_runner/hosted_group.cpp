@@ -216,9 +216,6 @@ FastRunResult runHostedGroup(const launcher::GroupConfig& group, const FastRunOp
             master = m;
             master_node = h.node.get();
             master_name = pc->name;
-        } else {
-            node::Process* p = h.process.get();
-            h.node->host([p](int64_t now_us) { p->tick(now_us); });
         }
         say("[" + pc->name + "] hosted (" + spec.options.name + ", " +
             std::to_string(static_cast<int>(spec.options.rate_hz)) + " Hz)");
@@ -226,6 +223,13 @@ FastRunResult runHostedGroup(const launcher::GroupConfig& group, const FastRunOp
     }
     if (master == nullptr)
         throw std::runtime_error("no lockstep clock master (stride-sim) in the group");
+    // Hosting starts with a hello (SIM_SYNC); memq:// drops a message nobody subscribes to, so
+    // only once every process, the simulator's barrier included, has made its subscriptions.
+    for (auto& h : hosted) {
+        if (h.node.get() == master_node) continue;
+        node::Process* p = h.process.get();
+        h.node->host([p](int64_t now_us) { p->tick(now_us); });
+    }
 
     FastRunResult r;
     master->waitForParticipants();

@@ -247,3 +247,93 @@ TEST(GroupClock, StampsInTheGroupsSimulatedTimeWhileItsClockIsHeardElseWallTime)
     lcm.publish("SIM_CLOCK", &c);
     EXPECT_EQ(clock.nowUs(), 6'000);
 }
+
+// Hosted mode (the fast lockstep runner): two Nodes on one shared memq:// LCM. Each ticks inside
+// the handling of its SIM_CLOCK — after what was published before that clock, before what was
+// published after it — and answers SIM_SYNC at once; a Node due later (the 500 Hz one at odd
+// steps) neither ticks nor answers.
+TEST(HostedNode, TicksInsideItsClockAndSeesExactlyWhatWasPublishedBefore) {
+    lcm::LCM lcm("memq://");
+    ASSERT_TRUE(lcm.good());
+    std::vector<std::string> events;
+    auto options = [](const std::string& name, double rate_hz) {
+        node::NodeOptions o;
+        o.name = name;
+        o.rate_hz = rate_hz;
+        o.clock = node::ClockMode::Sim;
+        return o;
+    };
+    std::vector<sim_sync_t> syncs;
+    struct SyncSink {
+        std::vector<sim_sync_t>* out;
+        void on(const lcm::ReceiveBuffer*, const std::string&, const sim_sync_t* m) {
+            out->push_back(*m);
+        }
+    } sink{&syncs};
+    lcm.subscribe("SIM_SYNC", &SyncSink::on, &sink);
+    node::Node fast_node(options("a", 1000), lcm), slow_node(options("b", 500), lcm);
+    for (node::Node* n : {&fast_node, &slow_node}) {
+        const std::string name = n->options().name;
+        n->subscribe<imu_t>("IMU", [&events, name](const imu_t& m) {
+            events.push_back(name + " imu " + std::to_string(m.utime));
+        });
+        n->host([&events, name](int64_t now_us) {
+            events.push_back(name + " tick " + std::to_string(now_us));
+        });
+    }
+    auto drain = [&] {
+        while (lcm.handleTimeout(0) > 0) {
+        }
+    };
+    drain();  // the hellos
+    ASSERT_EQ(syncs.size(), 2u);
+    EXPECT_EQ(syncs[0].next_due_utime, -1);
+    syncs.clear();
+    for (int64_t k = 0; k < 2; ++k) {
+        imu_t imu{};
+        imu.utime = k * 1000;
+        lcm.publish("IMU", &imu);
+        sim_clock_t c{};
+        c.utime = k * 1000;
+        c.step = k;
+        c.step_us = 1000;
+        c.session = 7;
+        c.lockstep = true;
+        lcm.publish("SIM_CLOCK", &c);
+        imu.utime = k * 1000 + 1;  // after the clock: the next tick's input
+        lcm.publish("IMU", &imu);
+        drain();
+    }
+    const std::vector<std::string> expected = {
+        "a imu 0",    "b imu 0",    "a tick 0",    "b tick 0",   "a imu 1",   "b imu 1",
+        "a imu 1000", "b imu 1000", "a tick 1000", "a imu 1001", "b imu 1001"};
+    EXPECT_EQ(events, expected);
+    // Answers: a and b at 0, only a at 1000 (b's next tick is at 2000).
+    ASSERT_EQ(syncs.size(), 3u);
+    EXPECT_EQ(syncs[0].process, "a");
+    EXPECT_EQ(syncs[0].next_due_utime, 1000);
+    EXPECT_EQ(syncs[1].process, "b");
+    EXPECT_EQ(syncs[1].next_due_utime, 2000);
+    EXPECT_EQ(syncs[2].process, "a");
+    EXPECT_EQ(syncs[2].utime, 1000);
+}
+
+// An exception from a hosted tick stops that Node with the reason; nothing unwinds through LCM.
+TEST(HostedNode, AFailingTickStopsItsNodeWithTheReason) {
+    lcm::LCM lcm("memq://");
+    node::NodeOptions o;
+    o.name = "failing";
+    o.rate_hz = 1000;
+    o.clock = node::ClockMode::Sim;
+    node::Node n(o, lcm);
+    n.host([](int64_t) { throw std::runtime_error("boom"); });
+    sim_clock_t c{};
+    c.step_us = 1000;
+    c.session = 3;
+    c.lockstep = true;
+    lcm.publish("SIM_CLOCK", &c);
+    while (lcm.handleTimeout(0) > 0) {
+    }
+    EXPECT_TRUE(n.stopRequested());
+    EXPECT_EQ(n.failure(), "boom");
+}
