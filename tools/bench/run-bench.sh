@@ -180,11 +180,11 @@ if [[ $system -eq 1 ]]; then
     }
     echo "=================== lockstep summary ==================="
     printf '%-44s %14s %14s\n' "real-time factor (SIM_CLOCK span of the log)" "stand 10 s" "demo walk 40 s"
-    printf '%-44s %14s %14s\n' "  multi-process (stride-launch, udpm)" "$(figure lockstep-stand 'RTF, SIM_CLOCK span' 5)" "$(figure lockstep-demo 'RTF, SIM_CLOCK span' 5)"
+    printf '%-44s %14s %14s\n' "  multi-process (stride-launch, udpm)" "$(figure lockstep-stand 'RTF, SIM_CLOCK span' 7)" "$(figure lockstep-demo 'RTF, SIM_CLOCK span' 7)"
     if [[ $mpudpm -eq 1 ]]; then
-        printf '%-44s %14s %14s\n' "  multi-process (stride-launch, mpudpm)" "$(figure mpudpm-stand 'RTF, SIM_CLOCK span' 5)" "$(figure mpudpm-demo 'RTF, SIM_CLOCK span' 5)"
+        printf '%-44s %14s %14s\n' "  multi-process (stride-launch, mpudpm)" "$(figure mpudpm-stand 'RTF, SIM_CLOCK span' 7)" "$(figure mpudpm-demo 'RTF, SIM_CLOCK span' 7)"
     fi
-    printf '%-44s %14s %14s\n' "  fast runner (stride-fast, memq)" "$(figure fast-stand 'RTF, SIM_CLOCK span' 5)" "$(figure fast-demo 'RTF, SIM_CLOCK span' 5)"
+    printf '%-44s %14s %14s\n' "  fast runner (stride-fast, memq)" "$(figure fast-stand 'RTF, SIM_CLOCK span' 7)" "$(figure fast-demo 'RTF, SIM_CLOCK span' 7)"
     printf '%-44s %14s %14s\n' "  compute-only bound, multi-process compute" "$(figure lockstep-stand 'compute-only bound' 3)" "$(figure lockstep-demo 'compute-only bound' 3)"
     printf '%-44s %14s %14s\n' "  compute-only bound, fast-runner compute" "$(figure fast-stand 'compute-only bound' 3)" "$(figure fast-demo 'compute-only bound' 3)"
     printf '%-44s %14s %14s\n' "servo driver compute mean / p99 per tick" "" ""
