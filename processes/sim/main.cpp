@@ -25,6 +25,7 @@
 
 #include "stride/common/lockstep_barrier.hpp"
 #include "stride/node/options.hpp"
+#include "stride/sim/initial_motion.hpp"
 #include "stride/sim/robot_config.hpp"
 #include "stride/sim/world.hpp"
 
@@ -488,6 +489,7 @@ int main(int argc, char** argv) {
             soft.getInRange("stiffness_n_m", wp.contact.soft_stiffness_n_m, 1e2, 1e8);
         wp.contact.soft_damping_n_s_m =
             soft.getInRange("damping_n_s_m", wp.contact.soft_damping_n_s_m, 0.0, 1e6);
+        sim::readInitialMotion(cfg.optionalSection("initial_state"), wp);  // a start in motion
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
 

@@ -20,6 +20,7 @@
 #include <memory>
 
 #include "feedback_config.hpp"
+#include "hzd_control.hpp"
 #include "pd_gravity.hpp"
 #include "stride/gait/cpg.hpp"
 #include "stride/gait/feedback_pipeline.hpp"
@@ -166,9 +167,10 @@ int main(int argc, char** argv) {
         auto opts = node::nodeOptions(name, args, cfg);
         auto robot = node::loadRobotInfo(args.robot_dir);
         const std::string controller = cfg.get<std::string>("controller", "cpg");
-        if (controller != "cpg" && controller != "halt" && controller != "pd_gravity")
+        const bool hzd_law = controller == "zmp" || controller == "classical";  // hzd_control.hpp
+        if (controller != "cpg" && controller != "halt" && controller != "pd_gravity" && !hzd_law)
             throw common::ConfigError("walking_control.controller: unknown controller '" +
-                                      controller + "' (cpg, halt, pd_gravity)");
+                                      controller + "' (cpg, halt, pd_gravity, zmp, classical)");
         const bool use_feedforward = cfg.get<bool>("use_feedforward", true);
         const bool ff_torques = cfg.get<bool>("feedforward_torques", true);
         const double startup_blend_s = cfg.getInRange("startup_blend_s", 1.0, 0.0, 10.0);
@@ -185,8 +187,12 @@ int main(int argc, char** argv) {
         planning::StepPlanFollower step_follower(stepPlanParams(spc, cpg_params, map));
         const auto pd_gravity =
             walking_control::pdGravitySettings(cfg.optionalSection("pd_gravity"));
+        const auto hzd = walking_control::hzdControlSettings(cfg.optionalSection("hzd"));
         cfg.finish();
         node::saveResolvedConfig(args, name, cfg);
+        if (hzd_law)
+            return walking_control::runHzdControl(opts, robot, walking_control::hzdLaw(controller),
+                                                  hzd);
         // Torque-controlled robots (the adult biped): the PD + gravity hold (pd_gravity.hpp).
         if (controller == "pd_gravity")
             return walking_control::runPdGravity(opts, robot, pd_gravity);

@@ -170,6 +170,7 @@ struct World::Impl {
     std::unique_ptr<Scene> scene;
     std::vector<Push> pushes;
     Hold hold;
+    bool initial_hold = false;  // InitialMotion: re-place after each step until a torque command
     std::int64_t steps = 0;
     double dt = 0.001;
 
@@ -639,6 +640,11 @@ struct World::Impl {
         trunk.translation().z() += lift;
         setTrunkPose(trunk, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
         readState();
+        clearAfterPlacing();
+    }
+
+    // The state after place(): no efforts, no contacts, a fresh IMU sample.
+    void clearAfterPlacing() {
         imu_point_vel = imuPointVelocity();
         for (auto& e : efforts) e = ServoEffort{};
         feet_contact = {};
@@ -647,6 +653,48 @@ struct World::Impl {
         imu_reading.seq = seq;
         imu_reading.time_s = static_cast<double>(steps) * dt;
         imu_reading.temperature_c = imu.temperature();
+    }
+
+    // Trunk pose that puts foot `f`'s frame at `foot_world` with the joints at q (trunk at the
+    // origin first: the foot's pose relative to the trunk).
+    Eigen::Isometry3d trunkForFoot(const std::vector<double>& q, int f,
+                                   const Eigen::Isometry3d& foot_world) {
+        btMultiBody& m = mb();
+        for (std::size_t j = 0; j < q.size(); ++j) m.setJointPos(joint_body[j] - 1, q[j]);
+        setTrunkPose(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(),
+                     Eigen::Vector3d::Zero());
+        readState();
+        const auto k = static_cast<std::size_t>(f);
+        const Eigen::Isometry3d trunk_from_foot = bodyUrdfPose(foot_body[k]) * foot_in_body[k];
+        return foot_world * trunk_from_foot.inverse();
+    }
+
+    void placeOnFoot(const std::vector<double>& q, const std::vector<double>& qd, int f,
+                     const Eigen::Vector3d& xy_yaw) {
+        buildScene();
+        Eigen::Isometry3d foot = Eigen::Isometry3d::Identity();
+        foot.linear() = Eigen::AngleAxisd(xy_yaw.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        foot.translation() = Eigen::Vector3d(xy_yaw.x(), xy_yaw.y(),
+                                             groundHeight(xy_yaw.x(), xy_yaw.y()) -
+                                                 params.sole_offset_m.z());
+        // The trunk twist that keeps the foot still: central difference of the trunk pose along
+        // q ± h q̇ with the foot fixed (exact to O(h²) for these smooth kinematics).
+        const double h = 1e-6;
+        std::vector<double> qp = q, qm = q;
+        for (std::size_t j = 0; j < q.size(); ++j) {
+            qp[j] += h * qd[j];
+            qm[j] -= h * qd[j];
+        }
+        const Eigen::Isometry3d tp = trunkForFoot(qp, f, foot), tm = trunkForFoot(qm, f, foot);
+        const Eigen::Vector3d v = (tp.translation() - tm.translation()) / (2.0 * h);
+        const Eigen::AngleAxisd d(tp.linear() * tm.linear().transpose());
+        const Eigen::Vector3d w = d.axis() * d.angle() / (2.0 * h);
+        const Eigen::Isometry3d trunk = trunkForFoot(q, f, foot);
+        btMultiBody& m = mb();
+        for (std::size_t j = 0; j < q.size(); ++j) m.setJointVel(joint_body[j] - 1, qd[j]);
+        setTrunkPose(trunk, v, w);
+        readState();
+        clearAfterPlacing();
     }
 
     Eigen::Isometry3d imuPose() const { return bodyUrdfPose(imu_body) * imu_in_body; }
@@ -785,7 +833,17 @@ World::World(const WorldParams& params) : impl_(std::make_unique<Impl>(params)) 
     impl_->validate();
     std::vector<double> q = params.initial_joint_positions_rad;
     if (q.empty()) q.assign(numJoints(), 0.0);
-    reset(q, params.initial_base_xy_yaw);
+    const InitialMotion& m = params.initial_motion;
+    if (m.enabled) {
+        placeOnFoot(q, m.joint_velocities_rad_s, m.stance_foot, params.initial_base_xy_yaw);
+        impl_->initial_hold = m.hold_until_torque_command;
+    } else {
+        reset(q, params.initial_base_xy_yaw);
+    }
+}
+
+bool World::initialMotionHeld() const {
+    return impl_->initial_hold;
 }
 
 World::~World() = default;
@@ -821,7 +879,11 @@ void World::setServoCommand(const std::vector<ServoCommand>& commands) {
                        " commands for " + std::to_string(numJoints()) +
                        " joints; send one per joint in joint order");
     }
-    for (std::size_t j = 0; j < commands.size(); ++j) setServoCommand(j, commands[j]);
+    for (std::size_t j = 0; j < commands.size(); ++j) {
+        setServoCommand(j, commands[j]);
+        if (commands[j].mode == ServoMode::kTorque)
+            impl_->initial_hold = false;
+    }
 }
 
 void World::setServoCommand(std::size_t joint, const ServoCommand& command) {
@@ -849,10 +911,18 @@ void World::setBatteryVoltage(double volts) {
 
 void World::step() {
     impl_->step();
+    if (impl_->initial_hold) {
+        // Back to the initial state; the step's IMU sample (of a state 1 ms from it) stays.
+        const ImuReading imu = impl_->imu_reading;
+        const WorldParams& p = impl_->params;
+        impl_->placeOnFoot(p.initial_joint_positions_rad, p.initial_motion.joint_velocities_rad_s,
+                           p.initial_motion.stance_foot, p.initial_base_xy_yaw);
+        impl_->imu_reading = imu;
+    }
 }
 
 void World::step(int n) {
-    for (int i = 0; i < n; ++i) impl_->step();
+    for (int i = 0; i < n; ++i) step();
 }
 
 double World::time_s() const {
@@ -1046,6 +1116,23 @@ void World::reset(const std::vector<double>& joint_positions_rad,
     impl_->hold = Hold{};
     impl_->pushes.clear();
     impl_->place(joint_positions_rad, base_xy_yaw);
+}
+
+void World::placeOnFoot(const std::vector<double>& joint_positions_rad,
+                        const std::vector<double>& joint_velocities_rad_s, int foot,
+                        const Eigen::Vector3d& foot_xy_yaw) {
+    if (joint_positions_rad.size() != numJoints() || joint_velocities_rad_s.size() != numJoints())
+        throw SimError("sim: placeOnFoot needs " + std::to_string(numJoints()) +
+                       " joint positions and velocities in joint order");
+    for (std::size_t j = 0; j < numJoints(); ++j) {
+        if (!std::isfinite(joint_positions_rad[j]) || !std::isfinite(joint_velocities_rad_s[j]))
+            throw SimError("sim: placeOnFoot joint state is not finite; fix it");
+    }
+    if (foot != 0 && foot != 1) throw SimError("sim: placeOnFoot foot must be 0 or 1");
+    if (!foot_xy_yaw.allFinite()) throw SimError("sim: placeOnFoot x/y/yaw is not finite; fix it");
+    impl_->hold = Hold{};
+    impl_->pushes.clear();
+    impl_->placeOnFoot(joint_positions_rad, joint_velocities_rad_s, foot, foot_xy_yaw);
 }
 
 }  // namespace stride::sim

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <stride/est_state_t.hpp>
+#include <stride/hzd_state_t.hpp>
 #include <stride/joint_cmd_t.hpp>
 #include <stride/joint_state_t.hpp>
 #include <stride/proc_status_t.hpp>
@@ -20,6 +21,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "harness.hpp"
 
@@ -308,4 +311,178 @@ TEST(AdultEstimation, StanceFrameAndThetaMatchSimTruthWhileSwaying) {
     // subject) and the kinematics add nothing to it.
     EXPECT_LT(e_extra, 1e-3);
     EXPECT_LT(e_foot_pos, 0.005);
+}
+
+// ---- Issue 15: the adult biped walking on the steering paper's laws (walking_control zmp /
+// classical, hzd_control.hpp), started in motion on the reference gait (sim.initial_state).
+
+namespace {
+
+const std::string kOverlays = std::string(STRIDE_SOURCE_DIR) + "/config/overlays/";
+// config/robots/adult/robot.yaml: the sole box, 0.207 x 0.08 m.
+constexpr double kSoleHalfLength = 0.1035, kSoleHalfWidth = 0.04;
+
+// One step of a walk, from HZD_STATE (the controller's view, EST_STATE based) and SIM_TRUTH.
+struct WalkStep {
+    int stance = 0;
+    double start_s = 0.0, duration_s = 0.0;
+    bool crossed = false;  // reached the Poincaré section θ = 0.4 θi + 0.6 θf
+    double q2_error = 0.0, q2_rate_error = 0.0, theta_rate_error = 0.0;  // at the section
+    // Single support (20 ms after the step start to the next touchdown), truth:
+    double min_cop_margin_m = 1e9;  // CoP of the stance foot to the sole's edges
+    double max_corner_m = 0.0;      // stance foot corners above the ground
+    double max_tilt_rad = 0.0;      // stance foot tilt
+};
+
+struct Walk {
+    std::vector<WalkStep> steps;  // steps[0]: the first (started) step
+    bool fell = false;
+    double fell_at_s = -1.0, end_s = 0.0;
+    double distance_m = 0.0;       // trunk x travelled
+    double max_torque_ratio = 0.0;
+    int touchdowns = 0;
+    int64_t no_torque_ticks = 0;   // HZD_STATE status not ok after the start
+    std::vector<double> q2Errors() const {
+        std::vector<double> v;
+        for (const auto& s : steps)
+            if (s.crossed) v.push_back(s.q2_error);
+        return v;
+    }
+    std::string describe() const {
+        std::string out;
+        char b[260];
+        for (std::size_t i = 0; i < steps.size(); ++i) {
+            const auto& s = steps[i];
+            std::snprintf(b, sizeof b,
+                          "  step %2zu %s T %.3f s: q2 err %+.2e rad, q2dot err %+.2e, thetadot "
+                          "err %+.2e rad/s; CoP margin %.1f mm, corner %.2f mm, tilt %.2e rad%s\n",
+                          i, s.stance == 0 ? "L" : "R", s.duration_s, s.q2_error, s.q2_rate_error,
+                          s.theta_rate_error, s.min_cop_margin_m * 1e3, s.max_corner_m * 1e3,
+                          s.max_tilt_rad, s.crossed ? "" : " (no section)");
+            out += b;
+        }
+        std::snprintf(b, sizeof b,
+                      "  %d touchdowns, %s, walked %.3f m, max |torque|/limit %.2f, %ld ticks "
+                      "without torques\n",
+                      touchdowns, fell ? ("FELL at " + std::to_string(fell_at_s) + " s").c_str()
+                                       : "no fall",
+                      distance_m, max_torque_ratio, static_cast<long>(no_torque_ticks));
+        return out + b;
+    }
+};
+
+Walk analyseWalk(const LogReader& log) {
+    Walk w;
+    const auto hzd = log.decode<stride::hzd_state_t>("HZD_STATE");
+    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
+    // Controller's stance and time in step by utime, for the truth's single support windows.
+    std::map<int64_t, const stride::hzd_state_t*> by_time;
+    bool started = false;
+    double prev_theta = 0.0;
+    for (const auto& h : hzd) {
+        if (h.status == stride::hzd_state_t::STATUS_NO_ESTIMATE && !started) continue;
+        if (h.status != stride::hzd_state_t::STATUS_OK) ++w.no_torque_ticks;
+        by_time[h.utime] = &h;
+        w.max_torque_ratio = std::max(w.max_torque_ratio, h.max_torque_ratio);
+        if (h.step_started) {
+            if (!w.steps.empty()) w.steps.back().duration_s = h.utime * 1e-6 - w.steps.back().start_s;
+            WalkStep s;
+            s.stance = h.stance;
+            s.start_s = h.utime * 1e-6;
+            w.steps.push_back(s);
+            w.touchdowns = h.steps;
+            started = true;
+            prev_theta = h.theta_rad;
+            continue;
+        }
+        if (w.steps.empty()) continue;
+        WalkStep& s = w.steps.back();
+        if (!s.crossed && prev_theta < h.theta_section_rad && h.theta_rad >= h.theta_section_rad) {
+            s.crossed = true;
+            s.q2_error = h.q2_error_rad;
+            s.q2_rate_error = h.q2_rate_error_rad_s;
+            s.theta_rate_error = h.theta_rate_error_rad_s;
+        }
+        prev_theta = h.theta_rad;
+    }
+    if (!truth.empty()) w.distance_m = truth.back().base_pos_m[0] - truth.front().base_pos_m[0];
+    for (const auto& t : truth) {
+        w.end_s = t.utime * 1e-6;
+        if (t.fallen && !w.fell) {
+            w.fell = true;
+            w.fell_at_s = t.utime * 1e-6;
+        }
+        auto it = by_time.find(t.utime);
+        if (it == by_time.end() || w.steps.empty()) continue;
+        const auto& h = *it->second;
+        if (h.time_in_step_s < 0.02) continue;
+        // The step this tick belongs to: the last started at or before it.
+        WalkStep* s = nullptr;
+        for (auto& c : w.steps)
+            if (c.start_s <= t.utime * 1e-6 + 1e-9) s = &c;
+        if (s == nullptr) continue;
+        const int f = h.stance, o = 1 - f;
+        if (t.contact[o]) continue;  // double support: the swing foot has touched down
+        for (int c = 0; c < 4; ++c)
+            s->max_corner_m = std::max(s->max_corner_m, t.foot_corner_height_m[f][c]);
+        const Eigen::Quaterniond r = quat(t.foot_quat_wxyz[f]);
+        s->max_tilt_rad = std::max(
+            s->max_tilt_rad, std::acos(std::clamp((r * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)));
+        if (!t.contact[f]) {
+            s->min_cop_margin_m = -1.0;  // no stance contact at all
+            continue;
+        }
+        const Eigen::Vector3d local =
+            r.conjugate() * (Eigen::Vector3d(t.cop_m[f][0], t.cop_m[f][1], t.cop_m[f][2]) -
+                             Eigen::Vector3d(t.foot_pos_m[f][0], t.foot_pos_m[f][1],
+                                             t.foot_pos_m[f][2]));
+        s->min_cop_margin_m =
+            std::min(s->min_cop_margin_m, std::min(kSoleHalfLength - std::abs(local.x()),
+                                                   kSoleHalfWidth - std::abs(local.y())));
+    }
+    if (!w.steps.empty() && w.steps.back().duration_s == 0.0)
+        w.steps.back().duration_s = w.end_s - w.steps.back().start_s;
+    return w;
+}
+
+Walk runWalk(const std::string& name, const std::string& scenario,
+             const std::vector<std::string>& overlays) {
+    std::string ov;
+    for (const auto& o : overlays) ov += (ov.empty() ? "" : ":") + kOverlays + o;
+    auto run = runGroup(name, scenario, {"CONFIG_OVERLAY=" + ov}, "sim-adult");
+    EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    LogReader log(run.logPath());
+    Walk w = analyseWalk(log);
+    std::printf("[ adult walk %s ]\n%s", name.c_str(), w.describe().c_str());
+    const auto status = lastStatus(log);
+    if (status.count("walking_control")) {
+        const auto& s = status.at("walking_control");
+        std::printf(
+            "[ adult walk %s ] walking_control compute per tick: mean %.0f us, p99 %.0f us, max "
+            "%.0f us, p99 / period %.3f\n",
+            name.c_str(), s.compute_mean_us, s.compute_p99_us, s.compute_max_us,
+            s.compute_fraction);
+    }
+    return w;
+}
+
+}  // namespace
+
+// Periodicity (issue 15): started exactly on the reference gait (its post-impact state at θ_i),
+// the full group in Bullet with the proposed law repeats it: 12 steps forward, the per-step errors
+// at the Poincaré section small, the stance foot flat on its four corners, no fall.
+TEST(AdultWalk, ProposedLawRepeatsTheReferenceGaitInBullet) {
+    const Walk w = runWalk("adult_walk", "adult_walk", {"adult_walk.yaml", "adult_walk_start.yaml"});
+    ASSERT_FALSE(w.fell) << w.describe();
+    ASSERT_GE(w.touchdowns, 10) << w.describe();
+    EXPECT_GT(w.distance_m, 10 * 0.25 * 0.8);  // 0.25 m steps
+    EXPECT_EQ(w.no_torque_ticks, 0);
+    for (std::size_t i = 0; i + 1 < w.steps.size(); ++i) {
+        const auto& s = w.steps[i];
+        ASSERT_TRUE(s.crossed) << i;
+        EXPECT_LT(std::abs(s.q2_error), 5e-3) << i;
+        EXPECT_LT(std::abs(s.theta_rate_error), 0.1) << i;
+        EXPECT_LT(s.max_corner_m, 1e-3) << i;
+        EXPECT_GT(s.min_cop_margin_m, 0.005) << i;
+    }
 }

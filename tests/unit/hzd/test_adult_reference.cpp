@@ -70,7 +70,7 @@ TEST(AdultReference, ProposedLawRepeatsTheReferenceOnTheRigidModel) {
         int j = 0;
         double v = 0.0;
         if (std::sscanf(env, "%d %lf", &j, &v) == 2 && j >= 1 && j <= 10) {
-            params.partial_joint.m1.fill(0.0);
+            params.partial_joint.m1.assign(10, 0.0);
             params.partial_joint.m1[static_cast<size_t>(j - 1)] = v;
         }
     }

@@ -80,6 +80,19 @@ struct TerrainParams {
     double slope_rad = 0.0;  // the whole floor rises by tan(slope) per metre of x
 };
 
+// A start in motion (a walking gait's step start) instead of standing at rest: the joints at
+// WorldParams::initial_joint_positions_rad moving with joint_velocities_rad_s, foot stance_foot
+// flat on the floor at rest with its frame at initial_base_xy_yaw (World::placeOnFoot). With
+// hold_until_torque_command the state is held (re-placed after every step, time and sensors
+// running) until the first servo command with a torque-mode joint: the controller's pipeline
+// (drivers, estimator) fills up before the robot moves, as a robot held at its start would.
+struct InitialMotion {
+    bool enabled = false;
+    std::vector<double> joint_velocities_rad_s;  // joint order
+    int stance_foot = 0;                         // index into foot_links
+    bool hold_until_torque_command = true;
+};
+
 struct WorldParams {
     std::string urdf_path;
     // Joint order of every joint-indexed vector; each must be a revolute joint of the URDF, and
@@ -99,6 +112,8 @@ struct WorldParams {
     TerrainParams terrain;
     std::vector<double> initial_joint_positions_rad;                // empty: zero pose
     Eigen::Vector3d initial_base_xy_yaw = Eigen::Vector3d::Zero();  // x, y, yaw of the trunk
+                                                                    // (of the foot: InitialMotion)
+    InitialMotion initial_motion;
     std::uint64_t seed = 1;                                         // IMU noise
 };
 
@@ -121,7 +136,8 @@ class World {
     double totalMass() const;
 
     // All servo setpoints, in joint order (size numJoints()); they hold until changed. Throws
-    // SimError on a size mismatch or a non-finite value. Initially every servo is limp.
+    // SimError on a size mismatch or a non-finite value. Initially every servo is limp. A torque
+    // mode command ends the InitialMotion hold.
     void setServoCommand(const std::vector<ServoCommand>& commands);
     void setServoCommand(std::size_t joint, const ServoCommand& command);
     void setBatteryVoltage(double volts);
@@ -163,12 +179,23 @@ class World {
                    const Eigen::Vector3d& lin_vel_m_s = Eigen::Vector3d::Zero(),
                    const Eigen::Vector3d& ang_vel_rad_s = Eigen::Vector3d::Zero());
     bool trunkHeld() const;
+    // The InitialMotion hold is on (no torque command yet).
+    bool initialMotionHeld() const;
 
     // Places the robot in joint pose q (joint order), at rest, standing on the floor below
     // base_xy_yaw (lowest collision point touching the floor, no drop). Releases a trunk hold and
     // ends pushes; servo commands, time, IMU and servo temperatures carry on.
     void reset(const std::vector<double>& joint_positions_rad,
                const Eigen::Vector3d& base_xy_yaw = Eigen::Vector3d::Zero());
+
+    // Places the robot in joint pose q moving with joint rates qd (joint order) with foot `foot`
+    // (0: foot_links[0], 1: foot_links[1]) flat on the floor at rest, its frame at foot_xy_yaw
+    // (x, y, yaw), the trunk moving so that this foot does not: the state of a walking robot at a
+    // step start (a gait's post-impact state). Other links may touch or cross the floor; the
+    // caller gives a consistent pose. Releases a trunk hold and ends pushes, as reset().
+    void placeOnFoot(const std::vector<double>& joint_positions_rad,
+                     const std::vector<double>& joint_velocities_rad_s, int foot,
+                     const Eigen::Vector3d& foot_xy_yaw = Eigen::Vector3d::Zero());
 
     struct Impl;
 

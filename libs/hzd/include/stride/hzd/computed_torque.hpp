@@ -24,6 +24,14 @@ struct ComputedTorqueParams {
     double kd_1_s = 40.0;
     /// The step-start modification of the reference (§6.2). False: (38) on the raw reference.
     bool impact_modification_enabled = true;
+
+    template <class V>
+    void describe(V& v) {
+        v.param("kp_1_s2", kp_1_s2, {0.0, 1e5}, "1/s^2", "K_p of eq. (38)");
+        v.param("kd_1_s", kd_1_s, {0.0, 1e3}, "1/s", "K_d of eq. (38)");
+        v.flag("impact_modification_enabled", impact_modification_enabled,
+               "step-start modification of the reference (section 6.2)");
+    }
 };
 
 class ComputedTorqueController {

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <stdexcept>
+#include <vector>
 
 #include "stride/hzd/biped_roles.hpp"
 #include "stride/hzd/step_start_polynomial.hpp"
@@ -25,10 +27,19 @@ struct PartialJointParams {
     /// value diverges (q2 error ×3 per step on the rigid model), as do 0 and −1 (oscillating);
     /// −2 keeps the errors at the Poincaré section within 1e-3 rad over 10 steps
     /// (test_hzd AdultReference.*; hand sweep in libs/hzd/README.md): the default.
-    std::array<double, 10> m1 = {0, 0, 0, 0, 0, -2, 0, 0, 0, 0};
+    std::vector<double> m1 = {0, 0, 0, 0, 0, -2, 0, 0, 0, 0};
     double kp = 1.0;          ///< K_p of eq. (21), dimensionless
     double kd = 2.0;          ///< K_d of eq. (21), dimensionless (critically damped with K_p = 1)
     double epsilon_s = 0.05;  ///< ε of eq. (21), s (20 rad/s bandwidth)
+
+    template <class V>
+    void describe(V& v) {
+        v.vector("m1", m1, {-10.0, 10.0}, "rad/rad",
+                 "M1 of eq. (19), u = Q + M1 q2, Q order [q1, q4..q11, q14], URDF signs");
+        v.param("kp", kp, {0.0, 100.0}, "1", "K_p of eq. (21)");
+        v.param("kd", kd, {0.0, 100.0}, "1", "K_d of eq. (21)");
+        v.param("epsilon_s", epsilon_s, {1e-3, 1.0}, "s", "epsilon of eq. (21): PD time constant");
+    }
 };
 
 class PartialJointController {
@@ -41,7 +52,11 @@ class PartialJointController {
         Eigen::VectorXd Hj;      ///< 10
     };
 
-    explicit PartialJointController(const PartialJointParams& params) : params_(params) {}
+    /// Throws std::invalid_argument unless M1 has the 10 entries of Q.
+    explicit PartialJointController(const PartialJointParams& params) : params_(params) {
+        if (params_.m1.size() != 10)
+            throw std::invalid_argument("PartialJointParams::m1 needs 10 entries (Q of eq. 20)");
+    }
     /// The 10 × n matrix C_u with u = C_u q (eq. 19–20).
     Eigen::MatrixXd outputMatrix(const StanceRoles& roles, int n) const;
     /// u − u^d(θ) and its rate without modification (y_3, ẏ_3 of eq. 24, for y_3i, ẏ_3i of eq. 27).

@@ -23,6 +23,13 @@ struct SwingAnkleGains {
     double k1 = 2.0;          ///< K1 of eq. (16), dimensionless (2: critically damped with K2 = 1)
     double k2 = 1.0;          ///< K2 of eq. (16), dimensionless
     double epsilon_s = 0.05;  ///< ε of eq. (16), s: the PD's time constant (20 rad/s bandwidth)
+
+    template <class V>
+    void describe(V& v) {
+        v.param("k1", k1, {0.0, 100.0}, "1", "K1 of eq. (16)");
+        v.param("k2", k2, {0.0, 100.0}, "1", "K2 of eq. (16)");
+        v.param("epsilon_s", epsilon_s, {1e-3, 1.0}, "s", "epsilon of eq. (16): PD time constant");
+    }
 };
 
 /// ξ = ½(s × s^d + n × n^d + a × a^d) (eq. 13) for R = [s n a] and R^d = [s^d n^d a^d]. Equals

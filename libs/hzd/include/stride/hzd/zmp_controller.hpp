@@ -25,6 +25,15 @@ struct ZmpControllerParams {
     /// A q̈ + B = 0 is rejected (status kSingular) when the reciprocal condition estimate of A is
     /// below this: the outputs no longer determine q̈ (dimensionless).
     double min_rcond = 1e-9;
+
+    template <class V>
+    void describe(V& v) {
+        v.section("swing_ankle", swing_ankle);
+        v.section("partial_joint", partial_joint);
+        v.flag("impact_modification_enabled", impact_modification_enabled,
+               "step-start modifications u_c, xi_xyc of eq. (26)-(29)");
+        v.param("min_rcond", min_rcond, {0.0, 1.0}, "1", "A of eq. (30) below this: singular");
+    }
 };
 
 enum class ZmpControlStatus {
