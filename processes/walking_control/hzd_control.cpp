@@ -79,6 +79,28 @@ hzd::ReferenceGait loadReference(const node::RobotInfo& robot, const std::string
     }
 }
 
+// The drives' friction per joint (robot.yaml servo.groups; the simulator's servo model reads the
+// same keys).
+template <class F>
+std::vector<F> frictionFromRobotYaml(const node::RobotInfo& robot) {
+    std::vector<F> out(robot.joint_names.size());
+    const auto groups =
+        common::Config::loadFile(robot.dir + "/robot.yaml").section("servo").section("groups");
+    for (const auto& kv : groups.node()) {
+        const auto g = groups.section(kv.first.as<std::string>());
+        F f;
+        f.viscous_nm_s_rad = g.getInRange("viscous_friction_nm_s_rad", 0.0, 0.0, 100.0);
+        f.coulomb_nm = g.getInRange("coulomb_friction_nm", 0.0, 0.0, 100.0);
+        f.static_nm = g.getInRange("static_friction_nm", 0.0, 0.0, 100.0);
+        f.stribeck_rad_s = g.getInRange("stribeck_velocity_rad_s", 0.1, 1e-6, 100.0);
+        for (const auto& j : g.get<std::vector<std::string>>("joints", {})) {
+            const int i = node::mapJoints(robot, {j})[0];
+            if (i >= 0) out[static_cast<std::size_t>(i)] = f;
+        }
+    }
+    return out;
+}
+
 std::vector<double> toStd(const Eigen::VectorXd& v) {
     return std::vector<double>(v.data(), v.data() + v.size());
 }
@@ -103,6 +125,7 @@ HzdControl::HzdControl(node::Node& n, const node::RobotInfo& robot, HzdLaw law,
     else
         classical_ = std::make_unique<hzd::ComputedTorqueController>(model_, roles_, ref_,
                                                                      settings_.classical);
+    if (settings_.friction_compensation) friction_ = frictionFromRobotYaml<Friction>(robot_);
     torque_limit_.resize(static_cast<Eigen::Index>(nj));
     for (std::size_t i = 0; i < nj; ++i)
         torque_limit_[static_cast<Eigen::Index>(i)] = robot_.limits[i].max_torque_nm;
@@ -212,7 +235,17 @@ void HzdControl::tick(int64_t now_us) {
     hs_.q2_error_rad = track_in_.q[r.q2] - sample_.h[r.q2];
     hs_.q2_rate_error_rad_s = qd[r.q2] - sample_.dh[r.q2] * theta_rate;
     for (int c = 0; c < 4; ++c) hs_.swing_corner_height_m[c] = st.swing_corner_heights_m[c];
-    hs_.max_torque_ratio = (tau->cwiseAbs().array() / torque_limit_.array()).maxCoeff();
+    tau_cmd_ = *tau;
+    for (std::size_t j = 0; j < friction_.size(); ++j) {
+        // The servo model's friction at the measured rate: viscous + Coulomb + static (Stribeck).
+        const Friction& f = friction_[j];
+        const double w = qd[static_cast<Eigen::Index>(j)];
+        const double beta = std::exp(-std::abs(w) / f.stribeck_rad_s);
+        tau_cmd_[static_cast<Eigen::Index>(j)] +=
+            std::tanh(w / settings_.friction_sign_rate_rad_s) *
+            (f.viscous_nm_s_rad * std::abs(w) + f.coulomb_nm * (1.0 - beta) + f.static_nm * beta);
+    }
+    hs_.max_torque_ratio = (tau_cmd_.cwiseAbs().array() / torque_limit_.array()).maxCoeff();
 
     if (status != hzd_state_t::STATUS_OK) {
         // No torques to send: no JOINT_CMD, servo_driver's timeout damps the drives.
@@ -223,7 +256,7 @@ void HzdControl::tick(int64_t now_us) {
     cmd_.position_rad = toStd(track_in_.q + qd * h + 0.5 * h * h * *qdd);
     cmd_.velocity_rad_s = toStd(qd + *qdd * h);
     cmd_.acceleration_rad_s2 = toStd(*qdd);
-    cmd_.feedforward_torque_nm = toStd(*tau);
+    cmd_.feedforward_torque_nm = toStd(tau_cmd_);
     cmd_.utime = now_us;
     cmd_.source_utime = est_.source_utime;
     node_.publish("JOINT_CMD", cmd_);

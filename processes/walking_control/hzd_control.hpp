@@ -52,6 +52,13 @@ struct HzdControlSettings {
     double prediction_s = 0.0;
     double stiffness_nm_rad = 0.0;  ///< servo_driver joint PD about that reference
     double damping_nm_s_rad = 0.0;
+    /// Add the drives' gearbox friction of robot.yaml (servo.groups: viscous, Coulomb, static with
+    /// the Stribeck velocity) to Γ at the measured joint rate: the laws' model has none, and on the
+    /// 0.68 kg swing foot 0.3 N m of ankle friction against the PD of eq. (16) (400 1/s²) leaves
+    /// ~0.25 rad of pitch error (measured: the foot lands on its heel).
+    bool friction_compensation = true;
+    /// The sign of the rate is smoothed as tanh(q̇ / this) (rad/s): no chatter at rest.
+    double friction_sign_rate_rad_s = 0.02;
     hzd::StanceTrackerParams stance;
     hzd::ZmpControllerParams zmp;
     hzd::ComputedTorqueParams classical;
@@ -67,6 +74,10 @@ struct HzdControlSettings {
                 "servo_driver joint PD stiffness about the predicted state (0: torque only)");
         v.param("damping_nm_s_rad", damping_nm_s_rad, {0.0, 1e3}, "N m s/rad",
                 "servo_driver joint PD damping about the predicted state");
+        v.flag("friction_compensation", friction_compensation,
+               "add robot.yaml's drive friction at the measured rate to the torques");
+        v.param("friction_sign_rate_rad_s", friction_sign_rate_rad_s, {1e-4, 1.0}, "rad/s",
+                "rate smoothing of the friction's sign (tanh)");
         v.section("stance", stance);
         v.section("zmp", zmp);
         v.section("classical", classical);
@@ -106,6 +117,11 @@ class HzdControl : public node::Process {
     std::unique_ptr<hzd::ZmpController> zmp_;
     std::unique_ptr<hzd::ComputedTorqueController> classical_;
     Eigen::VectorXd torque_limit_;
+    struct Friction {
+        double viscous_nm_s_rad = 0.0, coulomb_nm = 0.0, static_nm = 0.0, stribeck_rad_s = 0.1;
+    };
+    std::vector<Friction> friction_;  // robot.yaml servo.groups, joint order
+    Eigen::VectorXd tau_cmd_;
     est_state_t est_{};
     bool have_est_ = false;
     hzd::StanceTracker::Input track_in_;

@@ -16,6 +16,7 @@ void readInitialMotion(const common::Config& section, WorldParams& wp) {
     m.joint_velocities_rad_s = section.getVector("joint_velocities_rad_s", n, {});
     m.hold_until_torque_command =
         section.get<bool>("hold_until_torque_command", m.hold_until_torque_command);
+    m.min_hold_s = section.getInRange("min_hold_s", m.min_hold_s, 0.0, 10.0);
 }
 
 }  // namespace stride::sim

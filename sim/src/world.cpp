@@ -171,6 +171,7 @@ struct World::Impl {
     std::vector<Push> pushes;
     Hold hold;
     bool initial_hold = false;  // InitialMotion: re-place after each step until a torque command
+    bool torque_commanded = false;
     std::int64_t steps = 0;
     double dt = 0.001;
 
@@ -669,14 +670,20 @@ struct World::Impl {
         return foot_world * trunk_from_foot.inverse();
     }
 
+    // rebuild false (the InitialMotion hold): the scene and its contact manifolds stay, so that
+    // the feet have all their contact points when the hold ends (a fresh scene finds them over
+    // several steps and the first steps would rock the foot on one corner).
     void placeOnFoot(const std::vector<double>& q, const std::vector<double>& qd, int f,
-                     const Eigen::Vector3d& xy_yaw) {
-        buildScene();
+                     const Eigen::Vector3d& xy_yaw, bool rebuild = true) {
+        if (rebuild) buildScene();
         Eigen::Isometry3d foot = Eigen::Isometry3d::Identity();
         foot.linear() = Eigen::AngleAxisd(xy_yaw.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        // The sole slightly in the floor: Bullet's box-box contact finds no point at zero depth,
+        // so a foot placed exactly on the floor would carry no load in its first step.
         foot.translation() = Eigen::Vector3d(xy_yaw.x(), xy_yaw.y(),
                                              groundHeight(xy_yaw.x(), xy_yaw.y()) -
-                                                 params.sole_offset_m.z());
+                                                 params.sole_offset_m.z() -
+                                                 params.initial_motion.sole_penetration_m);
         // The trunk twist that keeps the foot still: central difference of the trunk pose along
         // q ± h q̇ with the foot fixed (exact to O(h²) for these smooth kinematics).
         const double h = 1e-6;
@@ -881,8 +888,7 @@ void World::setServoCommand(const std::vector<ServoCommand>& commands) {
     }
     for (std::size_t j = 0; j < commands.size(); ++j) {
         setServoCommand(j, commands[j]);
-        if (commands[j].mode == ServoMode::kTorque)
-            impl_->initial_hold = false;
+        if (commands[j].mode == ServoMode::kTorque) impl_->torque_commanded = true;
     }
 }
 
@@ -911,12 +917,15 @@ void World::setBatteryVoltage(double volts) {
 
 void World::step() {
     impl_->step();
+    const WorldParams& p = impl_->params;
+    if (impl_->initial_hold && impl_->torque_commanded &&
+        time_s() >= p.initial_motion.min_hold_s - 1e-9)
+        impl_->initial_hold = false;
     if (impl_->initial_hold) {
         // Back to the initial state; the step's IMU sample (of a state 1 ms from it) stays.
         const ImuReading imu = impl_->imu_reading;
-        const WorldParams& p = impl_->params;
         impl_->placeOnFoot(p.initial_joint_positions_rad, p.initial_motion.joint_velocities_rad_s,
-                           p.initial_motion.stance_foot, p.initial_base_xy_yaw);
+                           p.initial_motion.stance_foot, p.initial_base_xy_yaw, false);
         impl_->imu_reading = imu;
     }
 }

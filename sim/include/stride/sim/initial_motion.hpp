@@ -7,7 +7,7 @@
 //     foot_xy_yaw: [0, 0, 0]         # where that foot's frame is (m, m, rad)
 //     joint_positions_rad: [...]     # robot.yaml joint order
 //     joint_velocities_rad_s: [...]
-//     hold_until_torque_command: true
+//     hold_until_torque_command: true  # and min_hold_s (default 0.02 s)
 
 #include "stride/common/config.hpp"
 #include "stride/sim/world.hpp"

@@ -84,13 +84,18 @@ struct TerrainParams {
 // WorldParams::initial_joint_positions_rad moving with joint_velocities_rad_s, foot stance_foot
 // flat on the floor at rest with its frame at initial_base_xy_yaw (World::placeOnFoot). With
 // hold_until_torque_command the state is held (re-placed after every step, time and sensors
-// running) until the first servo command with a torque-mode joint: the controller's pipeline
-// (drivers, estimator) fills up before the robot moves, as a robot held at its start would.
+// running) until the first servo command with a torque-mode joint and at least min_hold_s: the
+// controller's pipeline (drivers, estimator) fills up and the feet's contacts are established
+// before the robot moves, as a robot held at its start would be.
 struct InitialMotion {
     bool enabled = false;
     std::vector<double> joint_velocities_rad_s;  // joint order
     int stance_foot = 0;                         // index into foot_links
     bool hold_until_torque_command = true;
+    double min_hold_s = 0.02;
+    // The stance sole this deep in the floor (m): Bullet's box contact finds no point at zero
+    // depth; standing, the sole settles ~0.1 mm deep on the rigid ground.
+    double sole_penetration_m = 2e-4;
 };
 
 struct WorldParams {
