@@ -42,7 +42,8 @@ const StanceTracker::Output& StanceTracker::step(const Input& in) {
     out_.theta = r->theta_coeff.dot(in.q);
     out_.swing_corner_heights_m =
         swingCornerHeights(model_, in.q, r->swing_foot_link, r->stance_foot_link, sole_);
-    const bool may_switch = !out_.step_started && in.t_s - step_start_s_ >= params_.min_step_duration_s;
+    const bool may_switch =
+        !out_.step_started && in.t_s - step_start_s_ >= params_.min_step_duration_s;
     const bool estimator_switched =
         in.estimator_stance != last_estimator_ && in.estimator_stance != out_.stance;
     last_estimator_ = in.estimator_stance;
@@ -61,6 +62,7 @@ const StanceTracker::Output& StanceTracker::step(const Input& in) {
         }
     }
     out_.time_in_step_s = in.t_s - step_start_s_;
+    if (out_.steps > 0 && out_.time_in_step_s < params_.impact_duration_s) out_.step_started = true;
     return out_;
 }
 

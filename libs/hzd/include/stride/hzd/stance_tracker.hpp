@@ -24,9 +24,16 @@ struct StanceTrackerParams {
     double touchdown_height_m = 0.001;
     /// No new step within this time of the last one (s): the impact's rebound is no new step.
     double min_step_duration_s = 0.15;
+    /// A real impact is no instant (eq. 7's model): the foot lands on a corner, then flat, over
+    /// a few ms in which the joint rates jump. step_started stays true for this long after the
+    /// touchdown, so the step-start polynomials u_c, ξ_xyc (eq. 27) are re-fitted to the state
+    /// until the impact is over, instead of to the first corner's contact (s). 0: one tick.
+    double impact_duration_s = 0.0;
 
     template <class V>
     void describe(V& v) {
+        v.param("impact_duration_s", impact_duration_s, {0.0, 0.1}, "s",
+                "step_started for this long after a touchdown (u_c re-fitted through the impact)");
         v.param("touchdown_height_m", touchdown_height_m, {-0.01, 0.02}, "m",
                 "swing sole corner this close to the stance sole plane past mid-step: impact");
         v.param("min_step_duration_s", min_step_duration_s, {0.0, 2.0}, "s",
