@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# run-demo.sh [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST]: the demo. Runs the
+# run-demo.sh [--robot kid|adult] [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST]:
+# the demo. --robot adult: the adult torque-controlled biped in config/groups/sim-adult.yaml on the
+# steering paper's proposed law (config/scenarios/adult_walk.yaml, overlays adult_walk.yaml +
+# adult_walk_start.yaml; see libs/hzd/README.md for what it does today). Otherwise: runs the
 # full simulated group (config/groups/sim.yaml, lockstep, isolated network), the closed-loop gait
 # (config/overlays/closed-loop.yaml over config/processes.yaml), with the demo scenario
 # (config/scenarios/demo.yaml; config/scenarios/stand.yaml while that does not exist) into
@@ -12,7 +15,9 @@ prog="run-demo"
 
 usage() {
     cat >&2 <<'USAGE'
-usage: run-demo.sh [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST]
+usage: run-demo.sh [--robot kid|adult] [--out DIR] [--scenario FILE] [--duration S] [--overlay LIST]
+  --robot R        kid (default: config/groups/sim.yaml) or adult (config/groups/sim-adult.yaml,
+                   the proposed steering-paper law from a start on the reference gait)
   --out DIR        run folder (default runs/<YYYYmmdd-HHMMSS>)
   --scenario FILE  scenario (default config/scenarios/demo.yaml, else stand.yaml)
   --duration S     stop the group after S wall seconds even if the scenario has not ended
@@ -25,14 +30,15 @@ USAGE
     exit "${1:-2}"  # --help: 0; a usage error: 2
 }
 
-out="" scenario="" duration=""
+out="" scenario="" duration="" robot="kid" overlay_set=0
 overlay="$ROOT/config/overlays/closed-loop.yaml"
 while [[ $# -gt 0 ]]; do
     case "$1" in
+        --robot) [[ $# -ge 2 && ( "$2" == kid || "$2" == adult ) ]] || usage; robot="$2"; shift 2 ;;
         --out) [[ $# -ge 2 ]] || usage; out="$2"; shift 2 ;;
         --scenario) [[ $# -ge 2 ]] || usage; scenario="$2"; shift 2 ;;
         --duration) [[ $# -ge 2 && "$2" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage; duration="$2"; shift 2 ;;
-        --overlay) [[ $# -ge 2 ]] || usage; overlay="$2"; shift 2 ;;
+        --overlay) [[ $# -ge 2 ]] || usage; overlay="$2"; overlay_set=1; shift 2 ;;
         -h|--help) usage 0 ;;
         *) echo "$prog: unknown argument '$1'" >&2; usage ;;
     esac
@@ -59,6 +65,13 @@ if [[ -z "$LOGEXPORT" ]]; then
     exit 1
 fi
 
+group="$ROOT/config/groups/sim.yaml"
+if [[ "$robot" == adult ]]; then
+    group="$ROOT/config/groups/sim-adult.yaml"
+    [[ -n "$scenario" ]] || scenario="$ROOT/config/scenarios/adult_walk.yaml"
+    [[ $overlay_set -eq 1 ]] ||
+        overlay="$ROOT/config/overlays/adult_walk.yaml:$ROOT/config/overlays/adult_walk_start.yaml"
+fi
 if [[ -z "$scenario" ]]; then
     scenario="$ROOT/config/scenarios/demo.yaml"
     if [[ ! -f "$scenario" ]]; then
@@ -91,8 +104,8 @@ for f in "${overlay_files[@]}"; do
         exit 2
     fi
 done
-echo "$prog: group config/groups/sim.yaml, scenario ${scenario#"$ROOT"/}, config overlay '${overlay//"$ROOT"\//}', run folder $out"
-args=(run "$ROOT/config/groups/sim.yaml" --out "$out" --set "SCENARIO=$scenario" --set "CONFIG_OVERLAY=$overlay")
+echo "$prog: group ${group#"$ROOT"/}, scenario ${scenario#"$ROOT"/}, config overlay '${overlay//"$ROOT"\//}', run folder $out"
+args=(run "$group" --out "$out" --set "SCENARIO=$scenario" --set "CONFIG_OVERLAY=$overlay")
 [[ -n "$duration" ]] && args+=(--duration "$duration")
 t_start=$(date +%s.%N)
 # Live: crashes (the first two of each process), failures and the end of the run.

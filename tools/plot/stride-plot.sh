@@ -396,6 +396,68 @@ else
     skip compute_fraction "channel PROC_STATUS absent"
 fi
 
+# --- 8. steering-paper controllers (HZD_STATE: walking_control zmp / classical, issue 15) -------
+# Like the paper's Fig. 6-10: the ZMP of the controller's model and ZMP^d in the stance sole (the
+# sole box of config/robots/adult/robot.yaml, relative to the point below the ankle), the four
+# corner heights of each foot (SIM_TRUTH), and the q2 error (stance ankle roll minus h^d(theta))
+# over time with its values at the Poincare section.
+if export_ch HZD_STATE; then
+    f="$csv/HZD_STATE.csv"
+    u=$(col "$f" utime); stat=$(col "$f" status); q2=$(col "$f" q2_error_rad)
+    zx=$(col "$f" 'zmp_m[0]'); zy=$(col "$f" 'zmp_m[1]'); dx=$(col "$f" 'zmp_desired_m[0]')
+    dy=$(col "$f" 'zmp_desired_m[1]'); th=$(col "$f" theta_rad); ts=$(col "$f" theta_section_rad)
+    law=$(awk -F, -v c="$(col "$f" law)" 'NR == 2 { print $c; exit }' "$f")
+    run_gnuplot hzd_zmp 1200,900 <<EOF
+set multiplot layout 2,1 title 'walking_control $law: ZMP in the stance sole (controller model) and ZMP^d'
+set ylabel 'x [m] (sole -0.0835 .. 0.1235)'
+set yrange [-0.12:0.15]
+plot '$f' using ((\$$u-t0)/1e6):(\$$stat==0 ? \$$zx : NaN) with lines title 'ZMP x', \
+     '' using ((\$$u-t0)/1e6):(\$$stat==0 ? \$$dx : NaN) with lines title 'ZMP^d x', \
+     -0.0835 with lines lc rgb 'black' dt 2 title 'sole edges', 0.1235 with lines lc rgb 'black' dt 2 notitle
+set ylabel 'y [m] (sole -0.04 .. 0.04)'
+set yrange [-0.06:0.06]
+set xlabel 't [s]'
+plot '$f' using ((\$$u-t0)/1e6):(\$$stat==0 ? \$$zy : NaN) with lines title 'ZMP y', \
+     '' using ((\$$u-t0)/1e6):(\$$stat==0 ? \$$dy : NaN) with lines title 'ZMP^d y', \
+     -0.04 with lines lc rgb 'black' dt 2 title 'sole edges', 0.04 with lines lc rgb 'black' dt 2 notitle
+unset multiplot
+EOF
+    awk -F, -v u="$u" -v q2="$q2" -v th="$th" -v ts="$ts" -v t0="$t0" \
+        'NR > 2 && p < $ts && $th >= $ts { print ($u - t0) / 1e6 "," $q2 } NR > 1 { p = $th }' \
+        "$f" >"$csv/hzd_sections.csv"
+    run_gnuplot hzd_q2_error <<EOF
+set title 'walking_control $law: q2 error (stance ankle roll - h^d(theta)); dots: at the Poincare section'
+set xlabel 't [s]'
+set ylabel 'q2 error [rad]'
+set yrange [-0.05:0.05]
+plot '$f' using ((\$$u-t0)/1e6):(\$$stat==0 ? \$$q2 : NaN) with lines title 'q2 - h^d_2(theta)', \
+     '$csv/hzd_sections.csv' using 1:2 with points pt 7 ps 1.5 title 'at theta = 0.4 theta_i + 0.6 theta_f'
+EOF
+else
+    skip hzd_zmp "channel HZD_STATE absent (not a zmp / classical run)"
+fi
+if [[ -n "${have[HZD_STATE]:-}" ]] && export_ch SIM_TRUTH; then
+    f="$csv/SIM_TRUTH.csv"
+    u=$(col "$f" utime)
+    cmd=""
+    for foot in 0 1; do
+        name=$([[ $foot -eq 0 ]] && echo left || echo right)
+        cmd+="set ylabel '$name foot corners [m]'"$'\n'"plot "
+        for c in 0 1 2 3; do
+            k=$(col "$f" "foot_corner_height_m[$foot][$c]")
+            cmd+="'$f' using ((\$$u-t0)/1e6):$k with lines title 'corner $c', "
+        done
+        cmd="${cmd%, }"$'\n'
+    done
+    run_gnuplot foot_corners 1200,900 <<EOF
+set multiplot layout 2,1 title 'Heights of the four sole corners above the ground (SIM_TRUTH; negative: in the soft ground)'
+set yrange [-0.005:0.02]
+set xlabel 't [s]'
+$cmd
+unset multiplot
+EOF
+fi
+
 echo "$prog: ${#made[@]} plots in $out$([[ $keep_csv -eq 1 ]] && echo " (CSV and gnuplot scripts in $csv)")"
 for p in "${made[@]}"; do echo "  $p"; done
 if [[ ${#skipped[@]} -gt 0 ]]; then
