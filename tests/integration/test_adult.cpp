@@ -523,6 +523,25 @@ TEST(AdultS9, RigidFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
 // Periodicity (issue 15): started exactly on the reference gait (its post-impact state at θ_i),
 // the full group in Bullet with the proposed law repeats it: 12 steps forward, the per-step errors
 // at the Poincaré section small, the stance foot flat on its four corners, no fall.
+// S9 on the soft ground (§6.3), first step, the same pair: the proposed law keeps the stance foot
+// flat (in the soft ground) with the centre of pressure inside the sole and the q2 error below its
+// initial 0.01 rad at the section; the classical law rotates the stance foot.
+TEST(AdultS9, SoftFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
+    const Walk p = runWalk("adult_s9_soft_zmp", "adult_walk_step_soft",
+                           {"adult_walk.yaml", "adult_s9_start.yaml"});
+    const Walk c = runWalk("adult_s9_soft_classical", "adult_walk_step_soft",
+                           {"adult_walk.yaml", "adult_s9_start.yaml", "adult_classical.yaml"});
+    ASSERT_FALSE(p.fell) << p.describe();
+    ASSERT_GE(p.steps.size(), 2u) << p.describe();
+    const WalkStep& s = p.steps[0];
+    ASSERT_TRUE(s.crossed);
+    EXPECT_LT(s.max_corner_m, 1e-3);
+    EXPECT_GT(s.min_cop_margin_m, 0.005);
+    EXPECT_LT(std::abs(s.q2_error), 0.01);  // 7.9e-3 measured
+    ASSERT_FALSE(c.steps.empty());
+    EXPECT_GT(c.steps[0].max_corner_m, 5e-3) << c.describe();
+}
+
 // Fails today (falls in the second step): kept for the fix, run by hand with
 // --gtest_also_run_disabled_tests.
 TEST(AdultWalk, DISABLED_ProposedLawRepeatsTheReferenceGaitInBullet) {
