@@ -47,7 +47,7 @@ enum class HzdLaw { kZmp, kClassical };
 /// walking_control.hzd (both laws).
 struct HzdControlSettings {
     std::string reference_file = "reference_gait.txt";  ///< relative to the robot's directory
-    double est_timeout_s = 0.005;  ///< EST_STATE older than this: no JOINT_CMD
+    double est_timeout_s = 0.005;                       ///< EST_STATE older than this: no JOINT_CMD
     /// Horizon of the joint-PD reference (s): q + q̇ h + ½ q̈ h², q̇ + q̈ h of the commanded q̈.
     double prediction_s = 0.0;
     double stiffness_nm_rad = 0.0;  ///< servo_driver joint PD about that reference

@@ -680,10 +680,10 @@ struct World::Impl {
         foot.linear() = Eigen::AngleAxisd(xy_yaw.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
         // The sole slightly in the floor: Bullet's box-box contact finds no point at zero depth,
         // so a foot placed exactly on the floor would carry no load in its first step.
-        foot.translation() = Eigen::Vector3d(xy_yaw.x(), xy_yaw.y(),
-                                             groundHeight(xy_yaw.x(), xy_yaw.y()) -
-                                                 params.sole_offset_m.z() -
-                                                 params.initial_motion.sole_penetration_m);
+        foot.translation() =
+            Eigen::Vector3d(xy_yaw.x(), xy_yaw.y(),
+                            groundHeight(xy_yaw.x(), xy_yaw.y()) - params.sole_offset_m.z() -
+                                params.initial_motion.sole_penetration_m);
         // The trunk twist that keeps the foot still: central difference of the trunk pose along
         // q ± h q̇ with the foot fixed (exact to O(h²) for these smooth kinematics).
         const double h = 1e-6;

@@ -339,10 +339,10 @@ struct Walk {
     std::vector<WalkStep> steps;  // steps[0]: the first (started) step
     bool fell = false;
     double fell_at_s = -1.0, end_s = 0.0;
-    double distance_m = 0.0;       // trunk x travelled
+    double distance_m = 0.0;  // trunk x travelled
     double max_torque_ratio = 0.0;
     int touchdowns = 0;
-    int64_t no_torque_ticks = 0;   // HZD_STATE status not ok after the start
+    int64_t no_torque_ticks = 0;  // HZD_STATE status not ok after the start
     std::vector<double> q2Errors() const {
         std::vector<double> v;
         for (const auto& s : steps)
@@ -365,8 +365,8 @@ struct Walk {
         std::snprintf(b, sizeof b,
                       "  %d touchdowns, %s, walked %.3f m, max |torque|/limit %.2f, %ld ticks "
                       "without torques\n",
-                      touchdowns, fell ? ("FELL at " + std::to_string(fell_at_s) + " s").c_str()
-                                       : "no fall",
+                      touchdowns,
+                      fell ? ("FELL at " + std::to_string(fell_at_s) + " s").c_str() : "no fall",
                       distance_m, max_torque_ratio, static_cast<long>(no_torque_ticks));
         return out + b;
     }
@@ -390,7 +390,8 @@ Walk analyseWalk(const LogReader& log) {
         // impact, StanceTrackerParams::impact_duration_s).
         if (h.steps != prev_steps) {
             prev_steps = h.steps;
-            if (!w.steps.empty()) w.steps.back().duration_s = h.utime * 1e-6 - w.steps.back().start_s;
+            if (!w.steps.empty())
+                w.steps.back().duration_s = h.utime * 1e-6 - w.steps.back().start_s;
             WalkStep s;
             s.stance = h.stance;
             s.start_s = h.utime * 1e-6;
@@ -439,12 +440,12 @@ Walk analyseWalk(const LogReader& log) {
             continue;
         }
         const Eigen::Vector3d local =
-            r.conjugate() * (Eigen::Vector3d(t.cop_m[f][0], t.cop_m[f][1], t.cop_m[f][2]) -
-                             Eigen::Vector3d(t.foot_pos_m[f][0], t.foot_pos_m[f][1],
-                                             t.foot_pos_m[f][2]));
-        s->min_cop_margin_m =
-            std::min(s->min_cop_margin_m, std::min(kSoleHalfLength - std::abs(local.x()),
-                                                   kSoleHalfWidth - std::abs(local.y())));
+            r.conjugate() *
+            (Eigen::Vector3d(t.cop_m[f][0], t.cop_m[f][1], t.cop_m[f][2]) -
+             Eigen::Vector3d(t.foot_pos_m[f][0], t.foot_pos_m[f][1], t.foot_pos_m[f][2]));
+        s->min_cop_margin_m = std::min(
+            s->min_cop_margin_m,
+            std::min(kSoleHalfLength - std::abs(local.x()), kSoleHalfWidth - std::abs(local.y())));
     }
     if (!w.steps.empty() && w.steps.back().duration_s == 0.0)
         w.steps.back().duration_s = w.end_s - w.steps.back().start_s;
@@ -481,31 +482,33 @@ Walk runWalk(const std::string& name, const std::string& scenario,
 // touchdown ends the step near θ_f. (The walk does not go on: after the first impact the robot
 // falls within the second step; README.)
 TEST(AdultWalk, ProposedLawTracksTheReferenceThroughTheFirstStepInBullet) {
-    const Walk w = runWalk("adult_walk_step", "adult_walk_step",
-                           {"adult_walk.yaml", "adult_walk_start.yaml"});
+    const Walk w =
+        runWalk("adult_walk_step", "adult_walk_step", {"adult_walk.yaml", "adult_walk_start.yaml"});
     ASSERT_FALSE(w.fell) << w.describe();
     ASSERT_GE(w.steps.size(), 2u) << w.describe();  // the start and the first touchdown
     EXPECT_EQ(w.touchdowns, 1);
     EXPECT_EQ(w.no_torque_ticks, 0);
     const WalkStep& s = w.steps[0];
     ASSERT_TRUE(s.crossed);
-    EXPECT_LT(std::abs(s.q2_error), 1e-3);           // 4e-4 rad measured
-    EXPECT_LT(std::abs(s.theta_rate_error), 0.02);   // of 0.46 rad/s
-    EXPECT_LT(s.max_corner_m, 1e-3);                 // flat on its four corners
+    EXPECT_LT(std::abs(s.q2_error), 1e-3);          // 4e-4 rad measured
+    EXPECT_LT(std::abs(s.theta_rate_error), 0.02);  // of 0.46 rad/s
+    EXPECT_LT(s.max_corner_m, 1e-3);                // flat on its four corners
     EXPECT_LT(s.max_tilt_rad, 5e-3);
     EXPECT_GT(s.min_cop_margin_m, 0.005);
-    EXPECT_NEAR(s.duration_s, 0.40, 0.04);           // the reference's T = 0.400 s
-    EXPECT_LT(s.max_torque_ratio, 1.0);              // no saturation in the first step
+    EXPECT_NEAR(s.duration_s, 0.40, 0.04);  // the reference's T = 0.400 s
+    EXPECT_LT(s.max_torque_ratio, 1.0);     // no saturation in the first step
 }
 
-// S9 (rigid ground), first step, both laws from the same initial errors (0.01 rad on q2, 0.01
-// rad/s on its rate and θ̇; config/overlays/adult_s9_start.yaml): the proposed law keeps the stance
-// foot flat with the centre of pressure inside the sole and reaches the touchdown; the classical
-// law (eq. 38) rotates the stance foot and falls before it.
-TEST(AdultS9, RigidFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
-    const Walk p = runWalk("adult_s9_rigid_zmp", "adult_walk_step",
-                           {"adult_walk.yaml", "adult_s9_start.yaml"});
-    const Walk c = runWalk("adult_s9_rigid_classical", "adult_walk_step",
+// S9's first step for both laws from the same initial errors (0.01 rad on q2, 0.01 rad/s on its
+// rate and θ̇; config/overlays/adult_s9_start.yaml) on `scenario`'s ground: the proposed law keeps
+// the stance foot flat with the centre of pressure inside the sole, the q2 error at the section
+// below `q2_bound`, and reaches the touchdown; the classical law (eq. 38) lifts a corner of the
+// stance foot by more than 5 mm (it rotates the foot; it then falls, printed).
+namespace {
+
+void expectS9FirstStep(const std::string& name, const std::string& scenario, double q2_bound) {
+    const Walk p = runWalk(name + "_zmp", scenario, {"adult_walk.yaml", "adult_s9_start.yaml"});
+    const Walk c = runWalk(name + "_classical", scenario,
                            {"adult_walk.yaml", "adult_s9_start.yaml", "adult_classical.yaml"});
     ASSERT_FALSE(p.fell) << p.describe();
     ASSERT_GE(p.steps.size(), 2u) << p.describe();
@@ -513,39 +516,33 @@ TEST(AdultS9, RigidFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
     ASSERT_TRUE(s.crossed);
     EXPECT_LT(s.max_corner_m, 1e-3);
     EXPECT_GT(s.min_cop_margin_m, 0.005);
-    EXPECT_LT(std::abs(s.q2_error), 0.03);  // 0.018 measured: the q2 error is not absorbed in one step
+    EXPECT_LT(std::abs(s.q2_error), q2_bound);
     ASSERT_FALSE(c.steps.empty());
-    // The classical law: the stance foot leaves the ground (a corner > 5 mm up) or the robot falls.
-    EXPECT_TRUE(c.fell || c.steps[0].max_corner_m > 5e-3 || c.touchdowns == 0) << c.describe();
     EXPECT_GT(c.steps[0].max_corner_m, 5e-3) << c.describe();
+}
+
+}  // namespace
+
+// Rigid ground: q2 error 0.018 rad at the first section (the 0.01 rad is not absorbed in one
+// step); the classical law falls at 0.357 s, before its first touchdown.
+TEST(AdultS9, RigidFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
+    expectS9FirstStep("adult_s9_rigid", "adult_walk_step", 0.03);
+}
+
+// Soft ground (§6.3; the stance foot sinks and tilts ~0.02 rad): q2 error 7.9e-3 rad at the first
+// section, below its initial 0.01 rad; the classical law rotates the stance foot and falls.
+TEST(AdultS9, SoftFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
+    expectS9FirstStep("adult_s9_soft", "adult_walk_step_soft", 0.01);
 }
 
 // Periodicity (issue 15): started exactly on the reference gait (its post-impact state at θ_i),
 // the full group in Bullet with the proposed law repeats it: 12 steps forward, the per-step errors
 // at the Poincaré section small, the stance foot flat on its four corners, no fall.
-// S9 on the soft ground (§6.3), first step, the same pair: the proposed law keeps the stance foot
-// flat (in the soft ground) with the centre of pressure inside the sole and the q2 error below its
-// initial 0.01 rad at the section; the classical law rotates the stance foot.
-TEST(AdultS9, SoftFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
-    const Walk p = runWalk("adult_s9_soft_zmp", "adult_walk_step_soft",
-                           {"adult_walk.yaml", "adult_s9_start.yaml"});
-    const Walk c = runWalk("adult_s9_soft_classical", "adult_walk_step_soft",
-                           {"adult_walk.yaml", "adult_s9_start.yaml", "adult_classical.yaml"});
-    ASSERT_FALSE(p.fell) << p.describe();
-    ASSERT_GE(p.steps.size(), 2u) << p.describe();
-    const WalkStep& s = p.steps[0];
-    ASSERT_TRUE(s.crossed);
-    EXPECT_LT(s.max_corner_m, 1e-3);
-    EXPECT_GT(s.min_cop_margin_m, 0.005);
-    EXPECT_LT(std::abs(s.q2_error), 0.01);  // 7.9e-3 measured
-    ASSERT_FALSE(c.steps.empty());
-    EXPECT_GT(c.steps[0].max_corner_m, 5e-3) << c.describe();
-}
-
 // Fails today (falls in the second step): kept for the fix, run by hand with
 // --gtest_also_run_disabled_tests.
 TEST(AdultWalk, DISABLED_ProposedLawRepeatsTheReferenceGaitInBullet) {
-    const Walk w = runWalk("adult_walk", "adult_walk", {"adult_walk.yaml", "adult_walk_start.yaml"});
+    const Walk w =
+        runWalk("adult_walk", "adult_walk", {"adult_walk.yaml", "adult_walk_start.yaml"});
     ASSERT_FALSE(w.fell) << w.describe();
     ASSERT_GE(w.touchdowns, 10) << w.describe();
     EXPECT_GT(w.distance_m, 10 * 0.25 * 0.8);  // 0.25 m steps

@@ -12,7 +12,8 @@ const std::string kDir = std::string(STRIDE_SOURCE_DIR) + "/config/robots/adult/
 
 struct Adult {
     ReferenceGait ref = ReferenceGait::readFile(kDir + "reference_gait.txt");
-    model::RobotModel model = model::RobotModel::fromUrdfFile(kDir + "robot.urdf", ref.jointNames());
+    model::RobotModel model =
+        model::RobotModel::fromUrdfFile(kDir + "robot.urdf", ref.jointNames());
     BipedRoles roles{model, LegNames::withPrefix("left_"), LegNames::withPrefix("right_")};
     SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};
 };

@@ -119,7 +119,7 @@ struct WorldParams {
     Eigen::Vector3d initial_base_xy_yaw = Eigen::Vector3d::Zero();  // x, y, yaw of the trunk
                                                                     // (of the foot: InitialMotion)
     InitialMotion initial_motion;
-    std::uint64_t seed = 1;                                         // IMU noise
+    std::uint64_t seed = 1;  // IMU noise
 };
 
 class World {

@@ -15,9 +15,9 @@
 namespace stride::hzd {
 
 struct StepStartErrors {
-    double q2_rad = 0.0;             ///< added to the stance ankle roll
-    double q2_rate_rad_s = 0.0;      ///< added to its rate
-    double theta_rate_rad_s = 0.0;   ///< added to θ̇ (through the stance ankle pitch rate)
+    double q2_rad = 0.0;            ///< added to the stance ankle roll
+    double q2_rate_rad_s = 0.0;     ///< added to its rate
+    double theta_rate_rad_s = 0.0;  ///< added to θ̇ (through the stance ankle pitch rate)
 };
 
 struct StepStartState {
