@@ -7,6 +7,7 @@
 #include "sim_test_util.hpp"
 #include "stride/control/pd_gravity_hold.hpp"
 #include "stride/model/robot_model.hpp"
+#include "stride/sim/initial_motion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -251,4 +252,43 @@ TEST(AdultWorld, RigidGroundHasNoPenetrationAndSoftGroundSinksByWeightOverStiffn
     const double expected_default =
         rigid.totalMass() * 9.81 / (8.0 * ContactParams{}.soft_stiffness_n_m);
     EXPECT_NEAR(-switched, expected_default, 0.1 * expected_default);
+}
+
+// The start in motion (WorldParams::initial_motion, sim.initial_state of
+// config/overlays/adult_walk_start.yaml: the reference gait's post-impact state): the stance
+// (left) foot flat on the floor and at rest, the trunk moving as the leg kinematics say (libs/model
+// Jacobian with the foot fixed), the joints at the given rates; the hold keeps the state until a
+// torque command.
+TEST(AdultWorld, PlaceOnFootStartsTheWalkWithTheStanceFootAtRest) {
+    WorldParams wp = adultParams();
+    const auto section = stride::common::Config::loadFile(std::string(STRIDE_SOURCE_DIR) +
+                                                          "/config/overlays/adult_walk_start.yaml")
+                             .section("sim")
+                             .section("initial_state");
+    readInitialMotion(section, wp);
+    ASSERT_TRUE(wp.initial_motion.enabled);
+    World w(wp);
+    const Truth t0 = w.truth();
+    const auto& q0 = wp.initial_joint_positions_rad;
+    const auto& qd0 = wp.initial_motion.joint_velocities_rad_s;
+    for (std::size_t j = 0; j < q0.size(); ++j) {
+        EXPECT_NEAR(t0.joint_pos_rad[j], q0[j], 1e-12);
+        EXPECT_NEAR(t0.joint_vel_rad_s[j], qd0[j], 1e-12);
+    }
+    for (double h : t0.feet[0].corner_height_m)
+        EXPECT_NEAR(h, -wp.initial_motion.sole_penetration_m, 1e-9);
+    const auto model =
+        stride::model::RobotModel::fromUrdfFile(adultConfig().urdf_path, adultConfig().joint_names);
+    const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q0.data(), 14);
+    const Eigen::VectorXd qd = Eigen::Map<const Eigen::VectorXd>(qd0.data(), 14);
+    const Eigen::VectorXd v =
+        model.frameJacobian(q, model.linkIndex("trunk"), model.linkIndex("left_foot")) * qd;
+    EXPECT_LT((t0.base_lin_vel_m_s - v.head<3>()).norm(),
+              1e-6);  // foot frame = world (flat, yaw 0)
+    EXPECT_LT((t0.base_ang_vel_world_rad_s - v.tail<3>()).norm(), 1e-6);
+    // Held until a torque command: the state does not move.
+    w.step(5);
+    EXPECT_TRUE(w.initialMotionHeld());
+    EXPECT_NEAR(w.truth().joint_vel_rad_s[0], qd0[0], 1e-12);
+    EXPECT_LT((w.truth().base_pos_m - t0.base_pos_m).norm(), 1e-12);
 }
