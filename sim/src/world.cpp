@@ -1124,6 +1124,7 @@ void World::reset(const std::vector<double>& joint_positions_rad,
     if (!base_xy_yaw.allFinite()) throw SimError("sim: reset base x/y/yaw is not finite; fix it");
     impl_->hold = Hold{};
     impl_->pushes.clear();
+    impl_->initial_hold = false;  // a reset ends the InitialMotion hold
     impl_->place(joint_positions_rad, base_xy_yaw);
 }
 
