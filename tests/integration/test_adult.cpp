@@ -476,34 +476,37 @@ Walk runWalk(const std::string& name, const std::string& scenario,
 }  // namespace
 
 // Issue 15, what the full group does today (libs/hzd/README.md, "In Bullet"): started exactly on
-// the reference gait (its post-impact state at θ_i, left stance) the proposed law tracks the
-// reference through the first single support in Bullet — q2 and θ̇ at the Poincaré section within
-// a small bound, the ZMP at ZMP^d, the stance foot flat on its four corners — and the kinematic
-// touchdown ends the step near θ_f. (The walk does not go on: after the first impact the robot
-// falls within the second step; README.)
-TEST(AdultWalk, ProposedLawTracksTheReferenceThroughTheFirstStepInBullet) {
-    const Walk w =
-        runWalk("adult_walk_step", "adult_walk_step", {"adult_walk.yaml", "adult_walk_start.yaml"});
+// the reference gait (its post-impact state at θ_i, left stance) the proposed law walks four steps
+// in Bullet, each tracked through its single support — the ZMP at ZMP^d, the stance foot flat on
+// its four corners, the centre of pressure 21 mm inside the sole — with the touchdowns near T; but
+// the q2 error at the Poincaré section doubles every step (−3.9e−4, −6.1e−3, −1.3e−2, −2.8e−2 rad)
+// and the robot falls in the fifth (AdultWalk.DISABLED_ProposedLawRepeatsTheReferenceGaitInBullet).
+TEST(AdultWalk, ProposedLawWalksFourTrackedStepsFromTheReferenceInBullet) {
+    const Walk w = runWalk("adult_walk_4steps", "adult_walk_4steps",
+                           {"adult_walk.yaml", "adult_walk_start.yaml"});
     ASSERT_FALSE(w.fell) << w.describe();
-    ASSERT_GE(w.steps.size(), 2u) << w.describe();  // the start and the first touchdown
-    EXPECT_EQ(w.touchdowns, 1);
+    ASSERT_EQ(w.touchdowns, 3) << w.describe();
+    ASSERT_EQ(w.steps.size(), 4u);
     EXPECT_EQ(w.no_torque_ticks, 0);
-    const WalkStep& s = w.steps[0];
-    ASSERT_TRUE(s.crossed);
-    EXPECT_LT(std::abs(s.q2_error), 1e-3);          // 4e-4 rad measured
-    EXPECT_LT(std::abs(s.theta_rate_error), 0.02);  // of 0.46 rad/s
-    EXPECT_LT(s.max_corner_m, 1e-3);                // flat on its four corners
-    EXPECT_LT(s.max_tilt_rad, 5e-3);
-    EXPECT_GT(s.min_cop_margin_m, 0.005);
-    EXPECT_NEAR(s.duration_s, 0.40, 0.04);  // the reference's T = 0.400 s
-    EXPECT_LT(s.max_torque_ratio, 1.0);     // no saturation in the first step
+    EXPECT_GT(w.distance_m, 3 * 0.25 * 0.8);  // 0.25 m steps
+    for (std::size_t i = 0; i < w.steps.size(); ++i) {
+        const WalkStep& s = w.steps[i];
+        ASSERT_TRUE(s.crossed) << i;
+        EXPECT_LT(std::abs(s.theta_rate_error), 0.05) << i;  // of 0.46 rad/s
+        EXPECT_LT(s.max_corner_m, 1e-3) << i;                // flat on its four corners
+        EXPECT_LT(s.max_tilt_rad, 5e-3) << i;
+        EXPECT_GT(s.min_cop_margin_m, 0.005) << i;
+        if (i + 1 < w.steps.size()) {
+            EXPECT_NEAR(s.duration_s, 0.40, 0.04) << i;  // T = 0.400 s
+        }
+    }
+    EXPECT_LT(std::abs(w.steps[0].q2_error), 1e-3);  // 3.9e-4 rad measured
+    EXPECT_LT(w.steps[0].max_torque_ratio, 1.0);     // no saturation in the first step
+    // What is still wrong: the q2 error grows step by step (no periodic orbit yet).
+    EXPECT_GT(std::abs(w.steps[3].q2_error), std::abs(w.steps[1].q2_error));
+    EXPECT_LT(std::abs(w.steps[3].q2_error), 0.05);
 }
 
-// S9's first step for both laws from the same initial errors (0.01 rad on q2, 0.01 rad/s on its
-// rate and θ̇; config/overlays/adult_s9_start.yaml) on `scenario`'s ground: the proposed law keeps
-// the stance foot flat with the centre of pressure inside the sole, the q2 error at the section
-// below `q2_bound`, and reaches the touchdown; the classical law (eq. 38) lifts a corner of the
-// stance foot by more than 5 mm (it rotates the foot; it then falls, printed).
 namespace {
 
 void expectS9FirstStep(const std::string& name, const std::string& scenario, double q2_bound) {

@@ -29,6 +29,8 @@ const Adult& adult() {
 TEST(StanceTracker, SwitchesAtTheReferencesTouchdownsAndStartsOnTheFrontFoot) {
     const Adult& a = adult();
     StanceTrackerParams p;
+    p.touchdown_height_m = 1e-3;  // the reference's sole only reaches the floor (no penetration)
+    p.impact_duration_s = 0.0;
     StanceTracker tr(a.model, a.roles, a.ref, a.sole, p);
     const double T = a.ref.duration();
     TimeSample ts;

@@ -18,17 +18,19 @@ namespace stride::hzd {
 
 struct StanceTrackerParams {
     /// The swing sole's lowest corner at or below this height above the stance sole's plane (in
-    /// the stance foot frame, the foot taken flat), with θ past mid-step: touchdown. 1 mm: above
-    /// the encoder's noise on the leg kinematics (16-bit encoders, ~0.1 mm at the foot); on the
-    /// soft ground the stance sole sits ~2.5 mm deep, so touchdown is seen ~1.5 mm into the floor.
-    double touchdown_height_m = 0.001;
+    /// the stance foot frame, the foot taken flat), with θ past mid-step: touchdown. Negative: the
+    /// swing foot pressed in, i.e. the impact under way rather than the first corner's contact.
+    /// Measured in Bullet (adult_walk, libs/hzd/README.md): +1 mm and −1 mm switch at the first
+    /// corner's contact, during the impact's rate jumps, and the robot falls in step 2; −3 mm
+    /// (with impact_duration_s 10 ms) walks 4 steps.
+    double touchdown_height_m = -0.003;
     /// No new step within this time of the last one (s): the impact's rebound is no new step.
     double min_step_duration_s = 0.15;
     /// A real impact is no instant (eq. 7's model): the foot lands on a corner, then flat, over
     /// a few ms in which the joint rates jump. step_started stays true for this long after the
     /// touchdown, so the step-start polynomials u_c, ξ_xyc (eq. 27) are re-fitted to the state
     /// until the impact is over, instead of to the first corner's contact (s). 0: one tick.
-    double impact_duration_s = 0.0;
+    double impact_duration_s = 0.01;
 
     template <class V>
     void describe(V& v) {
