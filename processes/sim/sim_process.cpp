@@ -26,6 +26,7 @@
 #include "sim_process.hpp"
 #include "stride/common/lockstep_barrier.hpp"
 #include "stride/node/options.hpp"
+#include "stride/sim/initial_motion.hpp"
 #include "stride/sim/robot_config.hpp"
 #include "stride/sim/world.hpp"
 
@@ -493,6 +494,7 @@ node::ProcessSpec simSpec(const node::ProcessArgs& args, const SimCommandLine& c
         soft.getInRange("stiffness_n_m", wp.contact.soft_stiffness_n_m, 1e2, 1e8);
     wp.contact.soft_damping_n_s_m =
         soft.getInRange("damping_n_s_m", wp.contact.soft_damping_n_s_m, 0.0, 1e6);
+    sim::readInitialMotion(cfg.optionalSection("initial_state"), wp);  // a start in motion
     cfg.finish();
     node::saveResolvedConfig(args, name, cfg);
     return {opts, [wp, robot, s](node::Node& n) -> std::unique_ptr<node::Process> {
