@@ -76,8 +76,8 @@ void Cpg::reset() {
     lean_rate_x_ = lean_rate_y_ = 0.0;
     limiter_.reset();
     out_ = CpgOutput{};
-    out_.abstract = halt_;
-    out_.joint = toJoint(halt_);
+    out_.abstract = limitPose(halt_, p_.limits);  // what abstractPose() gives at blend 0
+    out_.joint = toJoint(out_.abstract);
     out_.frequency_steps_s = p_.frequency_steps_s;
 }
 
@@ -149,7 +149,8 @@ AbstractPose Cpg::abstractPose(double mu, const GaitCommand& g, double b, double
     a.right_arm.angle_y += -b * arm * s_l + b * o.arm_angle_y_rad;
     a.left_arm.angle_x += b * o.arm_angle_x_rad;
     a.right_arm.angle_x += b * o.arm_angle_x_rad;
-    return a;
+    // eq. (10) on the final abstract pose, and no hyperextended knee (pose_limits.hpp).
+    return limitPose(a, p_.limits);
 }
 
 const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
@@ -228,8 +229,9 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
     auto inverse = [&](const AbstractLegPose& al, const model::LegKinematics& kin, double phi,
                        InverseLegPose& inv, JointLegPose& jl) {
         inv = toInverse(al, kin);
-        inv.foot_pos.x() += b * fb.offsets.foot_pos_x_m;
-        inv.foot_pos.y() += b * fb.offsets.foot_pos_y_m;
+        // The inverse kinematic CoM shift, softly saturated as the angles are (eq. 10).
+        inv.foot_pos.x() += b * limitComShift(fb.offsets.foot_pos_x_m, p_.limits);
+        inv.foot_pos.y() += b * limitComShift(fb.offsets.foot_pos_y_m, p_.limits);
         if (fb.virtual_slope.height_gradient_m != 0.0) {
             const double swing =
                 legSwing(phi - p_.sag_swing_phase_offset_rad, p_.double_support_rad);

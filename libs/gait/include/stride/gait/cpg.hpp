@@ -9,10 +9,11 @@
 //
 // Pipeline per tick: abstract halt pose + additive waveforms (leg lifting with foot-lift trim,
 // sagittal/lateral/rotational leg swing, hip swing, arm swing, leaning from v_g and from dv_g/dt,
-// feedback offsets) -> inverse space (+ foot position offsets of the feedback) -> joint space.
-// All waveforms are C1 in mu and v_g, and everything is scaled by a C1 blend factor that ramps in
-// over a configurable phase length when walking starts and out when it stops at a step boundary,
-// so commanded positions and velocities are continuous at every boundary.
+// feedback offsets) -> soft saturation and straight-knee clamp (pose_limits.hpp, eq. 10) -> inverse
+// space (+ foot position offsets of the feedback) -> joint space. All waveforms are C1 in mu and
+// v_g, and everything is scaled by a C1 blend factor that ramps in over a configurable phase length
+// when walking starts and out when it stops at a step boundary, so commanded positions and
+// velocities are continuous at every boundary.
 #pragma once
 
 #include <array>
@@ -21,6 +22,7 @@
 #include "stride/gait/feedback_virtual_slope.hpp"
 #include "stride/gait/gait_command.hpp"
 #include "stride/gait/halt_pose.hpp"
+#include "stride/gait/pose_limits.hpp"
 #include "stride/gait/pose_spaces.hpp"
 
 namespace stride::gait {
@@ -89,6 +91,8 @@ struct CpgParams {
     double stopping_gcv_norm = 0.02;                  ///< |v_g| below which stopping may begin
 
     GaitCommandLimiterParams command;
+    /// Soft saturation of the final abstract pose and of the CoM shift (eq. 10), straight knee.
+    PoseLimitParams limits;
     /// Smoothing width of |x| (C1 near 0) for magnitudes that use |v_g|.
     double abs_smoothing = 0.02;
 };
