@@ -1,5 +1,6 @@
-// Step-timing QP (eq. 14) and swing-height QP (eq. 17) solve times, in percent of the 5 ms
-// control period. Run: bench_planning --benchmark_counters_tabular=true
+// Step-timing QP (eq. 14), swing-height QP (eq. 17) and preview MPC ([13] of the step-timing
+// paper, preview_mpc.hpp) solve times, in percent of the 5 ms control period. Run: bench_planning
+// --benchmark_counters_tabular=true
 //   pct_of_5ms: CPU time per solve in percent of the 5 ms period, aggregated over 10 repetitions
 //   (mean, median, stddev, cv, p99, max);
 //   *Latency benchmarks time each solve on its own (wall clock) and report the median / p99 /
@@ -12,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "stride/planning/preview_mpc.hpp"
 #include "stride/planning/step_planner.hpp"
 
 namespace sp = stride::planning;
@@ -108,6 +110,15 @@ void BM_StepQpSolve(benchmark::State& state) {
         i = (i + 1) % inputs.size();
     }
     state.counters["qp_iterations"] = static_cast<double>(iterations) / std::max(solves, 1L);
+    // The QP's size, to compare with the preview MPC's (BM_PreviewMpcSolve): u_x, u_y, τ, b_x,
+    // b_y; eq. (13) twice; bounds on u_x, u_y and τ.
+    state.counters["qp_variables"] = qp.problem().numVariables();
+    state.counters["qp_equalities"] = qp.problem().numEqualities();
+    const auto& P = qp.problem();
+    int bounded = 0;
+    for (int k = 0; k < P.numVariables(); ++k)
+        bounded += std::isfinite(P.lb[k]) || std::isfinite(P.ub[k]);
+    state.counters["qp_inequalities"] = P.numInequalities() + bounded;  // two-sided rows/bounds
     state.counters["pct_of_5ms"] = percentOfPeriod();
     state.SetLabel(warm ? "warm start (planner default)" : "cold start");
 }
@@ -188,5 +199,69 @@ void BM_SwingQpLatency(benchmark::State& state) {
     });
 }
 BENCHMARK(BM_SwingQpLatency);
+
+// Preview MPC of the step-timing paper's reference [13] (preview_mpc.hpp), next to the step QP:
+// in-place stepping states through a step (CoM on the in-place orbit, plus pushes of up to
+// 0.4 m/s of CoM velocity), both stances. Each solve includes building the 16-sample prediction.
+std::vector<sp::PreviewMpcInput> mpcInputs() {
+    std::vector<sp::PreviewMpcInput> in;
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> U(-1, 1);
+    const double w = sp::LipmParams{}.omega();
+    for (int episode = 0; episode < 4; ++episode) {
+        for (sp::Foot st : {sp::Foot::kLeft, sp::Foot::kRight}) {
+            const double side = st == sp::Foot::kLeft ? -1.0 : 1.0;  // CoM towards the other foot
+            sp::LipmState s;
+            s.com_m = {0.0, side * 0.06};
+            s.com_velocity_m_s = {0.0, -side * 0.2};
+            if (episode > 0) s.com_velocity_m_s += Eigen::Vector2d(0.4 * U(rng), 0.4 * U(rng));
+            for (int k = 0; k < 40; ++k) {
+                sp::PreviewMpcInput x;
+                x.time_in_step_s = 0.5 * k / 40.0;
+                x.step_duration_s = 0.5;
+                x.com_local = sp::integrateLipm(s, Eigen::Vector2d::Zero(), w, x.time_in_step_s);
+                x.stance = st;
+                in.push_back(x);
+            }
+        }
+    }
+    return in;
+}
+
+void BM_PreviewMpcSolve(benchmark::State& state) {
+    const bool warm = state.range(0) != 0;
+    const auto inputs = mpcInputs();
+    sp::PreviewMpc mpc({}, sp::StepLimits{}, sp::LipmParams{}.omega());
+    std::size_t i = 0;
+    long iterations = 0, solves = 0;
+    int max_vars = 0, max_rows = 0;
+    for (auto _ : state) {
+        if (!warm) mpc.resetWarmStart();
+        const sp::PreviewMpcResult& r = mpc.solve(inputs[i]);
+        iterations += r.qp_iterations;
+        max_vars = std::max(max_vars, r.num_variables);
+        max_rows = std::max(max_rows, r.num_inequalities);
+        ++solves;
+        i = (i + 1) % inputs.size();
+    }
+    state.counters["qp_iterations"] = static_cast<double>(iterations) / std::max(solves, 1L);
+    state.counters["qp_variables"] = max_vars;
+    state.counters["qp_inequalities"] = max_rows;  // two-sided rows, no variable bounds
+    state.counters["qp_equalities"] = 0;
+    state.counters["pct_of_5ms"] = percentOfPeriod();
+    state.SetLabel(warm ? "warm start (bench default)" : "cold start");
+}
+BENCHMARK(BM_PreviewMpcSolve)->Arg(1)->Arg(0)->Apply(addStatistics);
+
+void BM_PreviewMpcLatency(benchmark::State& state) {
+    const auto inputs = mpcInputs();
+    sp::PreviewMpc mpc({}, sp::StepLimits{}, sp::LipmParams{}.omega());
+    std::size_t i = 0;
+    latency(state, [&] {
+        benchmark::DoNotOptimize(mpc.solve(inputs[i]).landing_local_m.x());
+        i = (i + 1) % inputs.size();
+    });
+}
+BENCHMARK(BM_PreviewMpcLatency);
 
 }  // namespace

@@ -53,7 +53,11 @@ TEST(LipmBenchS6, SmallPushNeedsNoTimingChangeButStillRecovers) {
     EXPECT_TRUE(r.fixed.recovered);
 }
 
-TEST(LipmBenchS7, AdaptationRaisesMaxPushInEveryDirection) {
+// The three-way table of Fig. 4: the adaptation, the same QP at fixed timing, and the paper's
+// own baseline, the preview MPC of its reference [13] (1.6 s horizon, footsteps as variables,
+// fixed timing, the same Table I bounds). The paper's claim, asserted as measured: the
+// adaptation recovers larger pushes than the MPC in every direction.
+TEST(LipmBenchS7, AdaptationRaisesMaxPushInEveryDirectionOverFixedTimingAndThePreviewMpc) {
     lb::S7Params p = lb::s7Params();
     p.force_tolerance_n = 2.0;
     const std::vector<lb::S7Row> rows = lb::runS7(p);
@@ -63,6 +67,8 @@ TEST(LipmBenchS7, AdaptationRaisesMaxPushInEveryDirection) {
     for (const lb::S7Row& r : rows) {
         EXPECT_GT(r.max_force_fixed_n, 20.0) << r.angle_deg;
         EXPECT_GT(r.max_force_adaptive_n, 1.5 * r.max_force_fixed_n) << r.angle_deg;
+        EXPECT_GT(r.max_force_mpc_n, 20.0) << r.angle_deg;
+        EXPECT_GT(r.max_force_adaptive_n, r.max_force_mpc_n) << r.angle_deg;
     }
     // Pushes to the right (towards the swing side of a left stance) are recovered better than
     // pushes to the left, where the swing foot cannot cross the stance foot (paper, Fig. 4).

@@ -1,4 +1,5 @@
-// stride-lipm-bench: the step-timing paper's LIPM experiments (S6 = Fig. 2–3, S7 = Fig. 4).
+// stride-lipm-bench: the step-timing paper's LIPM experiments (S6 = Fig. 2–3, S7 = Fig. 4, with
+// the preview MPC of its reference [13] as the third controller).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +23,10 @@ int main(int argc, char** argv) {
     app.add_option("--weight-offset", w_offset, "QP weight α4 = α5 on the DCM offset [1/m²]")
         ->check(CLI::PositiveNumber);
     app.add_option("--weight-tau", w_tau, "QP weight α3 on τ")->check(CLI::PositiveNumber);
+    double mpc_weight_step = stride::planning::PreviewMpcParams{}.weight_step;
+    app.add_option("--mpc-weight-step", mpc_weight_step,
+                   "preview MPC: weight of a step's deviation from the nominal step [1/m²]")
+        ->check(CLI::PositiveNumber);
     app.require_subcommand(1);
 
     auto* s6 = app.add_subcommand(
@@ -31,7 +36,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 1e5));
 
     auto* s7 = app.add_subcommand(
-        "s7", "max recoverable push vs direction, with vs without timing adaptation");
+        "s7", "max recoverable push vs direction: adaptation, fixed timing, preview MPC [13]");
     double angle_step = 15.0, tolerance = 1.0;
     s7->add_option("--angle-step", angle_step, "direction step [deg]")
         ->check(CLI::Range(1.0, 90.0));
@@ -74,10 +79,23 @@ int main(int argc, char** argv) {
         p.base.planner.adaptation.weight_offset_x = w_offset;
         p.base.planner.adaptation.weight_offset_y = w_offset;
         p.base.planner.adaptation.weight_tau = w_tau;
+        p.base.mpc.weight_step = mpc_weight_step;
         const std::vector<lb::S7Row> rows = lb::runS7(p);
         std::printf(
             "S7 max recoverable push (0.1 s, start of a left-stance step, stepping in place)\n%s",
             lb::formatS7Table(rows).c_str());
+        // The two QPs per control cycle (solve times: bench_planning, BM_StepQp* and
+        // BM_PreviewMpc*).
+        lb::LipmSimParams q = p.base;
+        q.push.enabled = false;
+        q.stepping = lb::Stepping::kPreviewMpc;
+        const lb::SimResult m = lb::runLipmWalk(q);
+        std::printf(
+            "QP per control cycle: step adaptation 5 variables, 2 equalities, 3 two-sided bounds;"
+            " preview MPC (%d x %.1f s) up to %d variables, %d two-sided inequalities, %.1f "
+            "iterations per solve (warm start)\n",
+            p.base.mpc.horizon_samples, p.base.mpc.sample_period_s, m.mpc_max_variables,
+            m.mpc_max_inequalities, m.mpc_mean_iterations);
         ok &= lb::writeS7Csv(rows, out + "/s7_max_push.csv");
         if (plots) ok &= lb::plotS7(out);
     }

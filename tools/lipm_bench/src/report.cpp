@@ -75,11 +75,11 @@ bool writeStepsCsv(const SimResult& r, const std::string& path) {
 }
 
 bool writeS7Csv(const std::vector<S7Row>& rows, const std::string& path) {
-    std::string s = "theta_deg,max_push_adaptive_n,max_push_fixed_n\n";
+    std::string s = "theta_deg,max_push_adaptive_n,max_push_fixed_n,max_push_mpc_n\n";
     char buf[128];
     for (const S7Row& r : rows) {
-        std::snprintf(buf, sizeof buf, "%.1f,%.1f,%.1f\n", r.angle_deg, r.max_force_adaptive_n,
-                      r.max_force_fixed_n);
+        std::snprintf(buf, sizeof buf, "%.1f,%.1f,%.1f,%.1f\n", r.angle_deg, r.max_force_adaptive_n,
+                      r.max_force_fixed_n, r.max_force_mpc_n);
         s += buf;
     }
     return writeText(path, s);
@@ -138,7 +138,8 @@ set title 'S7: maximum recoverable 0.1 s push at the start of a left-stance step
 set xlabel 'push direction {/Symbol q} [deg] (0 forward, +90 left)'; set ylabel 'max force [N]'
 set grid; set key top left; set xtics 15
 plot 's7_max_push.csv' every ::1 using 1:2 with linespoints lw 2 pt 7 title 'step location + timing adaptation', \
-     '' every ::1 using 1:3 with linespoints lw 2 pt 5 title 'fixed timing (location only)'
+     '' every ::1 using 1:3 with linespoints lw 2 pt 5 title 'fixed timing (location only)', \
+     '' every ::1 using 1:4 with linespoints lw 2 pt 9 title 'preview MPC [13] (1.6 s, fixed timing)'
 )";
     return runGnuplot(dir, "s7_max_push", s);
 }

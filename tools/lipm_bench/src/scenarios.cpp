@@ -42,14 +42,29 @@ S7Params s7Params(double control_rate_hz) {
     return s;
 }
 
-double maxRecoverablePush(const S7Params& s, double angle_rad, bool timing) {
+std::vector<Eigen::Vector2d> undisturbedOffsets(const LipmSimParams& base) {
+    LipmSimParams p = base;
+    p.push.enabled = false;
+    p.reference_offsets_m.clear();
+    const SimResult r = runLipmWalk(p);
+    std::vector<Eigen::Vector2d> out(2, Eigen::Vector2d::Zero());
+    if (r.steps.size() < 2) return out;
+    for (std::size_t i = r.steps.size() - 2; i < r.steps.size(); ++i)
+        out[r.steps[i].stance == planning::Foot::kLeft ? 0 : 1] = r.steps[i].realised_offset_m;
+    return out;
+}
+
+double maxRecoverablePush(const S7Params& s, double angle_rad, S7Controller controller) {
     LipmSimParams p = s.base;
-    p.planner.adaptation.timing_adaptation_enabled = timing;
+    p.planner.adaptation.timing_adaptation_enabled = controller == S7Controller::kAdaptive;
+    p.stepping =
+        controller == S7Controller::kPreviewMpc ? Stepping::kPreviewMpc : Stepping::kStepAdaptation;
     p.push.start_step = s.push_step;
     const double t_nom = planning::computeNominalStep(p.planner.nominal, p.planner.lipm.omega(),
                                                       p.velocity_m_s, p.first_stance)
                              .duration_s;
     p.duration_s = s.push_step * t_nom + s.settle_time_s;
+    if (controller == S7Controller::kPreviewMpc) p.reference_offsets_m = undisturbedOffsets(p);
     const Eigen::Vector2d dir(std::cos(angle_rad), std::sin(angle_rad));
     const auto recovers = [&](double f) {
         p.push.force_n = f * dir;
@@ -73,8 +88,10 @@ std::vector<S7Row> runS7(const S7Params& s) {
     for (double a = s.angle_min_deg; a <= s.angle_max_deg + 1e-9; a += s.angle_step_deg) {
         S7Row row;
         row.angle_deg = a;
-        row.max_force_adaptive_n = maxRecoverablePush(s, a * M_PI / 180.0, true);
-        row.max_force_fixed_n = maxRecoverablePush(s, a * M_PI / 180.0, false);
+        const double th = a * M_PI / 180.0;
+        row.max_force_adaptive_n = maxRecoverablePush(s, th, S7Controller::kAdaptive);
+        row.max_force_fixed_n = maxRecoverablePush(s, th, S7Controller::kFixedTiming);
+        row.max_force_mpc_n = maxRecoverablePush(s, th, S7Controller::kPreviewMpc);
         rows.push_back(row);
     }
     return rows;
@@ -108,12 +125,15 @@ std::string formatS6Steps(const SimResult& r, const std::string& title) {
 }
 
 std::string formatS7Table(const std::vector<S7Row>& rows) {
-    std::string out = " theta_deg  max_push_adaptive_N  max_push_fixed_N  ratio\n";
-    char buf[128];
+    std::string out =
+        " theta_deg  adaptive_N  fixed_timing_N  preview_mpc_N  adaptive/fixed  adaptive/mpc\n";
+    char buf[160];
+    const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
     for (const S7Row& r : rows) {
-        std::snprintf(buf, sizeof buf, " %9.0f  %19.0f  %16.0f  %5.2f\n", r.angle_deg,
-                      r.max_force_adaptive_n, r.max_force_fixed_n,
-                      r.max_force_fixed_n > 0 ? r.max_force_adaptive_n / r.max_force_fixed_n : 0.0);
+        std::snprintf(buf, sizeof buf, " %9.0f  %10.0f  %14.0f  %13.0f  %14.2f  %12.2f\n",
+                      r.angle_deg, r.max_force_adaptive_n, r.max_force_fixed_n, r.max_force_mpc_n,
+                      ratio(r.max_force_adaptive_n, r.max_force_fixed_n),
+                      ratio(r.max_force_adaptive_n, r.max_force_mpc_n));
         out += buf;
     }
     return out;

@@ -28,6 +28,10 @@ Eigen::Vector2d periodicComOffset(const sp::NominalStep& first, const sp::Nomina
 
 }  // namespace
 
+const char* toString(Stepping s) {
+    return s == Stepping::kPreviewMpc ? "preview MPC" : "step adaptation";
+}
+
 std::string SimResult::outcome() const {
     char buf[512];
     std::string bounds;
@@ -58,8 +62,15 @@ std::string SimResult::outcome() const {
 
 SimResult runLipmWalk(const LipmSimParams& P) {
     SimResult res;
-    sp::DcmStepPlanner planner(P.planner);
+    const bool use_mpc = P.stepping == Stepping::kPreviewMpc;
+    // The planner keeps the step bookkeeping (stance frame, step index, stage 1) either way; for
+    // the MPC its timing is fixed to T_nom (Herdt's fixed step timing) and its landing replaced.
+    sp::StepPlannerParams planner_params = P.planner;
+    if (use_mpc) planner_params.adaptation.timing_adaptation_enabled = false;
+    sp::DcmStepPlanner planner(planner_params);
     const double w = planner.omega();
+    sp::PreviewMpc mpc(P.mpc, P.planner.nominal.limits, w);
+    long mpc_iterations = 0;
     const double lp = P.planner.nominal.pelvis_width_m;
     const double dt = 1.0 / P.control_rate_hz;
 
@@ -117,9 +128,35 @@ SimResult runLipmWalk(const LipmSimParams& P) {
         }
         const sp::StepPlan& plan = planner.update(t, xi, P.velocity_m_s);
         ++res.cycles;
-        res.qp_failures += plan.adaptation.fallback_used;
+        Eigen::Vector2d landing = plan.landing_world_m;
+        if (use_mpc) {
+            sp::PreviewMpcInput in;
+            in.time_in_step_s = plan.time_in_step_s;
+            in.step_duration_s = plan.nominal.duration_s;
+            in.com_local.com_m = plan.stance.toLocal(x.com_m);
+            in.com_local.com_velocity_m_s = x.com_velocity_m_s;  // heading 0 in the bench
+            in.stance = plan.stance_foot;
+            in.velocity_ref_m_s = P.velocity_m_s;
+            in.pelvis_width_m = P.planner.nominal.pelvis_width_m;
+            const sp::PreviewMpcResult& m = mpc.solve(in);
+            res.qp_failures += m.status != math::QpStatus::kOptimal;
+            mpc_iterations += m.qp_iterations;
+            res.mpc_max_variables = std::max(res.mpc_max_variables, m.num_variables);
+            res.mpc_max_inequalities = std::max(res.mpc_max_inequalities, m.num_inequalities);
+            landing = plan.stance.toWorld(m.landing_local_m);
+            // Bound flags of the MPC's landing (the adaptation's are not this controller's).
+            const sp::StepLimits& L = P.planner.nominal.limits;
+            const double ux = m.landing_local_m.x(), uy = std::abs(m.landing_local_m.y());
+            auto& h = current.hits;
+            h.length_at_bound |= std::abs(ux - L.step_length_min_m) < 1e-9 ||
+                                 std::abs(ux - L.step_length_max_m) < 1e-9;
+            h.width_at_min |= std::abs(uy - L.step_width_min_m) < 1e-9;
+            h.width_at_max |= std::abs(uy - L.step_width_max_m) < 1e-9;
+        } else {
+            res.qp_failures += plan.adaptation.fallback_used;
+        }
         current.last_adaptation = plan.adaptation;
-        {
+        if (!use_mpc) {
             auto& h = current.hits;
             const auto& a = plan.adaptation;
             h.length_at_bound |= a.length_at_bound;
@@ -139,7 +176,7 @@ SimResult runLipmWalk(const LipmSimParams& P) {
             s.stance_m = stance;
             s.stance = plan.stance_foot;
             s.swing_m = plan.swing.position_m;
-            s.landing_target_m = plan.landing_world_m;
+            s.landing_target_m = landing;
             s.planned_step_duration_s = plan.adaptation.step_duration_s;
             s.push_force_n = push_acc(t) * P.mass_kg;
             res.samples.push_back(s);
@@ -151,7 +188,7 @@ SimResult runLipmWalk(const LipmSimParams& P) {
             const double ttd = std::max(planner.plan().touchdown_time_s, t_cur);
             integrate(t_cur, ttd);
             t_cur = ttd;
-            const Eigen::Vector2d landed = planner.plan().landing_world_m;
+            const Eigen::Vector2d landed = use_mpc ? landing : planner.plan().landing_world_m;
             current.duration_s = ttd - current.start_time_s;
             current.landing_local_m = planner.plan().stance.toLocal(landed);
             current.realised_offset_m = sp::dcm(x, w) - landed;  // world = heading frame here
@@ -192,12 +229,17 @@ SimResult runLipmWalk(const LipmSimParams& P) {
             res.fall_time_s = P.duration_s;
         }
     }
+    res.mpc_mean_iterations = res.cycles > 0 ? double(mpc_iterations) / res.cycles : 0.0;
     if (!res.fallen && res.steps.size() >= 2) {
         bool ok = true;
         for (std::size_t i = res.steps.size() - 2; i < res.steps.size(); ++i) {
             const StepRecord& s = res.steps[i];
+            const Eigen::Vector2d ref =
+                P.reference_offsets_m.size() == 2
+                    ? P.reference_offsets_m[s.stance == sp::Foot::kLeft ? 0 : 1]
+                    : s.nominal_offset_m;
             // Realised offset in the new stance frame equals the world offset (heading 0).
-            ok = ok && (s.realised_offset_m - s.nominal_offset_m).cwiseAbs().maxCoeff() <=
+            ok = ok && (s.realised_offset_m - ref).cwiseAbs().maxCoeff() <=
                            P.recovered_offset_tolerance_m;
             ok = ok &&
                  std::abs(s.duration_s - s.nominal_duration_s) <= P.recovered_duration_tolerance_s;

@@ -34,11 +34,21 @@ struct S7Row {
     double angle_deg = 0.0;
     double max_force_adaptive_n = 0.0;
     double max_force_fixed_n = 0.0;
+    double max_force_mpc_n = 0.0;
 };
 
+/// The three controllers of the S7 table: the step-timing paper's adaptation, the same QP with the
+/// timing fixed, and the preview MPC of its reference [13] (the baseline of its Fig. 4).
+enum class S7Controller { kAdaptive, kFixedTiming, kPreviewMpc };
+
+/// The realised DCM offsets (left stance, right stance) of the last two steps of an undisturbed
+/// walk with `base` (what "back to the gait" means for a controller that does not aim at b_nom).
+std::vector<Eigen::Vector2d> undisturbedOffsets(const LipmSimParams& base);
+
 /// Largest force (bisection, within tolerance) of a 0.1 s push in direction θ at the start of a
-/// left-stance step that the gait recovers from (not fallen and back to the nominal gait).
-double maxRecoverablePush(const S7Params& params, double angle_rad, bool timing_adaptation);
+/// left-stance step that the gait recovers from (not fallen and back to its undisturbed gait:
+/// b_nom for the QP, the MPC's own limit cycle for the MPC).
+double maxRecoverablePush(const S7Params& params, double angle_rad, S7Controller controller);
 std::vector<S7Row> runS7(const S7Params& params);
 
 std::string formatS6Steps(const SimResult& r, const std::string& title);

@@ -1,12 +1,15 @@
 // Point-foot LIPM walking simulation driven by the DCM step planner (step-timing paper §IV-A):
 // exact LIPM integration between events (control ticks, push start/end, touchdown),
-// instantaneous support switch at the planned touchdown, control at a fixed rate.
+// instantaneous support switch at the planned touchdown, control at a fixed rate. The landing
+// point comes from the planner's step adaptation QP, or from the preview MPC of the paper's
+// reference [13] (stride::planning::PreviewMpc), which steps at the fixed nominal timing.
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "stride/planning/preview_mpc.hpp"
 #include "stride/planning/step_planner.hpp"
 
 namespace stride::lipm_bench {
@@ -19,8 +22,21 @@ struct PushParams {
     Eigen::Vector2d force_n = Eigen::Vector2d::Zero();  ///< world frame
 };
 
+/// Where the landing point comes from.
+enum class Stepping {
+    kStepAdaptation,  ///< the step-timing paper's per-cycle QP (eq. 14), timing as configured
+    kPreviewMpc,      ///< Herdt et al.'s velocity-referenced MPC, fixed timing T_nom
+};
+const char* toString(Stepping s);
+
 struct LipmSimParams {
     planning::StepPlannerParams planner;
+    Stepping stepping = Stepping::kStepAdaptation;
+    planning::PreviewMpcParams mpc;  ///< used with Stepping::kPreviewMpc
+    /// The realised DCM offsets (left stance, right stance) the "recovered" check compares the
+    /// last two steps with; empty: the nominal offsets b_nom of the step adaptation. The MPC does
+    /// not aim at b_nom: its own undisturbed limit cycle is the reference (maxRecoverablePush).
+    std::vector<Eigen::Vector2d> reference_offsets_m;
     double mass_kg = 60.0;           ///< Table I model
     double control_rate_hz = 200.0;  ///< replanning rate (5 ms)
     double duration_s = 5.0;
@@ -70,6 +86,9 @@ struct SimResult {
     std::vector<StepRecord> steps;
     int cycles = 0;
     int qp_failures = 0;
+    // Preview MPC (Stepping::kPreviewMpc): largest QP of the run and iterations per solve.
+    int mpc_max_variables = 0, mpc_max_inequalities = 0;
+    double mpc_mean_iterations = 0.0;
     // Bound activity after the push (or over the run without push), counted per step.
     int steps_length_at_bound = 0, steps_width_at_min = 0, steps_width_at_max = 0,
         steps_duration_at_min = 0, steps_duration_at_elapsed = 0, steps_offset_missed = 0;
