@@ -176,7 +176,9 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
                 // The leg leading in the direction of motion steps first: the left leg swings
                 // first from mu = 0, the right leg from mu = pi. At blend 0 the pose does not
                 // depend on mu, so this is continuous.
-                const bool right_first = target.y < 0.0 || (target.y == 0.0 && target.z < 0.0);
+                const double e = p_.start_leg_deadband;
+                const bool right_first =
+                    target.y < -e || (std::fabs(target.y) <= e && target.z < -e);
                 mu_ = right_first ? kPi : 0.0;
             }
             break;

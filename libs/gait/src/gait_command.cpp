@@ -8,22 +8,6 @@ double GaitCommand::norm() const {
     return std::sqrt(x * x + y * y + z * z);
 }
 
-GaitCommand toGaitCommand(double vx_m_s, double vy_m_s, double wz_rad_s,
-                          const MetricCommandMapParams& p) {
-    GaitCommand g;
-    g.x = vx_m_s >= 0.0 ? vx_m_s / p.max_forward_m_s : vx_m_s / p.max_backward_m_s;
-    g.y = vy_m_s / p.max_sideways_m_s;
-    g.z = wz_rad_s / p.max_turn_rad_s;
-    return g;
-}
-
-void toMetric(const GaitCommand& g, const MetricCommandMapParams& p, double& vx_m_s, double& vy_m_s,
-              double& wz_rad_s) {
-    vx_m_s = g.x >= 0.0 ? g.x * p.max_forward_m_s : g.x * p.max_backward_m_s;
-    vy_m_s = g.y * p.max_sideways_m_s;
-    wz_rad_s = g.z * p.max_turn_rad_s;
-}
-
 namespace {
 math::RateLimiter::Params rl(double acc, const GaitCommandLimiterParams& p) {
     math::RateLimiter::Params r;

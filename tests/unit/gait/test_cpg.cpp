@@ -403,3 +403,18 @@ TEST(Cpg, VirtualSlopeLiftsTheFeetTowardsTheTouchdownEndOnly) {
     });
     EXPECT_GE(checked, 1);
 }
+
+TEST(Cpg, TheLegLeadingTheMotionStepsFirstButACommandTrimDoesNotChooseIt) {
+    // Left leg first: from mu = 0; right leg first: from mu = pi (wrapped to -pi + dmu).
+    const double dt = 0.005, dmu = kPi * 2.0 * dt;
+    auto first = [&](const GaitCommand& target) {
+        Cpg cpg(CpgParams{}, legs().left, legs().right);
+        return cpg.update(true, target, dt).phase_rad;
+    };
+    EXPECT_NEAR(first({0.5, 0, 0}), dmu, 1e-12);
+    EXPECT_NEAR(first({0, -0.5, 0}), -kPi + dmu, 1e-12);  // stepping right
+    EXPECT_NEAR(first({0, 0, -0.5}), -kPi + dmu, 1e-12);  // turning right
+    // Walking backward with the command map's yaw trim (v_g.z -0.02): still the left leg.
+    EXPECT_NEAR(first({-0.6, 0, -0.02}), dmu, 1e-12);
+    EXPECT_NEAR(first({0.5, -0.03, 0}), dmu, 1e-12);
+}

@@ -89,6 +89,11 @@ struct CpgParams {
     double start_blend_phase_rad = 3.14159265358979;  ///< blend-in length (one step)
     double stop_blend_phase_rad = 3.14159265358979;   ///< blend-out length, from a step boundary
     double stopping_gcv_norm = 0.02;                  ///< |v_g| below which stopping may begin
+    /// |v_g.y| (then |v_g.z|) at the start above which the leg leading in that direction steps
+    /// first: a command map trim (a few hundredths) is no direction of motion. The first leg
+    /// sets the gait's left/right asymmetry: walking backward it flipped the yaw drift from
+    /// +0.007 (left first) to -0.0105 rad/s (right first).
+    double start_leg_deadband = 0.05;
 
     GaitCommandLimiterParams command;
     /// Soft saturation of the final abstract pose and of the CoM shift (eq. 10), straight knee.

@@ -1,14 +1,11 @@
 // The gait command of the central pattern generated gait (fused-angle paper §III-C): the
-// dimensionless gait command velocity v_g = (x, y, z), nominally in [-1, 1] per axis, its mapping
-// from the metric walking command (WALK_CMD), and its norm-, acceleration- and jerk-limiting.
-//
-// Mapping (linear per axis): v_g.x = vx / max_forward_m_s (vx >= 0) or vx / max_backward_m_s,
-// v_g.y = vy / max_sideways_m_s, v_g.z = wz / max_turn_rad_s. The maxima are the speeds the
-// open-loop gait achieves at |v_g| = 1 on that axis, calibrated in the simulator
-// (tests/integration/test_walking.cpp prints commanded vs achieved velocity); commands beyond them
-// are cut by the norm limit.
+// dimensionless gait command velocity v_g = (x, y, z), nominally in [-1, 1] per axis, and its
+// norm-, acceleration- and jerk-limiting. The mapping from the metric walking command (WALK_CMD)
+// is command_map.hpp (per-axis gains calibrated in the simulator, plus the combined-command
+// terms); commands beyond the gait's reach are cut by the norm limit.
 #pragma once
 
+#include "stride/gait/command_map.hpp"
 #include "stride/math/filters.hpp"
 
 namespace stride::gait {
@@ -19,20 +16,6 @@ struct GaitCommand {
 
     double norm() const;
 };
-
-struct MetricCommandMapParams {
-    double max_forward_m_s = 0.20;   ///< achieved vx at v_g.x = +1
-    double max_backward_m_s = 0.17;  ///< achieved |vx| at v_g.x = -1
-    double max_sideways_m_s = 0.09;  ///< achieved |vy| at |v_g.y| = 1
-    double max_turn_rad_s = 0.28;    ///< achieved |wz| at |v_g.z| = 1
-};
-
-/// WALK_CMD (m/s, m/s, rad/s) -> v_g (unlimited; the limiter applies the norm bound).
-GaitCommand toGaitCommand(double vx_m_s, double vy_m_s, double wz_rad_s,
-                          const MetricCommandMapParams& p);
-/// v_g -> the metric velocity it nominally produces (inverse of toGaitCommand).
-void toMetric(const GaitCommand& g, const MetricCommandMapParams& p, double& vx_m_s, double& vy_m_s,
-              double& wz_rad_s);
 
 struct GaitCommandLimiterParams {
     double max_norm = 1.0;         ///< 2-norm bound of v_g (scaled down onto it)
