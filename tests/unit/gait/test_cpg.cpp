@@ -8,12 +8,12 @@
 #include <cmath>
 #include <vector>
 
+#include "kid_legs.hpp"
 #include "stride/gait/cpg.hpp"
-#include "stride/model/kid_robot.hpp"
-#include "stride/model/robot_model.hpp"
 
 using namespace stride;
 using namespace stride::gait;
+using stride::gait::test::legs;
 
 namespace {
 
@@ -28,27 +28,6 @@ void expectC1At(F f, double x, const char* what, double tol_value = 1e-6, double
     const double sl = (f(x - h) - f(x - h - d)) / d;
     const double sr = (f(x + h + d) - f(x + h)) / d;
     EXPECT_NEAR(sl, sr, tol_slope) << what << " slope jumps at " << x;
-}
-
-struct KidLegs {
-    model::RobotModel m;
-    model::LegKinematics left, right;
-    static model::LegKinematics leg(const model::RobotModel& m, const std::string& side) {
-        model::LegKinematicsParams p;
-        p.foot_link = side + "_foot";
-        return model::LegKinematics::fromModel(m, model::LegJointNames::withPrefix(side + "_"), p);
-    }
-    KidLegs()
-        : m(model::RobotModel::fromUrdfFile(
-              std::string(STRIDE_SOURCE_DIR) + "/config/robots/kid/robot.urdf",
-              model::kidJointOrder())),
-          left(leg(m, "left")),
-          right(leg(m, "right")) {}
-};
-
-const KidLegs& legs() {
-    static const KidLegs k;
-    return k;
 }
 
 }  // namespace

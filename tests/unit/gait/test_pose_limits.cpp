@@ -7,39 +7,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kid_legs.hpp"
 #include "stride/common/params.hpp"
 #include "stride/gait/cpg.hpp"
 #include "stride/gait/pose_limits.hpp"
-#include "stride/model/kid_robot.hpp"
-#include "stride/model/robot_model.hpp"
 
 using namespace stride;
 using namespace stride::gait;
+using stride::gait::test::legs;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-struct KidLegs {
-    model::RobotModel m;
-    model::LegKinematics left, right;
-    static model::LegKinematics leg(const model::RobotModel& m, const std::string& side) {
-        model::LegKinematicsParams p;
-        p.foot_link = side + "_foot";
-        return model::LegKinematics::fromModel(m, model::LegJointNames::withPrefix(side + "_"), p);
-    }
-    KidLegs()
-        : m(model::RobotModel::fromUrdfFile(
-              std::string(STRIDE_SOURCE_DIR) + "/config/robots/kid/robot.urdf",
-              model::kidJointOrder())),
-          left(leg(m, "left")),
-          right(leg(m, "right")) {}
-};
-
-const KidLegs& legs() {
-    static const KidLegs k;
-    return k;
-}
 
 // Largest |difference| between two abstract poses over all angles and extensions.
 double maxDifference(const AbstractPose& a, const AbstractPose& b) {
