@@ -170,22 +170,16 @@ double computeFraction(const LogReader& log, const std::string& process, double*
 // at most kDriftFraction of the largest translational command (m/s) of the run, or of the map's
 // full scale on that axis when the run commands none (and always for the turn rate). The
 // omnidirectional mix's segments (2 s windows, each after a change of command in every axis) get
-// kMixTolerance on both.
+// kMixTolerance on both (the held forward mixes kHeldMixTolerance, see OmnidirectionalMix).
 constexpr double kAxisTolerance = 0.25, kDriftFraction = 0.3, kMixTolerance = 0.5;
 constexpr double kFullScale[3] = {0.20, 0.09, 0.28};  // command_map max_forward / sideways / turn
 
-// skip_axis: an axis not checked (-1: none), for a known deviation named where it is passed.
 void expectFollows(const std::string& what, const Segment& cmd, const Achieved& got,
-                   double tolerance, double drift_fraction = kDriftFraction, int skip_axis = -1) {
+                   double tolerance, double drift_fraction = kDriftFraction) {
     const double c[3] = {cmd.vx, cmd.vy, cmd.wz}, g[3] = {got.vx, got.vy, got.wz};
     const char* axis[3] = {"vx", "vy", "wz"};
     const double translational = std::max(std::abs(cmd.vx), std::abs(cmd.vy));
     for (int k = 0; k < 3; ++k) {
-        if (k == skip_axis) {
-            std::printf("  %s: %s %.3f for a command of %.3f NOT CHECKED (known deviation)\n",
-                        what.c_str(), axis[k], g[k], c[k]);
-            continue;
-        }
         if (c[k] != 0.0) {
             EXPECT_NEAR(g[k], c[k], tolerance * std::abs(c[k]))
                 << what << ": " << axis[k] << " " << g[k] << " for a command of " << c[k];
@@ -301,6 +295,8 @@ TEST_F(Walking, ForwardWithAndWithoutActuatorControlScheme) {
 TEST_F(Walking, Backward) {
     walk("walk_backward", {{-0.1, 0, 0}});
     expectFollows("walk_backward", table().back().cmd, table().back().got, kAxisTolerance);
+    // Backward walking drifted 0.008 rad/s in yaw (issue 19); the command map cancels it.
+    EXPECT_LT(std::abs(table().back().got.wz), 0.002) << "backward yaw drift";
 }
 
 TEST_F(Walking, SidewaysLeft) {
@@ -324,8 +320,18 @@ TEST_F(Walking, TurnRight) {
 }
 
 TEST_F(Walking, OmnidirectionalMix) {
-    const std::vector<Segment> segs = {{0.10, 0, 0},      {0.08, 0.04, 0},  {0.05, 0, 0.15},
-                                       {-0.06, -0.04, 0}, {0, 0.04, -0.15}, {0.12, 0, -0.1}};
+    // Six commands, 5 s each; the three forward mixes (forward + left, forward + left turn,
+    // forward + right turn) are held for two segments (10 s).
+    struct Mix {
+        Segment cmd;
+        bool checked;
+    };
+    const std::vector<Mix> mixes = {{{0.10, 0, 0}, false},     {{0.08, 0.04, 0}, true},
+                                    {{0.05, 0, 0.15}, true},   {{-0.06, -0.04, 0}, false},
+                                    {{0, 0.04, -0.15}, false}, {{0.12, 0, -0.1}, true}};
+    std::vector<Segment> segs;
+    for (const Mix& m : mixes)
+        for (int k = 0; k < (m.checked ? 2 : 1); ++k) segs.push_back(m.cmd);
     // 5 s per segment: the limited gait command takes up to ~2 s to reach a segment's command
     // (|d v_g| 0.6 at 0.5 /s plus the jerk limit) and the gait's velocity follows it about a
     // gait cycle later (GAIT_STATE.gait_cmd vs SIM_TRUTH of 3 s segments, issue 18: in the last
@@ -333,24 +339,33 @@ TEST_F(Walking, OmnidirectionalMix) {
     constexpr double kSegment_s = 5.0;
     auto log = walk("walk_omni", segs, {}, true, nullptr, kSegment_s);
     const double D = std::max(walkDuration(), kSegment_s * segs.size());
-    // Every segment's velocity over its last 2 s (two gait cycles, so the sway cancels).
-    // Finding (issue 18): the open-loop gait does not superimpose its axes when the forward
-    // command dominates. Segment 2 (0.08 m/s forward + 0.04 m/s left) walks 0.012 m/s left (30 %),
-    // segment 6 (0.12 m/s forward + 0.1 rad/s right turn) turns at 0.006 rad/s (6 %); the turn
-    // or sideways step alone (segments 3 and 5, with little or no forward command) is followed to
-    // within 20 %. Those two axes are printed, not asserted, until the gait is fixed; every other
-    // component of every segment is.
-    const int skip_axis[6] = {-1, 1, -1, -1, -1, 2};
+    // Each command's velocity over the end of its segment(s): 2 s (two gait cycles, so the sway
+    // cancels), 4 s for the held mixes. Finding (issue 19, Walking.MixProbe): issue 18's
+    // "forward-dominated mixes lose the side step (30 %) and the turn (6 %)" were transients
+    // that depend on the previous command, not a static loss: the same (0.12, 0, -0.1) turned at
+    // -0.115 rad/s from standing but -0.006 after (0, 0.04, -0.15); held for 10 s the mixes
+    // track: 0.081 / 0.039 / 0.018 for (0.08, 0.04, 0), 0.108 / -0.002 / -0.093 for
+    // (0.12, 0, -0.1); (0.05, 0, 0.15) still turns 19 % fast (0.179) and drifts 0.0085 m/s
+    // right: the gait turns ~11 % faster than the calibrated K_z (0.223 at 0.2 rad/s alone) plus
+    // a forward walking yaw drift. Every axis of every command is checked: within
+    // kHeldMixTolerance for the held mixes (zero axes: drift <= that of the largest
+    // translational command, of the full turn scale for wz), within 50 % for the others.
+    constexpr double kHeldMixTolerance = kMixTolerance;
     const auto truth = log->decode<stride::sim_truth_t>("SIM_TRUTH");
     const double seg_s = D / segs.size();
-    std::printf("walk_omni per segment (last 2 s):\n  cmd vx   vy     wz   | got vx   vy     wz\n");
-    for (std::size_t i = 0; i < segs.size(); ++i) {
-        const double t1 = kStand + seg_s * (i + 1);
-        const Achieved got = achieved(truth, t1 - 2.0, t1);
-        std::printf("  %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f\n", segs[i].vx, segs[i].vy, segs[i].wz,
-                    got.vx, got.vy, got.wz);
-        expectFollows("walk_omni segment " + std::to_string(i + 1), segs[i], got, kMixTolerance,
-                      kMixTolerance, skip_axis[i]);
+    std::printf(
+        "walk_omni per command (last 2 s, held mixes last 4 s):\n"
+        "  cmd vx   vy     wz   | got vx   vy     wz\n");
+    std::size_t end = 0;
+    for (std::size_t i = 0; i < mixes.size(); ++i) {
+        end += mixes[i].checked ? 2 : 1;
+        const double t1 = kStand + seg_s * end;
+        const Achieved got = achieved(truth, t1 - (mixes[i].checked ? 4.0 : 2.0), t1);
+        const Segment& c = mixes[i].cmd;
+        std::printf("  %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f%s\n", c.vx, c.vy, c.wz, got.vx, got.vy,
+                    got.wz, mixes[i].checked ? " (held)" : "");
+        const double tol = mixes[i].checked ? kHeldMixTolerance : kMixTolerance;
+        expectFollows("walk_omni command " + std::to_string(i + 1), c, got, tol, tol);
     }
     checkComWhileWalking(*log, "walk_omni", kStand, kStand + D + 1.0);
 
@@ -381,5 +396,39 @@ TEST_F(Walking, ForwardSpeedProbe) {
         std::ofstream(cfg) << s;
         // 1 m/s saturates v_g.x at the norm limit 1.
         walk("walk_probe_" + item, {{1.0, 0, 0}}, {"CONFIG=" + cfg});
+    }
+}
+
+// Combined-command probe for the command map calibration (run by hand, skipped in ctest):
+//   STRIDE_WALK_MIX_PROBE='0.12,0,-0.1;0.12,0,-0.2;0.08,0.04,0' tools/netns/stride-netns
+//     build/bin/integration_test_walking --gtest_filter=Walking.MixProbe
+// walks the segments (5 s each, as OmnidirectionalMix) and prints each one's velocity over its
+// last 2 s; STRIDE_WALK_PROBE_CONFIG=path runs another processes.yaml.
+TEST_F(Walking, MixProbe) {
+    const char* env = std::getenv("STRIDE_WALK_MIX_PROBE");
+    if (!env) GTEST_SKIP() << "set STRIDE_WALK_MIX_PROBE";
+    std::vector<Segment> segs;
+    std::stringstream ss(env);
+    std::string item;
+    while (std::getline(ss, item, ';')) {
+        Segment g{};
+        ASSERT_EQ(std::sscanf(item.c_str(), "%lf,%lf,%lf", &g.vx, &g.vy, &g.wz), 3) << item;
+        segs.push_back(g);
+    }
+    ASSERT_FALSE(segs.empty());
+    std::vector<std::string> sets;
+    if (const char* cfg = std::getenv("STRIDE_WALK_PROBE_CONFIG"))
+        sets.push_back(std::string("CONFIG=") + cfg);
+    constexpr double kSegment_s = 5.0;
+    auto log = walk("walk_mix_probe", segs, sets, false, nullptr, kSegment_s);
+    const double D = std::max(walkDuration(), kSegment_s * segs.size());
+    const auto truth = log->decode<stride::sim_truth_t>("SIM_TRUTH");
+    std::printf(
+        "walk_mix_probe per segment (last 2 s):\n  cmd vx   vy     wz   | got vx   vy     wz\n");
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+        const double t1 = kStand + D / segs.size() * (i + 1);
+        const Achieved got = achieved(truth, t1 - 2.0, t1);
+        std::printf("  %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f%s\n", segs[i].vx, segs[i].vy,
+                    segs[i].wz, got.vx, got.vy, got.wz, got.fell ? " FELL" : "");
     }
 }
