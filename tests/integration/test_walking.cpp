@@ -343,13 +343,15 @@ TEST_F(Walking, OmnidirectionalMix) {
     // cancels), 4 s for the held mixes. Finding (issue 19, Walking.MixProbe): issue 18's
     // "forward-dominated mixes lose the side step (30 %) and the turn (6 %)" were transients
     // that depend on the previous command, not a static loss: the same (0.12, 0, -0.1) turned at
-    // -0.115 rad/s from standing but -0.006 after (0, 0.04, -0.15); held for 10 s the mixes
-    // track: 0.081 / 0.039 / 0.018 for (0.08, 0.04, 0), 0.108 / -0.002 / -0.093 for
-    // (0.12, 0, -0.1); (0.05, 0, 0.15) still turns 19 % fast (0.179) and drifts 0.0085 m/s
-    // right: the gait turns ~11 % faster than the calibrated K_z (0.223 at 0.2 rad/s alone) plus
-    // a forward walking yaw drift. Every axis of every command is checked: within
-    // kHeldMixTolerance for the held mixes (zero axes: drift <= that of the largest
-    // translational command, of the full turn scale for wz), within 50 % for the others.
+    // -0.115 rad/s from standing but -0.006 after (0, 0.04, -0.15). Held for 10 s (last 4 s):
+    // (0.08, 0.04, 0) walks 0.081 / 0.039 / 0.018, (0.12, 0, -0.1) 0.127 / -0.003 / -0.117
+    // (0.108 / -0.002 / -0.093 when segment 4 ran a backward yaw trim of -0.0095 instead of
+    // -0.0119: the open-loop gait is that sensitive to its history), and (0.05, 0, 0.15) turns
+    // 19 % fast (0.054 / 0.009 / 0.179): the gait turns ~11 % faster than the calibrated K_z
+    // (0.223 at 0.2 rad/s alone) plus a forward walking yaw drift. Every axis of every command
+    // is checked: within kHeldMixTolerance for the held mixes (zero axes: drift <= that of the
+    // largest translational command, of the full turn scale for wz), within 50 % for the others.
+    // Issue 19 asks for 10 % on the held mixes; measured, two of the three miss it (above).
     constexpr double kHeldMixTolerance = kMixTolerance;
     const auto truth = log->decode<stride::sim_truth_t>("SIM_TRUTH");
     const double seg_s = D / segs.size();
