@@ -71,6 +71,9 @@ gait::CpgParams cpgParams(const common::Config& c) {
     gl.max_acc_z_per_s = rd(g, "max_acc_z_per_s", gl.max_acc_z_per_s, 1e-3, 10.0);
     gl.max_jerk_per_s2 = rd(g, "max_jerk_per_s2", gl.max_jerk_per_s2, 1e-3, 1e3);
     gl.decel_to_accel_ratio = rd(g, "decel_to_accel_ratio", gl.decel_to_accel_ratio, 0.1, 10.0);
+    // eq. (10) soft saturation of the final abstract pose and the knee clamp
+    // (gait/pose_limits.hpp).
+    p.limits = common::readParams<gait::PoseLimitParams>(c.optionalSection("pose_limits"));
     return p;
 }
 
@@ -96,15 +99,6 @@ planning::StepPlanFollowerParams stepPlanParams(const common::Config& c, const g
     return p;
 }
 
-gait::MetricCommandMapParams mapParams(const common::Config& c) {
-    gait::MetricCommandMapParams m;
-    m.max_forward_m_s = rd(c, "max_forward_m_s", m.max_forward_m_s, 0.01, 2.0);
-    m.max_backward_m_s = rd(c, "max_backward_m_s", m.max_backward_m_s, 0.01, 2.0);
-    m.max_sideways_m_s = rd(c, "max_sideways_m_s", m.max_sideways_m_s, 0.01, 2.0);
-    m.max_turn_rad_s = rd(c, "max_turn_rad_s", m.max_turn_rad_s, 0.01, 5.0);
-    return m;
-}
-
 }  // namespace
 
 CpgControlSettings cpgControlSettings(const common::Config& cfg, bool walk_enabled) {
@@ -115,7 +109,7 @@ CpgControlSettings cpgControlSettings(const common::Config& cfg, bool walk_enabl
     s.command_timeout_s = cfg.getInRange("command_timeout_s", 0.5, 0.01, 60.0);
     s.joint_command = common::readParams<gait::JointCommandParams>(cfg);
     s.cpg = cpgParams(cfg.optionalSection("cpg"));
-    s.map = mapParams(cfg.optionalSection("command_map"));
+    s.map = common::readParams<gait::MetricCommandMapParams>(cfg.optionalSection("command_map"));
     auto fbc = cfg.optionalSection("feedback");
     s.feedback_enabled = fbc.get<bool>("enabled", false);
     s.feedback = feedbackParams(fbc);

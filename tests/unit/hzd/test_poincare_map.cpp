@@ -61,7 +61,7 @@ TEST(CentralDifferenceJacobian, ExactOnAffineAndQuadraticMaps) {
 struct Maps {
     ZmpControllerParams nominal, zero;
     PoincareMapParams params;
-    Maps() { zero.partial_joint.m1.fill(0.0); }
+    Maps() { zero.partial_joint.m1.assign(10, 0.0); }
 };
 
 TEST(PoincareMap, StateOnTheZeroDynamicsManifold) {

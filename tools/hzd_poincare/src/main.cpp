@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
                                LegNames::withPrefix("right_"));
         const ReferenceGait ref = ReferenceGait::readFile(ref_path);
         ZmpControllerParams cp;
-        if (m1_zero) cp.partial_joint.m1.fill(0.0);
+        if (m1_zero) cp.partial_joint.m1.assign(10, 0.0);
         if (!m1.empty()) std::copy(m1.begin(), m1.end(), cp.partial_joint.m1.begin());
 
         if (sweep) {
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
                 for (int k = 0; k < count; ++k) {
                     const double v = count > 1 ? from + (to - from) * k / (count - 1) : from;
                     ZmpControllerParams c = cp;
-                    c.partial_joint.m1.fill(0.0);
+                    c.partial_joint.m1.assign(10, 0.0);
                     c.partial_joint.m1[static_cast<size_t>(j - 1)] = v;
                     const PoincareMap map(model, roles, ref, sole, c, pm);
                     const PoincareJacobian J = map.jacobian(map.referencePoint(), h);
