@@ -271,7 +271,14 @@ TEST(StridePlot, DrawsEveryPlotIntoTheRunsPlotsFolder) {
         in.read(sig, 8);
         EXPECT_EQ(std::string(sig + 1, 3), "PNG") << f;
     }
-    EXPECT_EQ(r.out.find("skipped"), std::string::npos) << r.out;
+    // A kid-robot log: every plot but the steering-paper controller's (HZD_STATE), which says why.
+    std::string rest = r.out;
+    for (const std::string known : {"skipped hzd_zmp", "skipped:\n  hzd_zmp"}) {
+        const auto at = rest.find(known);
+        ASSERT_NE(at, std::string::npos) << r.out;
+        rest.erase(at, known.size());
+    }
+    EXPECT_EQ(rest.find("skipped"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(plots / "csv")) << "CSV exports are removed without --keep-csv";
 }
 
