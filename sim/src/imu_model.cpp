@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "stride/math/rotations.hpp"
+
 namespace stride::sim {
 
 namespace {
@@ -17,11 +19,6 @@ bool finite3(const Eigen::Vector3d& v) {
     return v.allFinite();
 }
 
-Eigen::Quaterniond fromRpy(const Eigen::Vector3d& rpy) {
-    return Eigen::Quaterniond(Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                              Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()));
-}
 }  // namespace
 
 ImuParams ImuParams::ideal() {
@@ -71,7 +68,9 @@ void ImuParams::validate() const {
 ImuModel::ImuModel(const ImuParams& params, std::uint64_t seed)
     : params_(params),
       rng_(seed),
-      mount_offset_(fromRpy(params.mount_offset_rpy_rad)),
+      mount_offset_(
+          math::quatFromEuler({params.mount_offset_rpy_rad.z(), params.mount_offset_rpy_rad.y(),
+                               params.mount_offset_rpy_rad.x()})),
       gyro_bias_(params.gyro_bias_rad_s),
       temperature_(params.temperature_initial_c),
       temperature_final_(params.temperature_final_c) {

@@ -19,6 +19,8 @@
 #include <limits>
 #include <set>
 
+#include "stride/math/rotations.hpp"
+
 namespace stride::sim {
 
 const char* toString(GroundModel m) {
@@ -44,13 +46,6 @@ btTransform toBt(const Eigen::Isometry3d& t) {
     r.setOrigin(toBt(Eigen::Vector3d(t.translation())));
     r.setRotation(toBt(Eigen::Quaterniond(t.linear()).normalized()));
     return r;
-}
-
-Eigen::Matrix3d rpyToMatrix(const Eigen::Vector3d& rpy) {
-    return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-        .toRotationMatrix();
 }
 
 // Collision filter groups: the ground, the trunk (root body) and one bit per limb.
@@ -1094,7 +1089,7 @@ void World::holdTrunk(bool enable, const Eigen::Vector3d& pos_m, const Eigen::Ve
     if (!s.hold.active) s.setTrunkKinematic(true);
     s.hold.active = true;
     s.hold.pos = pos_m;
-    s.hold.rot = rpyToMatrix(rpy_rad);
+    s.hold.rot = math::rotmatFromEuler({rpy_rad.z(), rpy_rad.y(), rpy_rad.x()});
     s.hold.lin_vel = lin_vel_m_s;
     s.hold.ang_vel = ang_vel_rad_s;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

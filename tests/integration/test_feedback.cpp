@@ -68,8 +68,11 @@ struct Trial {
 // SIM_TRUTH ever said fallen. The run ends kEndAfterFall_s after a fall (scenario
 // end_after_fall_s): the fall is what these tests compare, not the robot lying on the floor.
 constexpr double kEndAfterFall_s = 1.0;
+enum class Runner { kMultiProcess, kFast };
+// Runner::kFast: on stride-fast (the same processes hosted in one OS process, byte-identical
+// payloads: integration_test_fast_runner), for long runs that test the gait, not the transport.
 Trial runTrial(const std::string& name, double duration_s, const std::vector<std::string>& events,
-               const ConfigOverrides& config) {
+               const ConfigOverrides& config, Runner runner = Runner::kMultiProcess) {
     const std::string scen = runDir() + "/" + name + ".scenario.yaml";
     {
         std::filesystem::create_directories(runDir());
@@ -78,7 +81,9 @@ Trial runTrial(const std::string& name, double duration_s, const std::vector<std
           << "\nend_after_fall_s: " << kEndAfterFall_s << "\nevents:\n";
         for (const auto& e : events) f << "  - " << e << "\n";
     }
-    const auto run = runGroup(name, scen, {"CONFIG=" + writeConfig(name, config)});
+    const std::vector<std::string> sets = {"CONFIG=" + writeConfig(name, config)};
+    const auto run =
+        runner == Runner::kFast ? runFast(name, scen, sets) : runGroup(name, scen, sets);
     EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     const LogReader log(run.logPath());
     const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
@@ -518,10 +523,13 @@ TEST(Feedback, ClosedLoopForwardSpeed) {
         "{t: 2.0, walk: {vx_m_s: 1.0, vy_m_s: 0.0, wz_rad_s: 0.0}}", "{t: 62.0, stop: {}}"};
     const std::pair<std::string, std::string> longer_steps = {
         "walking_control.cpg.sag_swing_grad_fwd_rad", "0.17"};
-    const auto on = runTrial("fast_closed_loop", 66.0, events,
-                             {{"walking_control.feedback.enabled", "true"}, longer_steps});
-    const auto off = runTrial("fast_open_loop", 66.0, events,
-                              {{"walking_control.feedback.enabled", "false"}, longer_steps});
+    // Two minutes of simulated walking: on the fast runner (issue 17).
+    const auto on =
+        runTrial("fast_closed_loop", 66.0, events,
+                 {{"walking_control.feedback.enabled", "true"}, longer_steps}, Runner::kFast);
+    const auto off =
+        runTrial("fast_open_loop", 66.0, events,
+                 {{"walking_control.feedback.enabled", "false"}, longer_steps}, Runner::kFast);
     const auto v_on = walkSpeed(on.dir, 32.0, 62.0);
     const auto v_off = walkSpeed(off.dir, 32.0, off.fell ? std::min(62.0, off.fall_time_s) : 62.0);
     std::printf(
