@@ -16,7 +16,9 @@
 // velocities are continuous at every boundary.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <vector>
 
 #include "stride/gait/feedback_actions.hpp"
 #include "stride/gait/feedback_virtual_slope.hpp"
@@ -43,6 +45,43 @@ double legLift(double phi, double double_support_rad);
 /// Support weight of a leg in [0, 1]: smoothstep 0 -> 1 over its double support (0, DS), 1 in
 /// single support, 1 -> 0 over the other leg's double support (pi, pi + DS), 0 in swing (C1).
 double supportWeight(double phi, double double_support_rad);
+
+/// describe() of the halt pose (halt_pose.hpp), config section cpg.halt_pose: a view, so the
+/// gait's only config reader declares the ranges once without halt_pose.hpp depending on it.
+struct HaltPoseParamsView {
+    HaltPoseParams& p;
+    template <class V>
+    void describe(V& v) {
+        v.param("leg_extension", p.leg_extension, {-0.1, 0.5}, "1", "eta, leg shortening");
+        v.param("leg_angle_x_rad", p.leg_angle_x_rad, {-0.3, 0.5}, "rad", "leg roll, outwards");
+        v.param("leg_angle_y_rad", p.leg_angle_y_rad, {-0.5, 0.5}, "rad", "leg pitch, + = back");
+        v.param("leg_angle_z_rad", p.leg_angle_z_rad, {-0.5, 0.5}, "rad", "leg yaw, + = toes out");
+        v.param("foot_angle_x_rad", p.foot_angle_x_rad, {-0.3, 0.3}, "rad", "foot roll");
+        v.param("foot_angle_y_rad", p.foot_angle_y_rad, {-0.3, 0.3}, "rad", "foot pitch");
+        v.param("arm_extension", p.arm_extension, {0.0, 0.8}, "1", "arm shortening");
+        v.param("arm_angle_x_rad", p.arm_angle_x_rad, {-0.5, 1.0}, "rad", "arm roll, outwards");
+        v.param("arm_angle_y_rad", p.arm_angle_y_rad, {-1.0, 1.0}, "rad", "arm pitch, + = back");
+        v.param("leg_angle_x_bias_rad", p.leg_angle_x_bias_rad, {-0.2, 0.2}, "rad",
+                "unmirrored leg roll trim");
+        v.param("foot_angle_x_bias_rad", p.foot_angle_x_bias_rad, {-0.2, 0.2}, "rad",
+                "unmirrored foot roll trim");
+    }
+};
+
+/// describe() of the per-joint compliance (halt_pose.hpp), config section cpg.compliance: the
+/// YAML lists `leg: [6]` and `arm: [3]`, each effort in [0, 1].
+struct CompliancePerJointView {
+    CompliancePerJoint& p;
+    template <class V>
+    void describe(V& v) {
+        std::vector<double> leg(p.leg.begin(), p.leg.end());
+        std::vector<double> arm(p.arm.begin(), p.arm.end());
+        v.vector("leg", leg, {0.0, 1.0}, "1", "leg efforts, canonical leg order");
+        v.vector("arm", arm, {0.0, 1.0}, "1", "arm efforts: shoulder pitch, roll, elbow");
+        std::copy(leg.begin(), leg.end(), p.leg.begin());
+        std::copy(arm.begin(), arm.end(), p.arm.begin());
+    }
+};
 
 struct CpgParams {
     HaltPoseParams halt;
@@ -92,7 +131,7 @@ struct CpgParams {
     /// Blend-out length, from a step boundary: two steps, a gentler halt after fast or turning
     /// walking.
     double stop_blend_phase_rad = 6.28318;
-    double stopping_gcv_norm = 0.02;                  ///< |v_g| below which stopping may begin
+    double stopping_gcv_norm = 0.02;  ///< |v_g| below which stopping may begin
     /// |v_g.y| (then |v_g.z|) at the start above which the leg leading in that direction steps
     /// first: a command map trim (a few hundredths) is no direction of motion. The first leg
     /// sets the gait's left/right asymmetry: walking backward it flipped the yaw drift from
@@ -104,6 +143,59 @@ struct CpgParams {
     PoseLimitParams limits;
     /// Smoothing width of |x| (C1 near 0) for magnitudes that use |v_g|.
     double abs_smoothing = 0.02;
+
+    // start_leg_deadband and abs_smoothing are not configurable (not read today).
+    template <class V>
+    void describe(V& v) {
+        HaltPoseParamsView h{halt};
+        v.section("halt_pose", h);
+        CompliancePerJointView c{compliance};
+        v.section("compliance", c);
+        v.param("frequency_steps_s", frequency_steps_s, {0.2, 4.0}, "steps/s", "f_g, eq. (7)");
+        v.param("double_support_rad", double_support_rad, {0.0, 2.0}, "rad", "DS phase length");
+        v.param("step_height", step_height, {0.0, 0.3}, "1", "leg lift at v_g = 0");
+        v.param("step_height_grad_x", step_height_grad_x, {0.0, 0.3}, "1", "lift per |v_g.x|");
+        v.param("step_height_grad_y", step_height_grad_y, {0.0, 0.3}, "1", "lift per |v_g.y|");
+        v.param("foot_lift_trim_rad", foot_lift_trim_rad, {-0.3, 0.3}, "rad",
+                "foot pitch while lifted, + = toes down");
+        v.flag("hip_angle_extension_compensation", hip_angle_extension_compensation,
+               "leg extensions follow the hip roll");
+        v.param("sag_swing_grad_fwd_rad", sag_swing_grad_fwd_rad, {0.0, 0.6}, "rad",
+                "sagittal swing per v_g.x > 0");
+        v.param("sag_swing_grad_bwd_rad", sag_swing_grad_bwd_rad, {0.0, 0.6}, "rad",
+                "sagittal swing per v_g.x < 0");
+        v.param("lat_swing_grad_rad", lat_swing_grad_rad, {0.0, 0.5}, "rad",
+                "lateral swing per |v_g.y|");
+        v.param("rot_swing_grad_rad", rot_swing_grad_rad, {0.0, 0.8}, "rad",
+                "rotational swing per |v_g.z|");
+        v.param("sag_swing_phase_offset_rad", sag_swing_phase_offset_rad, {-1.0, 1.0}, "rad",
+                "phase lead of the sagittal swing");
+        v.param("hip_swing_rad", hip_swing_rad, {0.0, 0.3}, "rad", "hip swing at v_g = 0");
+        v.param("hip_swing_grad_y_rad", hip_swing_grad_y_rad, {0.0, 0.3}, "rad",
+                "extra hip swing per |v_g.y|");
+        v.param("hip_swing_phase_offset_rad", hip_swing_phase_offset_rad, {-1.5, 1.5}, "rad",
+                "phase lead of the hip swing");
+        v.param("arm_swing_grad_rad", arm_swing_grad_rad, {0.0, 1.0}, "rad", "arm swing per v_g.x");
+        v.param("lean_grad_fwd_rad", lean_grad_fwd_rad, {-0.3, 0.3}, "rad",
+                "trunk pitch per v_g.x > 0");
+        v.param("lean_grad_bwd_rad", lean_grad_bwd_rad, {-0.3, 0.3}, "rad",
+                "trunk pitch per v_g.x < 0");
+        v.param("lean_acc_grad_x_rad_s", lean_acc_grad_x_rad_s, {-1.0, 1.0}, "rad s",
+                "pitch per unit dv_g.x/dt");
+        v.param("lean_acc_grad_y_rad_s", lean_acc_grad_y_rad_s, {-1.0, 1.0}, "rad s",
+                "roll per unit dv_g.y/dt");
+        v.param("lean_acc_time_constant_s", lean_acc_time_constant_s, {0.0, 2.0}, "s",
+                "low-pass of dv_g/dt");
+        v.param("start_blend_phase_rad", start_blend_phase_rad, {0.1, 20.0}, "rad",
+                "blend-in length");
+        v.param("stop_blend_phase_rad", stop_blend_phase_rad, {0.1, 20.0}, "rad",
+                "blend-out length from a step boundary");
+        v.param("stopping_gcv_norm", stopping_gcv_norm, {0.0, 0.5}, "1",
+                "|v_g| below which stopping may begin");
+        v.section("command", command);
+        // eq. (10) soft saturation of the final abstract pose and the knee clamp.
+        v.section("pose_limits", limits);
+    }
 };
 
 /// Everything the feedback adds (zero: open loop).

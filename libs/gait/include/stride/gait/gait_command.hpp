@@ -24,6 +24,18 @@ struct GaitCommandLimiterParams {
     double max_acc_z_per_s = 0.8;
     double max_jerk_per_s2 = 2.0;       ///< |d^2 v_g / dt^2| per axis, 1/s^2
     double decel_to_accel_ratio = 1.0;  ///< deceleration limit / acceleration limit
+
+    template <class V>
+    void describe(V& v) {
+        v.param("max_norm", max_norm, {0.0, 2.0}, "1", "2-norm bound of v_g");
+        v.param("max_acc_x_per_s", max_acc_x_per_s, {1e-3, 10.0}, "1/s", "|d v_g.x / dt|");
+        v.param("max_acc_y_per_s", max_acc_y_per_s, {1e-3, 10.0}, "1/s", "|d v_g.y / dt|");
+        v.param("max_acc_z_per_s", max_acc_z_per_s, {1e-3, 10.0}, "1/s", "|d v_g.z / dt|");
+        v.param("max_jerk_per_s2", max_jerk_per_s2, {1e-3, 1e3}, "1/s^2",
+                "|d^2 v_g / dt^2| per axis");
+        v.param("decel_to_accel_ratio", decel_to_accel_ratio, {0.1, 10.0}, "1",
+                "deceleration limit / acceleration limit");
+    }
 };
 
 /// Norm limit, then per axis the jerk-limited rate limiter (stride::math::RateLimiter): the

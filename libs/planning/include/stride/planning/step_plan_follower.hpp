@@ -28,6 +28,26 @@ struct StepPlanFollowerParams {
     /// 15-17) is left out of the phase rate: two timing mechanisms on one rate overreact.
     bool supersedes_timing_feedback = true;
     GaitCouplingParams coupling;
+
+    // Config section walking_control.step_plan (flat keys). nominal_frequency_steps_s and the
+    // coupling's step-per-unit calibration are derived from the CPG and the command map by the
+    // reader, not configured.
+    template <class V>
+    void describe(V& v) {
+        v.flag("timing", timing_enabled, "planned touchdown time drives the phase rate");
+        v.flag("location", location_enabled, "planned landing point offsets the step size");
+        v.flag("supersedes_timing_feedback", supersedes_timing_feedback,
+               "leave the fused angle timing feedback out while following");
+        v.param("max_step_offset", max_offset, {0.0, 2.0}, "1",
+                "|step offset| per axis, gait-command units");
+        v.param("max_step_offset_rate_per_s", max_offset_rate_per_s, {0.01, 100.0}, "1/s",
+                "slew rate of the step offset");
+        v.param("max_plan_age_s", max_plan_age_s, {0.001, 1.0}, "s", "older plans not followed");
+        v.param("min_frequency_steps_s", coupling.min_frequency_steps_s, {0.1, 10.0}, "steps/s",
+                "phase-rate clamp, low");
+        v.param("max_frequency_steps_s", coupling.max_frequency_steps_s, {0.1, 10.0}, "steps/s",
+                "phase-rate clamp, high");
+    }
 };
 
 struct StepPlanInput {
