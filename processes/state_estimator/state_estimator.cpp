@@ -205,7 +205,7 @@ class StateEstimatorProcess : public node::Process {
             put3(k.com_vel_m_s, est_.com_vel_m_s);
             put3(k.dcm_m, est_.dcm_m);
             est_.trunk_height_m = k.trunk_height_m;
-            est_.support_foot = k.support_foot == estimation::Foot::kLeft ? 0 : 1;
+            est_.support_foot = common::toWire(k.support_foot);
             est_.contact_left = k.contact_left;
             est_.contact_right = k.contact_right;
             est_.num_joints = static_cast<int32_t>(s_.robot.joint_names.size());

@@ -45,10 +45,6 @@ std::string checkEst(const est_state_t& m) {
     return "";
 }
 
-Foot footOf(int8_t f) {
-    return f == 0 ? Foot::kLeft : Foot::kRight;
-}
-
 planning::SteeringTarget steeringTarget(const nav_goal_t& m) {
     planning::SteeringTarget t;
     t.mode = static_cast<planning::SteeringMode>(m.mode);
@@ -116,7 +112,8 @@ class StepPlanner : public node::Process {
         in_.have_estimate = fresh(est_rx_, params_.input_timeout_s);
         in_.new_estimate = est_.utime != odometry_utime_;
         if (in_.have_estimate) odometry_utime_ = est_.utime;
-        in_.estimate_support = footOf(est_.support_foot);
+        in_.estimate_support =
+            common::fromWire(est_.support_foot).side /* checked: checkEstState */;
         in_.dcm_m = {est_.dcm_m[0], est_.dcm_m[1]};
         in_.com_m = {est_.com_pos_m[0], est_.com_pos_m[1]};
         in_.yaw_rad = est_.fused_yaw_rad;
@@ -174,7 +171,7 @@ class StepPlanner : public node::Process {
         }
         const planning::StepPlan& p = out.plan;
         const auto& a = p.adaptation;
-        plan_.support_foot = p.stance_foot == Foot::kLeft ? 0 : 1;
+        plan_.support_foot = common::toWire(p.stance_foot);
         plan_.step_index = p.step_index;
         plan_.qp_status = static_cast<int8_t>(a.status);
         plan_.time_in_step_s = p.time_in_step_s;

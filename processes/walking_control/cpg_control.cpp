@@ -178,8 +178,7 @@ class CpgControl : public node::Process {
         if (s_.step_plan_enabled) {
             planning::StepPlanInput in;
             in.step.valid = have_plan_ && plan_.valid;
-            in.step.stance =
-                plan_.support_foot == 0 ? planning::Foot::kLeft : planning::Foot::kRight;
+            in.step.stance = common::fromWire(plan_.support_foot).side;  // checked: checkStepPlan
             in.step.time_to_touchdown_s = plan_.time_to_touchdown_s;
             in.step.plan_age_s = (now - plan_.utime) * 1e-6;
             in.step.landing_m = {plan_.landing_pos_m[0], plan_.landing_pos_m[1]};
@@ -219,7 +218,7 @@ class CpgControl : public node::Process {
         gs_.walking = out.walking;
         gs_.phase_rad = out.phase_rad;
         gs_.gait_frequency_hz = out.frequency_steps_s;
-        gs_.support_foot = static_cast<int8_t>(out.support_foot);
+        gs_.support_foot = common::toWire(out.support_foot);
         gs_.support_coeff_left = out.support_coeff_left;
         gs_.support_coeff_right = out.support_coeff_right;
         gs_.gait_cmd[0] = out.gcv.x;

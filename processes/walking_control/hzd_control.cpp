@@ -43,7 +43,7 @@ std::string checkEst(const est_state_t& m, std::size_t joints) {
     if (!node::allFinite(m.joint_pos_rad) || !node::allFinite(m.joint_vel_rad_s)) return "nan";
     if (m.num_joints != 0 && static_cast<std::size_t>(m.num_joints) != joints) return "size";
     if (m.joint_pos_rad.size() != m.joint_vel_rad_s.size()) return "size";
-    if (m.support_foot != 0 && m.support_foot != 1) return "range";
+    if (!common::fromWire(m.support_foot).ok) return "range";
     return "";
 }
 
@@ -162,7 +162,7 @@ void HzdControl::publishState(int64_t now_us, int8_t status) {
     gs_.utime = now_us;
     gs_.walking = status == hzd_state_t::STATUS_OK;
     gs_.support_foot = hs_.stance;
-    gs_.support_coeff_left = hs_.stance == 0 ? 1.0 : 0.0;
+    gs_.support_coeff_left = hs_.stance == hzd_state_t::SIDE_LEFT ? 1.0 : 0.0;
     gs_.support_coeff_right = 1.0 - gs_.support_coeff_left;
     node_.publish("GAIT_STATE", gs_);
 }
@@ -177,7 +177,7 @@ void HzdControl::tick(int64_t now_us) {
     track_in_.q = Eigen::Map<const Eigen::VectorXd>(est_.joint_pos_rad.data(), n);
     const Eigen::VectorXd qd = Eigen::Map<const Eigen::VectorXd>(est_.joint_vel_rad_s.data(), n);
     track_in_.t_s = static_cast<double>(est_.utime) * 1e-6;
-    track_in_.estimator_stance = est_.support_foot == 0 ? hzd::Stance::kLeft : hzd::Stance::kRight;
+    track_in_.estimator_stance = common::fromWire(est_.support_foot).side;  // checked in checkEst
     track_in_.contact_left = est_.contact_left;
     track_in_.contact_right = est_.contact_right;
     const auto& st = tracker_.step(track_in_);
@@ -223,7 +223,7 @@ void HzdControl::tick(int64_t now_us) {
     if (law_ == HzdLaw::kClassical)
         for (int k = 0; k < 2; ++k) hs_.zmp_desired_m[k] = sample_.zmp[k];
     hs_.source_utime = est_.source_utime;
-    hs_.stance = static_cast<int8_t>(st.stance);
+    hs_.stance = common::toWire(st.stance);
     hs_.step_started = st.step_started;
     hs_.switch_cause = static_cast<int8_t>(st.cause);
     hs_.steps = st.steps;

@@ -85,14 +85,15 @@ const KinematicStateOutput& KinematicState::update(double dt_s, const Eigen::Vec
     const Eigen::Vector3d com = R * model_.centerOfMass(q);
 
     // Support foot: the lower sole, with hysteresis.
-    const int other_of_current = out_.support_foot == Foot::kLeft ? 1 : 0;
-    const int cur = 1 - other_of_current;
+    const Foot other = common::opposite(out_.support_foot);
+    const std::size_t other_of_current = common::index(other);
+    const std::size_t cur = common::index(out_.support_foot);
     if (!out_.valid) {
         out_.support_foot = sole[0].z() <= sole[1].z() ? Foot::kLeft : Foot::kRight;
     } else if (sole[other_of_current].z() < sole[cur].z() - params_.support_hysteresis_m) {
-        out_.support_foot = other_of_current == 0 ? Foot::kLeft : Foot::kRight;
+        out_.support_foot = other;
     }
-    const int s = out_.support_foot == Foot::kLeft ? 0 : 1;
+    const int s = static_cast<int>(common::index(out_.support_foot));
     const double lowest = std::min(sole[0].z(), sole[1].z());
     out_.contact_left = sole[0].z() - lowest <= params_.contact_height_m;
     out_.contact_right = sole[1].z() - lowest <= params_.contact_height_m;

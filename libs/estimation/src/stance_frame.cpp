@@ -33,7 +33,7 @@ const StanceFrameOutput& StanceFrame::update(const StanceFrameInput& in) {
         throw std::invalid_argument("StanceFrame: q and qd need " + std::to_string(n) +
                                     " entries, got " + std::to_string(in.q.size()) + " and " +
                                     std::to_string(in.qd.size()));
-    const int s = in.stance == Foot::kLeft ? 0 : 1;
+    const int s = static_cast<int>(common::index(in.stance));
     const Eigen::Matrix3d r_odom_trunk = in.odom_from_trunk.normalized().toRotationMatrix();
     const Eigen::Isometry3d sole_trunk = soleInTrunk(in.q, s);  // trunk <- stance frame
     if (!out_.valid) {

@@ -249,7 +249,8 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
     const double w_r = supportWeight(mu_, p_.double_support_rad);
     out_.support_coeff_right = 0.5 + b * (w_r - 0.5);
     out_.support_coeff_left = 1.0 - out_.support_coeff_right;
-    out_.support_foot = out_.support_coeff_right >= 0.5 ? 1 : 0;
+    out_.support_foot =
+        out_.support_coeff_right >= 0.5 ? common::Side::kRight : common::Side::kLeft;
     out_.phase_rad = mu_;
     out_.frequency_steps_s = f;
     out_.blend = b;

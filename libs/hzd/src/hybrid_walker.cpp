@@ -256,7 +256,7 @@ std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::Vector
         impact_.compute(q, qd, r.stance_foot_link, r.swing_foot_link, imp);  // eq. (7)
         qd = imp.qd_plus;
         stance_world = rec.touchdown_foot_world;
-        stance = other(stance);
+        stance = common::opposite(stance);
     }
     return records;
 }

@@ -50,9 +50,9 @@ const StanceTracker::Output& StanceTracker::step(const Input& in) {
     if (may_switch) {
         if (out_.theta > ref_.thetaMid() &&
             out_.swing_corner_heights_m.minCoeff() <= params_.touchdown_height_m) {
-            begin(other(out_.stance), in.t_s, StanceSwitch::kTouchdown);
+            begin(common::opposite(out_.stance), in.t_s, StanceSwitch::kTouchdown);
         } else if (estimator_switched) {
-            begin(other(out_.stance), in.t_s, StanceSwitch::kEstimator);
+            begin(common::opposite(out_.stance), in.t_s, StanceSwitch::kEstimator);
         }
         if (out_.step_started) {
             r = &roles_.roles(out_.stance);

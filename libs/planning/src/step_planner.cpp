@@ -84,7 +84,7 @@ const StepPlan& DcmStepPlanner::update(double time_s, const Eigen::Vector2d& dcm
 
 void DcmStepPlanner::switchSupport(double time_s, const Eigen::Vector2d& landed_world_m) {
     const Eigen::Vector2d old_stance = plan_.stance.origin_m;
-    beginStep(time_s, otherFoot(plan_.stance_foot), landed_world_m, old_stance);
+    beginStep(time_s, common::opposite(plan_.stance_foot), landed_world_m, old_stance);
 }
 
 }  // namespace stride::planning

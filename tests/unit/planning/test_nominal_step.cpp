@@ -101,7 +101,7 @@ TEST(NominalStep, OffsetsAreTheFixedPointOfTheLipmGait) {
             EXPECT_LT(((xi_T - next) - n.dcm_offset_m).norm(), 1e-12) << v.transpose();
             foot = next;
             xi = xi_T;
-            stance = sp::otherFoot(stance);
+            stance = stride::common::opposite(stance);
         }
     }
 }

@@ -114,7 +114,7 @@ std::string formatS6Steps(const SimResult& r, const std::string& title) {
         if (!a.nominal_offset_met) flags += " b!";
         std::snprintf(buf, sizeof buf,
                       " %4d %-6s %7.3f %6.3f %6.3f %7.3f %7.3f %8.3f %8.3f %8.3f %8.3f %s\n",
-                      s.index, planning::toString(s.stance), s.start_time_s, s.duration_s,
+                      s.index, stride::common::name(s.stance), s.start_time_s, s.duration_s,
                       s.nominal_duration_s, s.landing_local_m.x(), s.landing_local_m.y(),
                       s.realised_offset_m.x(), s.realised_offset_m.y(), s.nominal_offset_m.x(),
                       s.nominal_offset_m.y(), flags.c_str());

@@ -76,7 +76,7 @@ SimResult runLipmWalk(const LipmSimParams& P) {
 
     // Initial state: first stance foot at y = ±l_p/2, DCM and CoM on the nominal orbit.
     const sp::Foot s0 = P.first_stance;
-    const sp::Foot s1 = sp::otherFoot(s0);
+    const sp::Foot s1 = stride::common::opposite(s0);
     const sp::NominalStep n0 = sp::computeNominalStep(P.planner.nominal, w, P.velocity_m_s, s0);
     const sp::NominalStep n1 = sp::computeNominalStep(P.planner.nominal, w, P.velocity_m_s, s1);
     Eigen::Vector2d stance(0.0, s0 == sp::Foot::kLeft ? 0.5 * lp : -0.5 * lp);

@@ -18,6 +18,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "stride/common/side.hpp"
+
 #include "stride/model/robot_model.hpp"
 
 namespace stride::estimation {
@@ -50,7 +52,8 @@ struct KinematicStateParams {
 /// Throws std::invalid_argument naming the field if a parameter is out of range.
 void validate(const KinematicStateParams& p);
 
-enum class Foot { kLeft = 0, kRight = 1 };
+/// Transition alias: the side type is common::Side (side.hpp).
+using Foot = common::Side;
 
 struct KinematicStateOutput {
     Eigen::Vector3d com_pos_m = Eigen::Vector3d::Zero();  ///< CoM - support sole, tilt frame

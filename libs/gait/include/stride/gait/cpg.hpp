@@ -18,6 +18,7 @@
 
 #include <array>
 
+#include "stride/common/side.hpp"
 #include "stride/gait/feedback_actions.hpp"
 #include "stride/gait/feedback_virtual_slope.hpp"
 #include "stride/gait/gait_command.hpp"
@@ -132,7 +133,7 @@ struct CpgOutput {
     double frequency_steps_s = 0.0;
     double blend = 0.0;  ///< 0 halt .. 1 walking
     bool walking = false;
-    int support_foot = 0;  ///< 0 left, 1 right (the leg with the larger support weight)
+    common::Side support_foot = common::Side::kLeft;  ///< the leg with the larger support weight
     GaitCommand gcv;       ///< limited gait command
     CpgState state = CpgState::Standing;
     /// The intended sagittal trunk lean (rad, forward > 0) applied at the hips: velocity and

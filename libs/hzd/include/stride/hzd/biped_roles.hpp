@@ -15,15 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "stride/common/side.hpp"
 #include "stride/model/robot_model.hpp"
 
 namespace stride::hzd {
 
-enum class Stance { kLeft = 0, kRight = 1 };
-
-inline Stance other(Stance s) {
-    return s == Stance::kLeft ? Stance::kRight : Stance::kLeft;
-}
+/// Transition alias: the side type is common::Side (side.hpp).
+using Stance = common::Side;
 
 /// URDF names of one leg's joints and foot link.
 struct LegNames {

@@ -5,15 +5,12 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "stride/common/side.hpp"
+
 namespace stride::planning {
 
-enum class Foot : std::uint8_t { kLeft, kRight };
-inline Foot otherFoot(Foot f) {
-    return f == Foot::kLeft ? Foot::kRight : Foot::kLeft;
-}
-inline const char* toString(Foot f) {
-    return f == Foot::kLeft ? "left" : "right";
-}
+/// Transition alias: the side type is common::Side (side.hpp).
+using Foot = common::Side;
 
 /// Bounds on the landing point relative to the stance foot (stance frame) and on the step
 /// duration. Defaults: Table I of the step-timing paper.

@@ -14,6 +14,7 @@
 #include <numbers>
 #include <string>
 
+#include "stride/common/side.hpp"
 #include "stride/node/node.hpp"
 
 namespace stride::node {
@@ -36,8 +37,7 @@ inline std::string checkEstState(const est_state_t& m) {
         !std::isfinite(m.fused_yaw_rad) || !std::isfinite(m.fused_pitch_rad) ||
         !std::isfinite(m.fused_roll_rad))
         return "nan";
-    if ((m.support_foot != 0 && m.support_foot != 1) || m.omega0_rad_s < 0.0 ||
-        m.omega0_rad_s > 100.0)
+    if (!common::fromWire(m.support_foot).ok || m.omega0_rad_s < 0.0 || m.omega0_rad_s > 100.0)
         return "range";
     return "";
 }
@@ -45,19 +45,19 @@ inline std::string checkEstState(const est_state_t& m) {
 // GAIT_STATE: the phase (in [-pi, pi]) and the step frequency finite; support_foot 0 or 1.
 inline std::string checkGaitState(const gait_state_t& m) {
     if (!std::isfinite(m.phase_rad) || !std::isfinite(m.gait_frequency_hz)) return "nan";
-    if (std::abs(m.phase_rad) > std::numbers::pi + 1e-6 ||
-        (m.support_foot != 0 && m.support_foot != 1))
+    if (std::abs(m.phase_rad) > std::numbers::pi + 1e-6 || !common::fromWire(m.support_foot).ok)
         return "range";
     return "";
 }
 
-// STEP_PLAN: the timing, landing and offset finite; the per-step yaw within a half turn.
+// STEP_PLAN: the timing, landing and offset finite; the per-step yaw within a half turn;
+// support_foot SIDE_LEFT or SIDE_RIGHT.
 inline std::string checkStepPlan(const step_plan_t& m) {
     if (!std::isfinite(m.step_duration_s) || !std::isfinite(m.time_to_touchdown_s) ||
         !allFinite(m.landing_pos_m, 2) || !allFinite(m.dcm_offset_m, 2) ||
         !std::isfinite(m.landing_yaw_rad) || !std::isfinite(m.nominal_step_duration_s))
         return "nan";
-    if (std::abs(m.landing_yaw_rad) > 3.2) return "range";
+    if (std::abs(m.landing_yaw_rad) > 3.2 || !common::fromWire(m.support_foot).ok) return "range";
     return "";
 }
 
