@@ -112,8 +112,8 @@ class StepPlanner : public node::Process {
         in_.have_estimate = fresh(est_rx_, params_.input_timeout_s);
         in_.new_estimate = est_.utime != odometry_utime_;
         if (in_.have_estimate) odometry_utime_ = est_.utime;
-        in_.estimate_support =
-            common::fromWire(est_.support_foot).side /* checked: checkEstState */;
+        // support_foot is SIDE_LEFT or SIDE_RIGHT: checkEstState rejected any other value.
+        in_.estimate_support = common::fromWire(est_.support_foot).side;
         in_.dcm_m = {est_.dcm_m[0], est_.dcm_m[1]};
         in_.com_m = {est_.com_pos_m[0], est_.com_pos_m[1]};
         in_.yaw_rad = est_.fused_yaw_rad;
