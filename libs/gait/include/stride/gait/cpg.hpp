@@ -226,7 +226,7 @@ struct CpgOutput {
     double blend = 0.0;  ///< 0 halt .. 1 walking
     bool walking = false;
     common::Side support_foot = common::Side::kLeft;  ///< the leg with the larger support weight
-    GaitCommand gcv;       ///< limited gait command
+    GaitCommand gcv;                                  ///< limited gait command
     CpgState state = CpgState::Standing;
     /// The intended sagittal trunk lean (rad, forward > 0) applied at the hips: velocity and
     /// acceleration leaning. The trunk's fused pitch follows it.
