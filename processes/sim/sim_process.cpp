@@ -26,6 +26,7 @@
 #include "sim_process.hpp"
 #include "stride/common/lockstep_barrier.hpp"
 #include "stride/node/options.hpp"
+#include "stride/node/wire_vectors.hpp"
 #include "stride/sim/initial_motion.hpp"
 #include "stride/sim/robot_config.hpp"
 #include "stride/sim/world.hpp"
@@ -46,15 +47,8 @@ int64_t monoUs() {
     return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
 }
 
-void put3(const Eigen::Vector3d& v, double* out) {
-    for (int i = 0; i < 3; ++i) out[i] = v[i];
-}
-void putQ(const Eigen::Quaterniond& q, double* out) {
-    out[0] = q.w();
-    out[1] = q.x();
-    out[2] = q.y();
-    out[3] = q.z();
-}
+using node::put3;
+using node::putQ;
 
 struct SimSettings {
     int sensor_every_steps = 1;

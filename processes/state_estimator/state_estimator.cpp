@@ -26,6 +26,7 @@
 #include "stride/model/robot_model.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/robot_info.hpp"
+#include "stride/node/wire_vectors.hpp"
 
 namespace stride::processes {
 
@@ -63,18 +64,9 @@ std::string checkCalib(const calib_cmd_t& m) {
     return "";
 }
 
-Eigen::Vector3d v3(const double* p) {
-    return Eigen::Vector3d(p[0], p[1], p[2]);
-}
-void put3(const Eigen::Vector3d& v, double* out) {
-    for (int i = 0; i < 3; ++i) out[i] = v[i];
-}
-void putQ(const Eigen::Quaterniond& q, double* out) {
-    out[0] = q.w();
-    out[1] = q.x();
-    out[2] = q.y();
-    out[3] = q.z();
-}
+using node::put3;
+using node::putQ;
+using node::v3;
 void putFused(const math::FusedAngles& f, est_state_t& m) {
     m.fused_yaw_rad = f.fused_yaw;
     m.fused_pitch_rad = f.fused_pitch;

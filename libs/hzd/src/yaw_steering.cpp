@@ -12,128 +12,15 @@
 
 namespace stride::hzd {
 
-void eventSteeringTerm(const Eigen::VectorXd& beta, double theta_s, double theta_f, double theta,
-                       Eigen::VectorXd& value, Eigen::VectorXd& d1, Eigen::VectorXd& d2) {
-    const Eigen::Index n = beta.size();
-    value.setZero(n);
-    d1.setZero(n);
-    d2.setZero(n);
-    const double span = theta_f - theta_s;
-    if (!(span > 0.0) || theta <= theta_s) return;  // eq. (45): u_s ≡ 0 for θ ≤ θ_s
-    const double s = (theta - theta_s) / span;
-    value = beta * (s * s * s);  // b0..b3 of eq. (44): the triple root at θ_s is the C² join
-    d1 = beta * (3.0 * s * s / span);
-    d2 = beta * (6.0 * s / (span * span));
-}
-
-SteeredZmpController::SteeredZmpController(const model::RobotModel& model, const BipedRoles& roles,
-                                           const ReferenceGait& reference, double sole_height_m,
-                                           const ZmpControllerParams& params)
-    : model_(model),
-      roles_(roles),
-      ref_(reference),
-      params_(params),
-      zmp_model_(model, sole_height_m),
-      ankle_(model, params.swing_ankle),
-      joints_(params.partial_joint) {}
-
-const ZmpController::Output& SteeredZmpController::step(const Input& input) {
-    // The steps of ZmpController::step (eq. 24–31); the one difference is the joint rows'
-    // reference h_j = h + u_s on the Q joints (u^d + u_s = C_u h_j since C_u picks Q, eq. 19).
-    const ZmpController::Input& in = input.base;
-    const int n = model_.numDofs();
-    out_.status = ZmpControlStatus::kInvalidInput;
-    out_.tau.setZero(n);
-    out_.qdd.setZero(n);
-    if (in.q.size() != n || in.qd.size() != n || !in.q.allFinite() || !in.qd.allFinite() ||
-        (input.beta.size() != 0 && (input.beta.size() != 10 || !input.beta.allFinite()))) {
-        return out_;
-    }
-    const StanceRoles& r = roles_.roles(in.stance);
-    const double theta = r.theta_coeff.dot(in.q);
-    const double theta_rate = r.theta_coeff.dot(in.qd);
-    ref_.atTheta(theta, in.stance, roles_.legExchange(), sample_);
-    out_.theta = theta;
-    out_.theta_rate = theta_rate;
-    out_.phase = sample_.s;
-    out_.zmp_desired = sample_.zmp;
-    hj_ = sample_.h;
-    dhj_ = sample_.dh;
-    ddhj_ = sample_.ddh;
-    if (input.beta.size() == 10) {
-        const double theta_s = 0.4 * ref_.thetaStart() + 0.6 * ref_.thetaEnd();  // θ_s = θ*
-        eventSteeringTerm(input.beta, theta_s, ref_.thetaEnd(), theta, us_, us1_, us2_);
-        for (int k = 0; k < 10; ++k) {
-            const int j = r.Q[static_cast<size_t>(k)];
-            hj_[j] += us_[k];
-            dhj_[j] += us1_[k];
-            ddhj_[j] += us2_[k];
-        }
-    }
-    TrackingInput ai{&in.q, &in.qd,     &sample_.h, &sample_.dh, &sample_.ddh,
-                     theta, theta_rate, &r,         nullptr};
-    TrackingInput ji{&in.q, &in.qd, &hj_, &dhj_, &ddhj_, theta, theta_rate, &r, nullptr};
-    const bool new_step = in.step_started || !have_stance_ || in.stance != last_stance_;
-    have_stance_ = true;
-    last_stance_ = in.stance;
-    if (new_step) {
-        uc_.clear(10);
-        xic_.clear(2);
-        if (params_.impact_modification_enabled) {  // eq. (27)
-            Eigen::VectorXd y, yd;
-            joints_.error(ji, y, yd);
-            uc_.reset(y, yd, theta, theta_rate, ref_.thetaMid());
-            ankle_.step(ai, ankle_out_);
-            xic_.reset(ankle_out_.xi.head<2>(), ankle_out_.xi_rate.head<2>(), theta, theta_rate,
-                       ref_.thetaMid());
-        }
-    }
-    ai.modification = &xic_;
-    ji.modification = &uc_;
-    zmp_model_.affine(r.stance_foot_link, in.q, in.qd, in.gravity_m_s2, sample_.zmp, zmp_affine_);
-    ankle_.step(ai, ankle_out_);
-    joints_.step(ji, joint_out_);
-    out_.xi = ankle_out_.xi;
-    out_.y3 = joint_out_.y;
-    A_.resize(n, n);
-    B_.resize(n);
-    A_.topRows(2) = zmp_affine_.W;
-    A_.middleRows(2, 2) = ankle_out_.Ws;
-    A_.bottomRows(10) = joint_out_.Wj;
-    B_.head(2) = zmp_affine_.H;
-    B_.segment(2, 2) = ankle_out_.Hs;
-    B_.tail(10) = joint_out_.Hj;
-    for (int i = 0; i < n; ++i) {  // row equilibration as in ZmpController
-        const double s = A_.row(i).cwiseAbs().maxCoeff();
-        if (s > 0.0) {
-            A_.row(i) /= s;
-            B_[i] /= s;
-        }
-    }
-    lu_.compute(A_);
-    out_.rcond = lu_.rcond();
-    if (!(out_.rcond > params_.min_rcond)) {
-        out_.status = ZmpControlStatus::kSingular;
-        return out_;
-    }
-    out_.qdd = -lu_.solve(B_);  // eq. (31)
-    const GroundWrench w =
-        zmp_model_.wrench(r.stance_foot_link, in.q, in.qd, out_.qdd, in.gravity_m_s2, &out_.tau);
-    out_.zmp = zmp_model_.zmp(w);
-    out_.status = out_.tau.allFinite() ? ZmpControlStatus::kOk : ZmpControlStatus::kInvalidInput;
-    if (out_.status != ZmpControlStatus::kOk) out_.tau.setZero(n);
-    return out_;
-}
-
 namespace {
 
-bool runSteered(SteeredZmpController& ctl, const HybridState& st, const Eigen::VectorXd& beta,
+bool runSteered(ZmpController& ctl, const HybridState& st, const Eigen::VectorXd& beta,
                 Eigen::VectorXd& tau) {
-    SteeredZmpController::Input in;
-    in.base.q = st.q;
-    in.base.qd = st.qd;
-    in.base.stance = st.stance;
-    in.base.step_started = st.step_started;
+    ZmpController::Input in;
+    in.q = st.q;
+    in.qd = st.qd;
+    in.stance = st.stance;
+    in.step_started = st.step_started;
     in.beta = beta;
     const ZmpController::Output& out = ctl.step(in);
     tau = out.tau;
@@ -166,7 +53,7 @@ PoincareMap::ClosedLoop steeredClosedLoop(const model::RobotModel& model, const 
                                           const ReferenceGait& ref, double sole_height_m,
                                           const ZmpControllerParams& params) {
     return [&model, &roles, &ref, sole_height_m, params](const Eigen::VectorXd& beta) {
-        auto ctl = std::make_shared<SteeredZmpController>(model, roles, ref, sole_height_m, params);
+        auto ctl = std::make_shared<ZmpController>(model, roles, ref, sole_height_m, params);
         return HybridWalker::Controller([ctl, beta](const HybridState& st, Eigen::VectorXd& tau) {
             // β acts in the map's left stance step only (the next step is nominal).
             return runSteered(*ctl, st, st.stance == Stance::kLeft ? beta : Eigen::VectorXd(), tau);

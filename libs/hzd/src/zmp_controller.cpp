@@ -2,6 +2,20 @@
 
 namespace stride::hzd {
 
+void eventSteeringTerm(const Eigen::VectorXd& beta, double theta_s, double theta_f, double theta,
+                       Eigen::VectorXd& value, Eigen::VectorXd& d1, Eigen::VectorXd& d2) {
+    const Eigen::Index n = beta.size();
+    value.setZero(n);
+    d1.setZero(n);
+    d2.setZero(n);
+    const double span = theta_f - theta_s;
+    if (!(span > 0.0) || theta <= theta_s) return;  // eq. (45): u_s ≡ 0 for θ ≤ θ_s
+    const double s = (theta - theta_s) / span;
+    value = beta * (s * s * s);  // b0..b3 of eq. (44): the triple root at θ_s is the C² join
+    d1 = beta * (3.0 * s * s / span);
+    d2 = beta * (6.0 * s / (span * span));
+}
+
 ZmpController::ZmpController(const model::RobotModel& model, const BipedRoles& roles,
                              const ReferenceGait& reference, double sole_height_m,
                              const ZmpControllerParams& params)
@@ -19,7 +33,8 @@ const ZmpController::Output& ZmpController::step(const Input& in) {
     out_.tau.setZero(n);
     out_.qdd.setZero(n);
     if (in.q.size() != n || in.qd.size() != n || !in.q.allFinite() || !in.qd.allFinite() ||
-        !in.gravity_m_s2.allFinite()) {
+        !in.gravity_m_s2.allFinite() ||
+        (in.beta.size() != 0 && (in.beta.size() != 10 || !in.beta.allFinite()))) {
         return out_;
     }
     const StanceRoles& r = roles_.roles(in.stance);
@@ -41,6 +56,24 @@ const ZmpController::Output& ZmpController::step(const Input& in) {
     ai.theta_rate = theta_rate;
     ai.roles = &r;
     TrackingInput ji = ai;  // same state and reference, its own modification below
+    if (in.beta.size() == 10) {
+        // Eq. (43): the joint rows' reference h_j = h + u_s on the Q joints (u^d + u_s = C_u h_j
+        // since C_u picks Q, eq. 19), u_s from θ_s = θ* (the Poincaré section) to θ_f.
+        hj_ = sample_.h;
+        dhj_ = sample_.dh;
+        ddhj_ = sample_.ddh;
+        const double theta_s = 0.4 * ref_.thetaStart() + 0.6 * ref_.thetaEnd();
+        eventSteeringTerm(in.beta, theta_s, ref_.thetaEnd(), theta, us_, us1_, us2_);
+        for (int k = 0; k < 10; ++k) {
+            const int j = r.Q[static_cast<size_t>(k)];
+            hj_[j] += us_[k];
+            dhj_[j] += us1_[k];
+            ddhj_[j] += us2_[k];
+        }
+        ji.h = &hj_;
+        ji.dh = &dhj_;
+        ji.ddh = &ddhj_;
+    }
 
     const bool new_step = in.step_started || !have_stance_ || in.stance != last_stance_;
     have_stance_ = true;

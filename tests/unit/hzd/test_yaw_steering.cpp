@@ -35,13 +35,17 @@ TEST(EventSteeringTerm, ZeroUntilThetaSThenBetaAtThetaF) {
     EXPECT_LT((d2 - (d1p - d1m) / (2 * e)).norm(), 1e-6);
 }
 
-TEST(SteeredZmpController, EqualsTheProposedLawWithoutBeta) {
+TEST(ZmpController, EventSteeringTermActsOnlyOnTheJointRowsAfterTheSection) {
+    // u_s (eq. 43-45) with beta = 0, or before theta_s = theta*, leaves the proposed law exactly
+    // as without it; past theta_s a non-zero beta changes the torques.
     const auto& a = adult();
     const ZmpControllerParams p;
     ZmpController plain(a.model, a.roles, a.ref, a.sole.height_m, p);
-    SteeredZmpController steered(a.model, a.roles, a.ref, a.sole.height_m, p);
+    ZmpController steered(a.model, a.roles, a.ref, a.sole.height_m, p);
+    const double theta_s = 0.4 * a.ref.thetaStart() + 0.6 * a.ref.thetaEnd();
     TimeSample t;
-    for (double s : {0.0, 0.2, 0.5, 0.8}) {
+    int after_section = 0;
+    for (double s : {0.0, 0.2, 0.5, 0.8, 0.9}) {
         a.ref.atPhase(s, t);
         ZmpController::Input in;
         in.q = t.q;
@@ -49,13 +53,26 @@ TEST(SteeredZmpController, EqualsTheProposedLawWithoutBeta) {
         in.qd = t.qd;
         in.stance = Stance::kLeft;
         in.step_started = s == 0.0;
-        const Eigen::VectorXd tau = plain.step(in).tau;
-        SteeredZmpController::Input si;
-        si.base = in;
-        const auto& out = steered.step(si);
+        const auto& po = plain.step(in);
+        const Eigen::VectorXd tau = po.tau;
+        const double theta = po.theta;
+        in.beta = Eigen::VectorXd::Constant(10, 0.05);
+        const auto& out = steered.step(in);
         ASSERT_EQ(out.status, ZmpControlStatus::kOk);
-        EXPECT_LT((out.tau - tau).norm(), 1e-9 * (1.0 + tau.norm())) << s;
+        if (theta <= theta_s) {
+            EXPECT_EQ((out.tau - tau).norm(), 0.0) << s;
+        } else {
+            ++after_section;
+            EXPECT_GT((out.tau - tau).norm(), 1e-6) << s;
+        }
     }
+    EXPECT_GT(after_section, 0);
+    ZmpController::Input bad;
+    a.ref.atPhase(0.5, t);
+    bad.q = t.q;
+    bad.qd = t.qd;
+    bad.beta = Eigen::VectorXd::Zero(3);  // not one per Q output
+    EXPECT_EQ(steered.step(bad).status, ZmpControlStatus::kInvalidInput);
 }
 
 // The design and the run share one fixture (each map evaluation is one rigid-model step).

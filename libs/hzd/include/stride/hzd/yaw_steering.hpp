@@ -25,46 +25,6 @@
 
 namespace stride::hzd {
 
-/// u_s of eq. (44)–(45) and its θ-derivatives: β s³, s = (θ − θ_s)/(θ_f − θ_s), zero for θ ≤ θ_s.
-void eventSteeringTerm(const Eigen::VectorXd& beta, double theta_s, double theta_f, double theta,
-                       Eigen::VectorXd& value, Eigen::VectorXd& d1, Eigen::VectorXd& d2);
-
-/// The proposed law (ZmpController's eq. 24–31) with u_s added to the partial-joint outputs
-/// (eq. 43): y_3cs = u − u^d − u_c − u_s. Composed from the same pieces as ZmpController (which has
-/// no input for u_s; see the report of issue 16).
-class SteeredZmpController {
-  public:
-    struct Input {
-        ZmpController::Input base;
-        Eigen::VectorXd beta;  ///< β in this stance's outputs (size 10; empty: zero)
-    };
-    SteeredZmpController(const model::RobotModel& model, const BipedRoles& roles,
-                         const ReferenceGait& reference, double sole_height_m,
-                         const ZmpControllerParams& params);
-    const ZmpController::Output& step(const Input& in);
-
-  private:
-    const model::RobotModel& model_;
-    const BipedRoles& roles_;
-    const ReferenceGait& ref_;
-    ZmpControllerParams params_;
-    ZmpModel zmp_model_;
-    SwingAnkleController ankle_;
-    PartialJointController joints_;
-    StepStartPolynomial uc_{10}, xic_{2};
-    bool have_stance_ = false;
-    Stance last_stance_ = Stance::kLeft;
-    ReferenceSample sample_;
-    Eigen::VectorXd hj_, dhj_, ddhj_, us_, us1_, us2_;
-    ZmpAffine zmp_affine_;
-    SwingAnkleController::Output ankle_out_;
-    PartialJointController::Output joint_out_;
-    Eigen::MatrixXd A_;
-    Eigen::VectorXd B_;
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-    ZmpController::Output out_;
-};
-
 struct YawSteeringParams {
     double r = 5.0;  ///< input weight of the DLQR cost (eq. 47 text)
     /// Q_sat of eq. (51). The paper's 9° loses the flat-foot contact on the adult robot's rigid
@@ -98,7 +58,8 @@ struct YawSteeringDesign {
 YawSteeringDesign designYawSteering(const PoincareMap& map, const Eigen::Vector3d& x_star,
                                     const YawSteeringParams& params);
 
-/// The closed loop for PoincareMap with β: SteeredZmpController, β for the left stance.
+/// The closed loop for PoincareMap with β: ZmpController with u_s (Input::beta), β for the left
+/// stance.
 PoincareMap::ClosedLoop steeredClosedLoop(const model::RobotModel& model, const BipedRoles& roles,
                                           const ReferenceGait& ref, double sole_height_m,
                                           const ZmpControllerParams& params);
@@ -121,7 +82,7 @@ class YawSteering {
     const BipedRoles& roles_;
     YawSteeringDesign design_;
     YawSteeringParams steering_;
-    SteeredZmpController ctl_;
+    ZmpController ctl_;
     double c_rad_ = 0.0, last_dq0_ = 0.0;
     Eigen::VectorXd beta_ = Eigen::VectorXd::Zero(10);
     Stance beta_stance_ = Stance::kLeft;

@@ -42,6 +42,10 @@ enum class ZmpControlStatus {
     kSingular,      ///< A of eq. (30) singular: no torques
 };
 
+/// u_s of eq. (44)–(45) and its θ-derivatives: β s³, s = (θ − θ_s)/(θ_f − θ_s), zero for θ ≤ θ_s.
+void eventSteeringTerm(const Eigen::VectorXd& beta, double theta_s, double theta_f, double theta,
+                       Eigen::VectorXd& value, Eigen::VectorXd& d1, Eigen::VectorXd& d2);
+
 class ZmpController {
   public:
     struct Input {
@@ -53,6 +57,9 @@ class ZmpController {
         bool step_started = false;
         /// Gravity in the stance foot frame, (0, 0, −g) for a flat foot on level ground.
         Eigen::Vector3d gravity_m_s2{0.0, 0.0, -model::kStandardGravity_m_s2};
+        /// β of the event-based steering term u_s (eq. 43–45) in this stance's Q outputs (size 10;
+        /// empty: no steering): the joint rows track y_3cs = u − u^d − u_c − u_s.
+        Eigen::VectorXd beta;
     };
     struct Output {
         ZmpControlStatus status = ZmpControlStatus::kInvalidInput;
@@ -89,6 +96,7 @@ class ZmpController {
     bool have_stance_ = false;
     Stance last_stance_ = Stance::kLeft;
     ReferenceSample sample_;
+    Eigen::VectorXd hj_, dhj_, ddhj_, us_, us1_, us2_;  // joint rows' reference with u_s
     ZmpAffine zmp_affine_;
     SwingAnkleController::Output ankle_out_;
     PartialJointController::Output joint_out_;
