@@ -143,7 +143,7 @@ HzdControl::HzdControl(node::Node& n, const node::RobotInfo& robot, HzdLaw law,
     cmd_.damping_nm_s_rad.assign(nj, settings_.damping_nm_s_rad);
     cmd_.use_feedforward = false;
     hs_.law = name;
-    hs_.theta_section_rad = 0.4 * ref_.thetaStart() + 0.6 * ref_.thetaEnd();
+    hs_.theta_section_rad = ref_.thetaSection();
     gs_.controller = name;
 }
 

@@ -62,7 +62,7 @@ const ZmpController::Output& ZmpController::step(const Input& in) {
         hj_ = sample_.h;
         dhj_ = sample_.dh;
         ddhj_ = sample_.ddh;
-        const double theta_s = 0.4 * ref_.thetaStart() + 0.6 * ref_.thetaEnd();
+        const double theta_s = ref_.thetaSection();
         eventSteeringTerm(in.beta, theta_s, ref_.thetaEnd(), theta, us_, us1_, us2_);
         for (int k = 0; k < 10; ++k) {
             const int j = r.Q[static_cast<size_t>(k)];

@@ -98,7 +98,7 @@ TEST(AdultReference, ProposedLawRepeatsTheReferenceOnTheRigidModel) {
             worst_zmp_error = std::max(worst_zmp_error, (out.zmp - out.zmp_desired).norm());
             return out.status == ZmpControlStatus::kOk;
         });
-    const double theta_s = 0.4 * a.ref.thetaStart() + 0.6 * a.ref.thetaEnd();
+    const double theta_s = a.ref.thetaSection();
     const int q2 = a.roles.roles(Stance::kLeft).q2;
     ReferenceSample ref_s;
     a.ref.atTheta(theta_s, Stance::kLeft, a.roles.legExchange(), ref_s);

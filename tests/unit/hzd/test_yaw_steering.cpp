@@ -42,7 +42,7 @@ TEST(ZmpController, EventSteeringTermActsOnlyOnTheJointRowsAfterTheSection) {
     const ZmpControllerParams p;
     ZmpController plain(a.model, a.roles, a.ref, a.sole.height_m, p);
     ZmpController steered(a.model, a.roles, a.ref, a.sole.height_m, p);
-    const double theta_s = 0.4 * a.ref.thetaStart() + 0.6 * a.ref.thetaEnd();
+    const double theta_s = a.ref.thetaSection();
     TimeSample t;
     int after_section = 0;
     for (double s : {0.0, 0.2, 0.5, 0.8, 0.9}) {

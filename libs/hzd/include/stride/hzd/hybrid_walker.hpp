@@ -116,7 +116,7 @@ class HybridWalker {
                                       const HybridRunOptions& options,
                                       const Controller& controller) const;
 
-    double thetaSection() const { return 0.4 * ref_.thetaStart() + 0.6 * ref_.thetaEnd(); }
+    double thetaSection() const { return ref_.thetaSection(); }
     /// Height of the swing sole's centre above the stance sole plane: the touchdown surface.
     double swingSoleHeight(const StanceRoles& r, const Eigen::VectorXd& q) const;
     const HybridWalkerParams& params() const { return params_; }

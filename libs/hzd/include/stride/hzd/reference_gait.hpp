@@ -46,6 +46,8 @@ class ReferenceGait {
     double duration() const { return duration_s_; }
     double thetaStart() const { return theta_i_; }  ///< θ_i
     double thetaEnd() const { return theta_f_; }    ///< θ_f
+    /// The Poincaré section θ* = 0.4 θ_i + 0.6 θ_f (§5; also θ_s of u_s, eq. 45).
+    double thetaSection() const { return 0.4 * theta_i_ + 0.6 * theta_f_; }
     double thetaMid() const { return 0.5 * (theta_i_ + theta_f_); }
     const Eigen::MatrixXd& alpha() const { return alpha_; }
     const Eigen::VectorXd& thetaCoeff() const { return theta_coeff_; }
