@@ -34,8 +34,6 @@ namespace stride::processes {
 
 namespace {
 
-using planning::Foot;
-
 // EST_STATE beyond the shared check: the DCM of a robot that can still be planned for lies within
 // a few step lengths.
 std::string checkEst(const est_state_t& m) {

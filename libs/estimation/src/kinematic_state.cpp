@@ -85,11 +85,11 @@ const KinematicStateOutput& KinematicState::update(double dt_s, const Eigen::Vec
     const Eigen::Vector3d com = R * model_.centerOfMass(q);
 
     // Support foot: the lower sole, with hysteresis.
-    const Foot other = common::opposite(out_.support_foot);
+    const common::Side other = common::opposite(out_.support_foot);
     const std::size_t other_of_current = common::index(other);
     const std::size_t cur = common::index(out_.support_foot);
     if (!out_.valid) {
-        out_.support_foot = sole[0].z() <= sole[1].z() ? Foot::kLeft : Foot::kRight;
+        out_.support_foot = sole[0].z() <= sole[1].z() ? common::Side::kLeft : common::Side::kRight;
     } else if (sole[other_of_current].z() < sole[cur].z() - params_.support_hysteresis_m) {
         out_.support_foot = other;
     }

@@ -23,7 +23,7 @@ const ComputedTorqueController::Output& ComputedTorqueController::step(const Inp
     out_.theta = r.theta_coeff.dot(in.q);
     const double T = ref_.duration();
     ref_.atPhase(in.time_in_step_s / T, ts_);
-    if (in.stance == Stance::kRight) {
+    if (in.stance == common::Side::kRight) {
         const Eigen::MatrixXd& E = roles_.legExchange();
         ts_.q = E * ts_.q;
         ts_.qd = E * ts_.qd;

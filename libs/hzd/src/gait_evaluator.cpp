@@ -44,7 +44,7 @@ GaitEvaluator::GaitEvaluator(const model::RobotModel& model, const BipedRoles& r
 
 void GaitEvaluator::sample(const Eigen::MatrixXd& alpha, double T, double s,
                            GaitSample& out) const {
-    const StanceRoles& r = roles_.roles(Stance::kLeft);
+    const StanceRoles& r = roles_.roles(common::Side::kLeft);
     out.s = s;
     bezier(alpha, s, out.q, out.qd, out.qdd);
     out.qd /= T;
@@ -67,7 +67,7 @@ void GaitEvaluator::sample(const Eigen::MatrixXd& alpha, double T, double s,
 }
 
 void GaitEvaluator::impact(const Eigen::MatrixXd& alpha, double T, GaitImpact& out) const {
-    const StanceRoles& r = roles_.roles(Stance::kLeft);
+    const StanceRoles& r = roles_.roles(common::Side::kLeft);
     const Eigen::MatrixXd& E = roles_.legExchange();
     Eigen::VectorXd q0, qd0, qdd0, q1, qd1, qdd1;
     bezier(alpha, 0.0, q0, qd0, qdd0);

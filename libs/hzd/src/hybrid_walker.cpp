@@ -124,7 +124,7 @@ struct HybridWalker::Integrator {
 };
 
 std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::VectorXd qd,
-                                                Stance stance, int steps,
+                                                common::Side stance, int steps,
                                                 const Controller& controller) const {
     HybridRunOptions opt;
     opt.steps = steps;
@@ -132,7 +132,8 @@ std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::Vector
 }
 
 std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::VectorXd qd,
-                                                Stance stance, const HybridRunOptions& options,
+                                                common::Side stance,
+                                                const HybridRunOptions& options,
                                                 const Controller& controller) const {
     std::vector<HybridStepRecord> records;
     const Eigen::MatrixXd& E = roles_.legExchange();
@@ -154,8 +155,8 @@ std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::Vector
         const auto recordSection = [&](double t) {
             rec.reached_section = true;
             rec.time_section_s = t;
-            rec.q_section = stance == Stance::kRight ? Eigen::VectorXd(E * q) : q;
-            rec.qd_section = stance == Stance::kRight ? Eigen::VectorXd(E * qd) : qd;
+            rec.q_section = stance == common::Side::kRight ? Eigen::VectorXd(E * q) : q;
+            rec.qd_section = stance == common::Side::kRight ? Eigen::VectorXd(E * qd) : qd;
             rec.theta_rate_section = r.theta_coeff.dot(qd);
             rec.swing_foot_world_section =
                 stance_world * model_.linkPose(q, r.swing_foot_link, r.stance_foot_link);

@@ -64,8 +64,8 @@ HybridWalker::Controller zmpLawController(ZmpController& ctl) {
 
 double sectionWalkingDirection(const HybridStepRecord& r) {
     const double stance = yawOf(r.stance_foot_world), swing = yawOf(r.swing_foot_world_section);
-    return r.stance == Stance::kLeft ? planning::walkingDirection(stance, swing)
-                                     : planning::walkingDirection(swing, stance);
+    return r.stance == common::Side::kLeft ? planning::walkingDirection(stance, swing)
+                                           : planning::walkingDirection(swing, stance);
 }
 
 std::optional<Eigen::MatrixXd> centralDifferenceJacobian(const VectorMap& f,
@@ -112,18 +112,18 @@ PoincareMap::PoincareMap(const model::RobotModel& model, const BipedRoles& roles
 
 Eigen::Vector3d PoincareMap::referencePoint() const {
     ReferenceSample s;
-    ref_.atTheta(thetaSection(), Stance::kLeft, roles_.legExchange(), s);
-    const int q2 = roles_.roles(Stance::kLeft).q2;
+    ref_.atTheta(thetaSection(), common::Side::kLeft, roles_.legExchange(), s);
+    const int q2 = roles_.roles(common::Side::kLeft).q2;
     return {s.h[q2], s.dh[q2] * s.theta_rate_nom, s.theta_rate_nom};
 }
 
 bool PoincareMap::stateOnZ(const Eigen::Vector3d& x, Eigen::VectorXd& q,
                            Eigen::VectorXd& qd) const {
-    const StanceRoles& r = roles_.roles(Stance::kLeft);
+    const StanceRoles& r = roles_.roles(common::Side::kLeft);
     const int n = model_.numDofs();
     const double theta = thetaSection();
     ReferenceSample s;
-    ref_.atTheta(theta, Stance::kLeft, roles_.legExchange(), s);
+    ref_.atTheta(theta, common::Side::kLeft, roles_.legExchange(), s);
     const PartialJointController pj(ctl_params_.partial_joint);
     const Eigen::MatrixXd C = pj.outputMatrix(r, n);
     const Eigen::VectorXd ud = C * s.h, ud_theta = C * s.dh;  // u^d(θ*), ∂u^d/∂θ
@@ -209,7 +209,7 @@ PoincareStep PoincareMap::step(const Eigen::Vector3d& x, const Eigen::VectorXd& 
     opt.steps = 1;
     opt.start_mid_step = true;
     opt.stop_at_final_section = true;
-    out.records = walker_.run(q, qd, Stance::kLeft, opt, closed_loop_(beta));
+    out.records = walker_.run(q, qd, common::Side::kLeft, opt, closed_loop_(beta));
     const auto& recs = out.records;
     if (recs.empty()) {
         out.status = PoincareStatus::kControllerFailed;
@@ -235,7 +235,7 @@ PoincareStep PoincareMap::step(const Eigen::Vector3d& x, const Eigen::VectorXd& 
         return out;
     }
     const HybridStepRecord& n = recs[1];
-    const int q2 = roles_.roles(Stance::kLeft).q2;
+    const int q2 = roles_.roles(common::Side::kLeft).q2;
     out.x_next << n.q_section[q2], n.qd_section[q2], n.theta_rate_section;
     out.q0_start = sectionWalkingDirection(recs.front());
     out.q0_next = sectionWalkingDirection(n);

@@ -95,7 +95,7 @@ Eigen::Vector2d ReferenceGait::zmpAt(double theta) const {
     return (1.0 - w) * zmp_xy_.col(j - 1) + w * zmp_xy_.col(j);
 }
 
-void ReferenceGait::atTheta(double theta, Stance stance, const Eigen::MatrixXd& E,
+void ReferenceGait::atTheta(double theta, common::Side stance, const Eigen::MatrixXd& E,
                             ReferenceSample& out) const {
     out.s = phaseOf(theta);
     bezier(alpha_, out.s, tmp_.q, tmp_.qd, tmp_.qdd);
@@ -105,7 +105,7 @@ void ReferenceGait::atTheta(double theta, Stance stance, const Eigen::MatrixXd& 
     out.ddh = (tmp_.qdd - out.dh * tss) / (ts * ts);
     out.theta_rate_nom = ts / duration_s_;
     out.zmp = zmpAt(theta);
-    if (stance == Stance::kRight) {
+    if (stance == common::Side::kRight) {
         out.h = E * out.h;
         out.dh = E * out.dh;
         out.ddh = E * out.ddh;

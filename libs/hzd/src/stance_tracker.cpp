@@ -10,7 +10,7 @@ StanceTracker::StanceTracker(const model::RobotModel& model, const BipedRoles& r
                              const StanceTrackerParams& params)
     : model_(model), roles_(roles), ref_(reference), sole_(sole), params_(params) {}
 
-void StanceTracker::begin(Stance s, double t_s, StanceSwitch cause) {
+void StanceTracker::begin(common::Side s, double t_s, StanceSwitch cause) {
     out_.stance = s;
     out_.step_started = true;
     out_.cause = cause;
@@ -27,13 +27,13 @@ const StanceTracker::Output& StanceTracker::step(const Input& in) {
     if (!started_) {
         started_ = true;
         out_.steps = 0;
-        Stance s = in.estimator_stance;
+        common::Side s = in.estimator_stance;
         if (in.contact_left && in.contact_right) {
             // Both feet down: walking forward, the front foot (the smaller θ, eq. 8: its hip is
             // behind it) has just landed and is the new stance foot.
-            s = roles_.theta(Stance::kLeft, in.q) <= roles_.theta(Stance::kRight, in.q)
-                    ? Stance::kLeft
-                    : Stance::kRight;
+            s = roles_.theta(common::Side::kLeft, in.q) <= roles_.theta(common::Side::kRight, in.q)
+                    ? common::Side::kLeft
+                    : common::Side::kRight;
         }
         begin(s, in.t_s, StanceSwitch::kStart);
         last_estimator_ = in.estimator_stance;

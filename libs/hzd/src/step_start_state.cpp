@@ -11,7 +11,7 @@ namespace stride::hzd {
 StepStartState stepStartState(const model::RobotModel& model, const BipedRoles& roles,
                               const ReferenceGait& reference, const StepStartErrors& errors) {
     StepStartState out;
-    out.stance = Stance::kLeft;
+    out.stance = common::Side::kLeft;
     const StanceRoles& r = roles.roles(out.stance);
     TimeSample t0;
     reference.atPhase(0.0, t0);

@@ -32,12 +32,13 @@ Eigen::Matrix<double, 10, 10> outputMirror(const BipedRoles& roles,
                                            const PartialJointParams& params) {
     const PartialJointController pj(params);
     const int n = roles.numDofs();
-    const Eigen::MatrixXd CL = pj.outputMatrix(roles.roles(Stance::kLeft), n);
+    const Eigen::MatrixXd CL = pj.outputMatrix(roles.roles(common::Side::kLeft), n);
     const Eigen::MatrixXd CRE =
-        pj.outputMatrix(roles.roles(Stance::kRight), n) * roles.legExchange();
+        pj.outputMatrix(roles.roles(common::Side::kRight), n) * roles.legExchange();
     Eigen::Matrix<double, 10, 10> D = Eigen::Matrix<double, 10, 10>::Zero();
     for (int k = 0; k < 10; ++k) {
-        D(k, k) = CRE(k, roles.roles(Stance::kLeft).Q[static_cast<size_t>(k)]) >= 0.0 ? 1.0 : -1.0;
+        D(k, k) =
+            CRE(k, roles.roles(common::Side::kLeft).Q[static_cast<size_t>(k)]) >= 0.0 ? 1.0 : -1.0;
     }
     if ((CRE - D * CL).cwiseAbs().maxCoeff() > 1e-12) {
         throw std::invalid_argument(
@@ -56,7 +57,8 @@ PoincareMap::ClosedLoop steeredClosedLoop(const model::RobotModel& model, const 
         auto ctl = std::make_shared<ZmpController>(model, roles, ref, sole_height_m, params);
         return HybridWalker::Controller([ctl, beta](const HybridState& st, Eigen::VectorXd& tau) {
             // β acts in the map's left stance step only (the next step is nominal).
-            return runSteered(*ctl, st, st.stance == Stance::kLeft ? beta : Eigen::VectorXd(), tau);
+            return runSteered(*ctl, st, st.stance == common::Side::kLeft ? beta : Eigen::VectorXd(),
+                              tau);
         });
     };
 }
@@ -125,8 +127,8 @@ YawSteering::YawSteering(const model::RobotModel& model, const BipedRoles& roles
 }
 
 void YawSteering::onSection(const HybridStepRecord& rec) {
-    const int q2 = roles_.roles(Stance::kLeft).q2;
-    const double sigma = rec.stance == Stance::kLeft ? 1.0 : -1.0;
+    const int q2 = roles_.roles(common::Side::kLeft).q2;
+    const double sigma = rec.stance == common::Side::kLeft ? 1.0 : -1.0;
     Eigen::Vector4d dxe;
     dxe.head<3>() << rec.q_section[q2], rec.qd_section[q2], rec.theta_rate_section;
     dxe.head<3>() -= design_.x_star;  // the record is mirrored to left-stance coordinates
@@ -135,7 +137,8 @@ void YawSteering::onSection(const HybridStepRecord& rec) {
     last_dq0_ = err - design_.w_star;
     dxe[3] = planning::saturateDirectionError(last_dq0_, steering_.q_sat_rad);
     const Eigen::VectorXd beta_left = -design_.K * dxe;  // eq. (52)
-    beta_ = rec.stance == Stance::kLeft ? beta_left : Eigen::VectorXd(design_.mirror * beta_left);
+    beta_ =
+        rec.stance == common::Side::kLeft ? beta_left : Eigen::VectorXd(design_.mirror * beta_left);
     beta_stance_ = rec.stance;
 }
 

@@ -30,13 +30,13 @@ void DcmLimitCycle::reset() {
     visits_.assign(2 * static_cast<std::size_t>(params_.bins), 0);
 }
 
-std::size_t DcmLimitCycle::bin(Foot stance, double phase_fraction) const {
+std::size_t DcmLimitCycle::bin(common::Side stance, double phase_fraction) const {
     const double s = std::isfinite(phase_fraction) ? std::clamp(phase_fraction, 0.0, 1.0) : 0.0;
     const int k = std::min(params_.bins - 1, static_cast<int>(s * params_.bins));
-    return static_cast<std::size_t>((stance == Foot::kLeft ? 0 : params_.bins) + k);
+    return static_cast<std::size_t>((stance == common::Side::kLeft ? 0 : params_.bins) + k);
 }
 
-Eigen::Vector2d DcmLimitCycle::expected(Foot stance, double phase_fraction) const {
+Eigen::Vector2d DcmLimitCycle::expected(common::Side stance, double phase_fraction) const {
     if (!params_.enabled) return Eigen::Vector2d::Zero();
     const std::size_t i = bin(stance, phase_fraction);
     const double w = params_.warmup_visits > 0
@@ -45,7 +45,8 @@ Eigen::Vector2d DcmLimitCycle::expected(Foot stance, double phase_fraction) cons
     return w * mean_[i];
 }
 
-void DcmLimitCycle::learn(Foot stance, double phase_fraction, const Eigen::Vector2d& deviation_m) {
+void DcmLimitCycle::learn(common::Side stance, double phase_fraction,
+                          const Eigen::Vector2d& deviation_m) {
     if (!params_.enabled || !deviation_m.allFinite() ||
         deviation_m.cwiseAbs().maxCoeff() > params_.max_deviation_m)
         return;

@@ -30,10 +30,10 @@ const char* toString(GaitCouplingStatus s) {
     return "unknown";
 }
 
-Foot supportFootFromPhase(double mu_rad) {
+common::Side supportFootFromPhase(double mu_rad) {
     const double mu = wrap(mu_rad);
     // Right touches down at 0 and supports on [0, π); left from π (≡ −π) to 0.
-    return (mu >= 0.0 && mu < kPi) ? Foot::kRight : Foot::kLeft;
+    return (mu >= 0.0 && mu < kPi) ? common::Side::kRight : common::Side::kLeft;
 }
 
 double phaseToTouchdown(double mu_rad) {
@@ -70,7 +70,7 @@ GaitCoupling coupleGait(const GaitCouplingParams& params, const PlannedStep& ste
     out.frequency_steps_s = f;
 
     // Step sizes: left stance lands the right foot at −l_p + W, right stance the left at l_p + W.
-    const double side = step.stance == Foot::kLeft ? -1.0 : 1.0;
+    const double side = step.stance == common::Side::kLeft ? -1.0 : 1.0;
     out.sagittal_step_m = step.landing_m.x();
     out.lateral_step_m = step.landing_m.y() - side * params.pelvis_width_m;
     const double per_unit_x = out.sagittal_step_m >= 0.0 ? params.forward_step_per_unit_m

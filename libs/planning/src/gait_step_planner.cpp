@@ -70,14 +70,14 @@ const GaitStepPlannerOutput& GaitStepPlanner::step(const GaitStepPlannerInput& i
         return out_;
     }
     const double t = in.time_s;
-    const Foot phase_support =
+    const common::Side phase_support =
         in.gait_walking ? supportFootFromPhase(in.gait_phase_rad) : in.estimate_support;
     const double heading_now = math::wrapAngle(in.yaw_rad);
     steer_on_ = params_.steering_enabled && in.target.mode != SteeringMode::kNone;
     if (!active_) {
         // Stance foot at the origin, the swing foot beside it at the pelvis width.
         const double lp = params_.planner.nominal.pelvis_width_m;
-        const Eigen::Vector2d swing(0.0, phase_support == Foot::kLeft ? -lp : lp);
+        const Eigen::Vector2d swing(0.0, phase_support == common::Side::kLeft ? -lp : lp);
         steerStep(in, heading_now,
                   computeNominalStep(params_.planner.nominal, planner_.omega(), in.velocity_m_s,
                                      phase_support)

@@ -29,7 +29,7 @@ void durationInterval(double v, double lo, double hi, double& t_lo, double& t_hi
 }  // namespace
 
 NominalStep computeNominalStep(const NominalStepParams& params, double omega,
-                               const Eigen::Vector2d& velocity_m_s, Foot stance,
+                               const Eigen::Vector2d& velocity_m_s, common::Side stance,
                                double yaw_rate_rad_s) {
     const StepLimits& lim = params.limits;
     const double vx = velocity_m_s.x();
@@ -71,7 +71,7 @@ NominalStep computeNominalStep(const NominalStepParams& params, double omega,
     out.tau = std::exp(omega * t_nom);
 
     // Left stance: the right foot lands at −l_p (+ drift); right stance: at +l_p.
-    const double side = (stance == Foot::kLeft) ? -1.0 : 1.0;
+    const double side = (stance == common::Side::kLeft) ? -1.0 : 1.0;
     out.landing_m = Eigen::Vector2d(out.length_m, side * lp + out.width_m);
     // eq. (10), with (−1)^n = +1 for left stance: the DCM ends l_p/(1+τ) inside the new foot.
     out.dcm_offset_m.x() = out.length_m / (out.tau - 1.0);

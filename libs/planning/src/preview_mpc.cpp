@@ -67,7 +67,7 @@ const PreviewMpcResult& PreviewMpc::solve(const PreviewMpcInput& in) {
 
     // Nominal step displacements d_j and the bounds on U_j − U_{j−1}: foot j is the swing foot
     // for odd j (the other foot than the stance), the stance foot for even j.
-    const bool stance_left = in.stance == Foot::kLeft;
+    const bool stance_left = in.stance == common::Side::kLeft;
     Eigen::VectorXd dx(m), dy(m), x_lo(m), x_hi(m), y_lo(m), y_hi(m);
     for (int j = 0; j < m; ++j) {
         // The foot stepped from is the stance foot for j = 0, alternating after that.

@@ -50,7 +50,7 @@ const StepAdaptationResult& StepAdaptationQp::solve(const StepAdaptationInput& i
     qp_.ub[kTau] = std::exp(omega_ * t_hi);
 
     // Landing bounds in the stance frame, mirrored by the stance foot.
-    const bool left = in.stance == Foot::kLeft;
+    const bool left = in.stance == common::Side::kLeft;
     double y_lo = left ? -limits_.step_width_max_m : limits_.step_width_min_m;
     double y_hi = left ? -limits_.step_width_min_m : limits_.step_width_max_m;
     double x_lo = limits_.step_length_min_m, x_hi = limits_.step_length_max_m;

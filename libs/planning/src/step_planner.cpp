@@ -25,7 +25,8 @@ DcmStepPlanner::DcmStepPlanner(const StepPlannerParams& params)
       qp_(params.adaptation, params.nominal.limits, omega_),
       swing_(params.swing) {}
 
-void DcmStepPlanner::reset(double time_s, Foot stance, const Eigen::Vector2d& stance_world_m,
+void DcmStepPlanner::reset(double time_s, common::Side stance,
+                           const Eigen::Vector2d& stance_world_m,
                            const Eigen::Vector2d& swing_liftoff_world_m, double heading_rad,
                            const Eigen::Vector2d& velocity_m_s, double yaw_rate_rad_s) {
     velocity_m_s_ = velocity_m_s;
@@ -37,7 +38,8 @@ void DcmStepPlanner::reset(double time_s, Foot stance, const Eigen::Vector2d& st
     beginStep(time_s, stance, stance_world_m, swing_liftoff_world_m);
 }
 
-void DcmStepPlanner::beginStep(double time_s, Foot stance, const Eigen::Vector2d& stance_world_m,
+void DcmStepPlanner::beginStep(double time_s, common::Side stance,
+                               const Eigen::Vector2d& stance_world_m,
                                const Eigen::Vector2d& liftoff_world_m) {
     plan_.step_index += 1;
     plan_.stance_foot = stance;

@@ -54,7 +54,8 @@ std::vector<sp::StepAdaptationInput> stepInputs() {
     sp::NominalStepParams np;
     for (int episode = 0; episode < 4; ++episode) {
         for (double v : {1.0, 0.0}) {
-            for (sp::Foot st : {sp::Foot::kLeft, sp::Foot::kRight}) {
+            for (stride::common::Side st :
+                 {stride::common::Side::kLeft, stride::common::Side::kRight}) {
                 const sp::NominalStep n = sp::computeNominalStep(np, w, {v, 0.0}, st);
                 const Eigen::Vector2d push = episode == 0
                                                  ? Eigen::Vector2d::Zero()
@@ -141,12 +142,13 @@ BENCHMARK(BM_SwingQpSolve)->Apply(addStatistics);
 void BM_PlannerCycle(benchmark::State& state) {
     const auto inputs = stepInputs();
     sp::DcmStepPlanner planner;
-    planner.reset(0.0, sp::Foot::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0, {1.0, 0.0});
+    planner.reset(0.0, stride::common::Side::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0, {1.0, 0.0});
     int k = 0;
     for (auto _ : state) {
         const double t = kPeriodS * (k % 60);
         if (k % 60 == 0)
-            planner.reset(0.0, sp::Foot::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0, {1.0, 0.0});
+            planner.reset(0.0, stride::common::Side::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0,
+                          {1.0, 0.0});
         const Eigen::Vector2d xi =
             Eigen::Vector2d(0.0, 0.1) +
             inputs[static_cast<std::size_t>(k % 40 + 40 * ((k / 60) % 4))].dcm_local_m;
@@ -209,8 +211,10 @@ std::vector<sp::PreviewMpcInput> mpcInputs() {
     std::uniform_real_distribution<double> U(-1, 1);
     const double w = sp::LipmParams{}.omega();
     for (int episode = 0; episode < 4; ++episode) {
-        for (sp::Foot st : {sp::Foot::kLeft, sp::Foot::kRight}) {
-            const double side = st == sp::Foot::kLeft ? -1.0 : 1.0;  // CoM towards the other foot
+        for (stride::common::Side st :
+             {stride::common::Side::kLeft, stride::common::Side::kRight}) {
+            const double side =
+                st == stride::common::Side::kLeft ? -1.0 : 1.0;  // CoM towards the other foot
             sp::LipmState s;
             s.com_m = {0.0, side * 0.06};
             s.com_velocity_m_s = {0.0, -side * 0.2};

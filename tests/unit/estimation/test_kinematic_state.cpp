@@ -45,7 +45,7 @@ TEST(KinematicState, UprightMatchesForwardKinematics) {
     EXPECT_NEAR(sl.z(), sr.z(), 1e-12);
     EXPECT_TRUE(o.contact_left);
     EXPECT_TRUE(o.contact_right);
-    const Vector3d s = o.support_foot == se::Foot::kLeft ? sl : sr;
+    const Vector3d s = o.support_foot == stride::common::Side::kLeft ? sl : sr;
     EXPECT_LT((o.com_pos_m - (com - s)).norm(), 1e-12);
     EXPECT_NEAR(ks.comHeight(), com.z() - sl.z(), 1e-12);
     EXPECT_NEAR(o.omega0_rad_s, std::sqrt(9.80665 / ks.comHeight()), 1e-12);
@@ -72,14 +72,15 @@ TEST(KinematicState, TiltRotatesTheVectorAndYawDoesNot) {
             const double psi = stride::math::fusedFromQuat(rpy(roll, pitch, 0.0)).fused_yaw;
             const Vector3d dl = Eigen::AngleAxisd(-psi, Vector3d::UnitZ()) * dw;
             EXPECT_NEAR(dl.z(), dw.z(), 1e-15);
-            const Vector3d got = oa.support_foot == se::Foot::kLeft
+            const Vector3d got = oa.support_foot == stride::common::Side::kLeft
                                      ? oa.com_pos_m
                                      : Vector3d(oa.com_pos_m + oa.sole_right_m - oa.sole_left_m);
             EXPECT_LT((got - dl).norm(), 1e-12) << pitch << " " << roll;
             // The support foot is the lower sole.
             const double zl = oa.sole_left_m.z(), zr = oa.sole_right_m.z();
             if (std::abs(zl - zr) > 1e-9) {
-                EXPECT_EQ(oa.support_foot, zl < zr ? se::Foot::kLeft : se::Foot::kRight);
+                EXPECT_EQ(oa.support_foot,
+                          zl < zr ? stride::common::Side::kLeft : stride::common::Side::kRight);
             }
         }
     }
@@ -103,20 +104,20 @@ TEST(KinematicState, SupportSwitchHasHysteresisAndNoVelocityJump) {
         return r;
     };
     ks.update(0.0, lift("right", 0.2), Quaterniond::Identity());
-    EXPECT_EQ(ks.output().support_foot, se::Foot::kLeft);
+    EXPECT_EQ(ks.output().support_foot, stride::common::Side::kLeft);
     EXPECT_FALSE(ks.output().contact_right);
     // Right foot lowered again: a tie and small differences keep the left support.
     ks.update(dt, lift("right", 0.0), Quaterniond::Identity());
-    EXPECT_EQ(ks.output().support_foot, se::Foot::kLeft);
+    EXPECT_EQ(ks.output().support_foot, stride::common::Side::kLeft);
     ks.update(dt, lift("left", 0.02), Quaterniond::Identity());  // left < 5 mm higher
     const double dz = ks.output().sole_left_m.z() - ks.output().sole_right_m.z();
     ASSERT_GT(dz, 0.0);
     ASSERT_LT(dz, 0.005);
-    EXPECT_EQ(ks.output().support_foot, se::Foot::kLeft);
+    EXPECT_EQ(ks.output().support_foot, stride::common::Side::kLeft);
     // A standing still robot whose support switches: no velocity spike.
     const VectorXd up = lift("left", 0.2);
     ks.update(dt, up, Quaterniond::Identity());
-    EXPECT_EQ(ks.output().support_foot, se::Foot::kRight);
+    EXPECT_EQ(ks.output().support_foot, stride::common::Side::kRight);
     ks.update(dt, up, Quaterniond::Identity());
     EXPECT_LT(ks.output().com_vel_m_s.norm(), 1e-9);
 }
@@ -141,8 +142,9 @@ TEST(KinematicState, VelocityMatchesComJacobianAndDcm) {
     q -= qd * dt;
     // Central estimate: the finite difference is the velocity half a step back.
     const VectorXd qm = q - 0.5 * dt * qd;
-    const int s = ks.output().support_foot == se::Foot::kLeft ? kid().linkIndex("left_foot")
-                                                              : kid().linkIndex("right_foot");
+    const int s = ks.output().support_foot == stride::common::Side::kLeft
+                      ? kid().linkIndex("left_foot")
+                      : kid().linkIndex("right_foot");
     const Vector3d v_com = kid().comJacobian(qm) * qd;
     const Vector3d v_sole =
         kid().frameJacobian(qm, s, -1, Vector3d(0, 0, -0.039)).topRows<3>() * qd;

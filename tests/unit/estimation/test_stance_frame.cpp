@@ -40,7 +40,7 @@ Eigen::VectorXd halt() {
     return q;
 }
 
-StanceFrameInput input(const Eigen::VectorXd& q, Foot stance) {
+StanceFrameInput input(const Eigen::VectorXd& q, stride::common::Side stance) {
     StanceFrameInput in;
     in.q = q;
     in.qd = Eigen::VectorXd::Zero(q.size());
@@ -51,11 +51,11 @@ StanceFrameInput input(const Eigen::VectorXd& q, Foot stance) {
 TEST(StanceFrame, ThetaIsTheVirtualStanceLegPitch) {
     StanceFrame sf(adult(), params());
     Eigen::VectorXd q = halt();
-    EXPECT_NEAR(sf.update(input(q, Foot::kRight)).theta_rad, 0.0, 1e-12);
+    EXPECT_NEAR(sf.update(input(q, stride::common::Side::kRight)).theta_rad, 0.0, 1e-12);
     // Right stance: knee 0.6, ankle pitch -0.5 -> theta = -(-0.5 + 0.3) = 0.2, hip ahead.
     q[10] = 0.6;
     q[11] = -0.5;
-    auto in = input(q, Foot::kRight);
+    auto in = input(q, stride::common::Side::kRight);
     in.qd[10] = 0.4;
     in.qd[11] = -0.6;
     const auto& out = sf.update(in);
@@ -67,7 +67,7 @@ TEST(StanceFrame, ThetaIsTheVirtualStanceLegPitch) {
             .translation();
     EXPECT_NEAR(std::atan2(hip.x(), hip.z()), out.theta_rad, 1e-12);
     // The left leg's angles do not enter on right stance.
-    EXPECT_NEAR(sf.update(input(q, Foot::kLeft)).theta_rad, 0.0, 1e-12);
+    EXPECT_NEAR(sf.update(input(q, stride::common::Side::kLeft)).theta_rad, 0.0, 1e-12);
 }
 
 TEST(StanceFrame, TrunkPoseAndTwistAreTheStanceFootKinematics) {
@@ -79,7 +79,7 @@ TEST(StanceFrame, TrunkPoseAndTwistAreTheStanceFootKinematics) {
     q[2] = -0.4;
     Eigen::VectorXd qd(14);
     for (int i = 0; i < 14; ++i) qd[i] = 0.1 * std::sin(1.0 + i);
-    auto in = input(q, Foot::kLeft);
+    auto in = input(q, stride::common::Side::kLeft);
     in.qd = qd;
     const StanceFrameOutput out = sf.update(in);
     const int trunk = adult().linkIndex("trunk"), foot = adult().linkIndex("left_foot");
@@ -90,7 +90,7 @@ TEST(StanceFrame, TrunkPoseAndTwistAreTheStanceFootKinematics) {
     // Finite difference of the pose along qd.
     const double h = 1e-6;
     StanceFrame sf2(adult(), params());
-    auto in2 = input(q + h * qd, Foot::kLeft);
+    auto in2 = input(q + h * qd, stride::common::Side::kLeft);
     in2.qd = qd;
     const StanceFrameOutput out2 = sf2.update(in2);
     const Eigen::Vector3d v_fd = (out2.base_pos_stance_m - out.base_pos_stance_m) / h;
@@ -103,7 +103,7 @@ TEST(StanceFrame, TrunkPoseAndTwistAreTheStanceFootKinematics) {
 TEST(StanceFrame, StanceOrientationFollowsTheAttitudeAndOdometryCarriesTheSole) {
     StanceFrame sf(adult(), params());
     const Eigen::VectorXd q = halt();
-    auto in = input(q, Foot::kLeft);
+    auto in = input(q, stride::common::Side::kLeft);
     in.odom_from_trunk = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
     const StanceFrameOutput first = sf.update(in);
     // Odometry origin below the trunk: the left sole 0.095 m to the trunk's left, on the ground.
@@ -119,7 +119,7 @@ TEST(StanceFrame, StanceOrientationFollowsTheAttitudeAndOdometryCarriesTheSole) 
     in.q = q2;
     sf.update(in);  // still on the left foot: its sole does not move
     EXPECT_LT((sf.output().stance_pos_odom_m - first.stance_pos_odom_m).norm(), 1e-12);
-    in.stance = Foot::kRight;
+    in.stance = stride::common::Side::kRight;
     const StanceFrameOutput second = sf.update(in);
     EXPECT_EQ(second.support_switches, 1);
     const int trunk = adult().linkIndex("trunk");
@@ -141,7 +141,7 @@ TEST(StanceFrame, RejectsBadInput) {
                              }()),
                  std::out_of_range);
     StanceFrame sf(adult(), params());
-    auto in = input(halt(), Foot::kLeft);
+    auto in = input(halt(), stride::common::Side::kLeft);
     in.qd.resize(3);
     EXPECT_THROW(sf.update(in), std::invalid_argument);
 }

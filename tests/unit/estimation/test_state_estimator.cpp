@@ -148,8 +148,8 @@ TEST(StateEstimator, KinematicsUseTheJointStateAndTheEstimatedOrientation) {
     se::KinematicState ks(kid(), kp, haltPose());
     const auto& k = ks.update(0.0, q, o->orientation);
     EXPECT_LT((o->kinematics.com_pos_m - k.com_pos_m).norm(), 1e-12);
-    EXPECT_EQ(o->kinematics.support_foot, se::Foot::kRight);
-    EXPECT_EQ(k.support_foot, se::Foot::kRight);
+    EXPECT_EQ(o->kinematics.support_foot, stride::common::Side::kRight);
+    EXPECT_EQ(k.support_foot, stride::common::Side::kRight);
     EXPECT_DOUBLE_EQ(o->omega0_rad_s, ks.omega0());
     EXPECT_NEAR(o->fused.fused_pitch, 0.0, 0.01);
     EXPECT_EQ(o->source_utime_us, t);

@@ -86,29 +86,30 @@ TEST(AdultReference, ProposedLawRepeatsTheReferenceOnTheRigidModel) {
     TimeSample t0;
     a.ref.atPhase(0.0, t0);
     double worst_zmp_error = 0.0;
-    const auto records = walker.run(
-        t0.q, t0.qd, Stance::kLeft, steps, [&](const HybridState& st, Eigen::VectorXd& tau) {
-            ZmpController::Input in;
-            in.q = st.q;
-            in.qd = st.qd;
-            in.stance = st.stance;
-            in.step_started = st.step_started;
-            const auto& out = ctl.step(in);
-            tau = out.tau;
-            worst_zmp_error = std::max(worst_zmp_error, (out.zmp - out.zmp_desired).norm());
-            return out.status == ZmpControlStatus::kOk;
-        });
+    const auto records = walker.run(t0.q, t0.qd, stride::common::Side::kLeft, steps,
+                                    [&](const HybridState& st, Eigen::VectorXd& tau) {
+                                        ZmpController::Input in;
+                                        in.q = st.q;
+                                        in.qd = st.qd;
+                                        in.stance = st.stance;
+                                        in.step_started = st.step_started;
+                                        const auto& out = ctl.step(in);
+                                        tau = out.tau;
+                                        worst_zmp_error = std::max(
+                                            worst_zmp_error, (out.zmp - out.zmp_desired).norm());
+                                        return out.status == ZmpControlStatus::kOk;
+                                    });
     const double theta_s = a.ref.thetaSection();
-    const int q2 = a.roles.roles(Stance::kLeft).q2;
+    const int q2 = a.roles.roles(stride::common::Side::kLeft).q2;
     ReferenceSample ref_s;
-    a.ref.atTheta(theta_s, Stance::kLeft, a.roles.legExchange(), ref_s);
+    a.ref.atTheta(theta_s, stride::common::Side::kLeft, a.roles.legExchange(), ref_s);
     for (const HybridStepRecord& r : records) {
         if (!r.reached_section) continue;
         std::printf(
             "step %s: T %.3f s, q2 err %+.2e rad, q2dot err %+.2e rad/s, thetadot err "
             "%+.2e rad/s, min ZMP margin %.4f m\n",
-            r.stance == Stance::kLeft ? "L" : "R", r.duration_s, r.q_section[q2] - ref_s.h[q2],
-            r.qd_section[q2] - ref_s.dh[q2] * r.theta_rate_section,
+            r.stance == stride::common::Side::kLeft ? "L" : "R", r.duration_s,
+            r.q_section[q2] - ref_s.h[q2], r.qd_section[q2] - ref_s.dh[q2] * r.theta_rate_section,
             r.theta_rate_section - ref_s.theta_rate_nom, r.min_zmp_margin_m);
     }
     ASSERT_EQ(records.size(), 10u);

@@ -11,7 +11,7 @@ using test::fixtureRoles;
 
 TEST(BipedRoles, ChainAndRolesFollowThePaper) {
     const auto& m = fixtureModel();
-    const StanceRoles& r = fixtureRoles().roles(Stance::kLeft);
+    const StanceRoles& r = fixtureRoles().roles(stride::common::Side::kLeft);
     // q1..q14 from the left (stance) foot up to the torso and down to the right foot.
     const char* expected[14] = {"left_ankle_yaw",   "left_ankle_roll",  "left_ankle_pitch",
                                 "left_knee_pitch",  "left_hip_pitch",   "left_hip_roll",
@@ -36,7 +36,7 @@ TEST(BipedRoles, ChainAndRolesFollowThePaper) {
 TEST(BipedRoles, ThetaIsTheVirtualLegAngle) {
     const auto& m = fixtureModel();
     const auto& roles = fixtureRoles();
-    for (Stance s : {Stance::kLeft, Stance::kRight}) {
+    for (stride::common::Side s : {stride::common::Side::kLeft, stride::common::Side::kRight}) {
         const StanceRoles& r = roles.roles(s);
         Eigen::VectorXd q = Eigen::VectorXd::Zero(14);
         q[r.stance_ankle_pitch] = 0.2;
@@ -67,7 +67,8 @@ TEST(BipedRoles, LegExchangeMirrorsTheRobot) {
     EXPECT_NEAR((S * a.translation() - b.translation()).norm(), 0.0, 1e-12);
     EXPECT_NEAR((S * a.linear() * S - b.linear()).norm(), 0.0, 1e-12);
     // θ of the mirrored configuration with the other stance leg is the same.
-    EXPECT_NEAR(roles.theta(Stance::kLeft, q), roles.theta(Stance::kRight, qm), 1e-12);
+    EXPECT_NEAR(roles.theta(stride::common::Side::kLeft, q),
+                roles.theta(stride::common::Side::kRight, qm), 1e-12);
 }
 
 }  // namespace

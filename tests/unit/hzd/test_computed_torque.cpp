@@ -19,13 +19,15 @@ TEST(ComputedTorque, TracksTheTimeReferenceAndStartsOnTheModifiedOne) {
     ComputedTorqueController ctl(m, roles, ref, p);
     const Eigen::Vector3d g(0, 0, -model::kStandardGravity_m_s2);
     std::mt19937 rng(13);
-    for (Stance st : {Stance::kLeft, Stance::kRight}) {
+    for (stride::common::Side st : {stride::common::Side::kLeft, stride::common::Side::kRight}) {
         const StanceRoles& r = roles.roles(st);
         TimeSample ts;
         ref.atPhase(0.0, ts);
         const Eigen::MatrixXd& E = roles.legExchange();
-        const Eigen::VectorXd qd_ref = st == Stance::kRight ? Eigen::VectorXd(E * ts.qd) : ts.qd;
-        const Eigen::VectorXd q_ref = st == Stance::kRight ? Eigen::VectorXd(E * ts.q) : ts.q;
+        const Eigen::VectorXd qd_ref =
+            st == stride::common::Side::kRight ? Eigen::VectorXd(E * ts.qd) : ts.qd;
+        const Eigen::VectorXd q_ref =
+            st == stride::common::Side::kRight ? Eigen::VectorXd(E * ts.q) : ts.q;
         // Step start with an error: the modified reference starts at the state, so (38) asks for
         // the reference acceleration plus the modification's curvature, not a PD kick.
         ComputedTorqueController::Input in;
@@ -41,12 +43,13 @@ TEST(ComputedTorque, TracksTheTimeReferenceAndStartsOnTheModifiedOne) {
         EXPECT_NEAR((tau - out.tau).norm(), 0.0, 1e-9);
         // On the reference and past mid-step (no modification): q̈ = q̈^d exactly.
         ref.atPhase(0.7, ts);
-        in.q = st == Stance::kRight ? Eigen::VectorXd(E * ts.q) : ts.q;
-        in.qd = st == Stance::kRight ? Eigen::VectorXd(E * ts.qd) : ts.qd;
+        in.q = st == stride::common::Side::kRight ? Eigen::VectorXd(E * ts.q) : ts.q;
+        in.qd = st == stride::common::Side::kRight ? Eigen::VectorXd(E * ts.qd) : ts.qd;
         in.time_in_step_s = 0.7 * ref.duration();
         in.step_started = false;
         const ComputedTorqueController::Output& on = ctl.step(in);
-        const Eigen::VectorXd qdd_d = st == Stance::kRight ? Eigen::VectorXd(E * ts.qdd) : ts.qdd;
+        const Eigen::VectorXd qdd_d =
+            st == stride::common::Side::kRight ? Eigen::VectorXd(E * ts.qdd) : ts.qdd;
         EXPECT_NEAR((on.qdd - qdd_d).norm(), 0.0, 1e-9);
         // An error past mid-step is fought by the PD of eq. (38).
         in.q[r.q2] += 0.01;

@@ -42,7 +42,7 @@ namespace stride::hzd::test {
 /// of the controller pieces, which must hold along any reference.
 inline ReferenceGait syntheticReference(int degree = 5) {
     const auto& m = fixtureModel();
-    const StanceRoles& r = fixtureRoles().roles(Stance::kLeft);
+    const StanceRoles& r = fixtureRoles().roles(stride::common::Side::kLeft);
     std::mt19937 rng(42);
     Eigen::MatrixXd alpha(14, degree + 1);
     for (int k = 0; k <= degree; ++k) alpha.col(k) = randomVector(rng, 14, 0.05);

@@ -11,7 +11,7 @@ using test::fixtureRoles;
 using test::randomVector;
 
 TEST(PartialJoint, OutputsAreQPlusM1TimesQ2) {
-    const StanceRoles& r = fixtureRoles().roles(Stance::kRight);
+    const StanceRoles& r = fixtureRoles().roles(stride::common::Side::kRight);
     PartialJointParams p;
     p.m1 = {0.5, 0, 0, 0, 0, 5, 0, 0, 0, -1};
     const PartialJointController c(p);
@@ -27,14 +27,14 @@ TEST(PartialJoint, OutputsAreQPlusM1TimesQ2) {
 // W_j q̈ + H_j = ÿ + K_d/ε ẏ + K_p/ε² y for y = u − u^d(θ) − u_c(θ) along a motion (eq. 29),
 // the time derivatives of y by differences.
 TEST(PartialJoint, AccelerationConstraintIsEquation29) {
-    const StanceRoles& r = fixtureRoles().roles(Stance::kLeft);
+    const StanceRoles& r = fixtureRoles().roles(stride::common::Side::kLeft);
     const Eigen::MatrixXd& E = fixtureRoles().legExchange();
     const ReferenceGait ref = test::syntheticReference();
     const PartialJointParams p;
     const PartialJointController c(p);
     std::mt19937 rng(5);
     ReferenceSample s0;
-    ref.atTheta(0.0, Stance::kLeft, E, s0);
+    ref.atTheta(0.0, stride::common::Side::kLeft, E, s0);
     const Eigen::VectorXd q0 = s0.h + randomVector(rng, 14, 0.05);
     const Eigen::VectorXd qd0 = randomVector(rng, 14, 1.0), qdd = randomVector(rng, 14, 4.0);
     StepStartPolynomial mod(10);
@@ -43,14 +43,14 @@ TEST(PartialJoint, AccelerationConstraintIsEquation29) {
     auto y = [&](double t) {
         const Eigen::VectorXd q = q0 + qd0 * t + 0.5 * qdd * t * t;
         ReferenceSample s;
-        ref.atTheta(r.theta_coeff.dot(q), Stance::kLeft, E, s);
+        ref.atTheta(r.theta_coeff.dot(q), stride::common::Side::kLeft, E, s);
         Eigen::VectorXd v, d1, d2;
         mod.evaluate(r.theta_coeff.dot(q), v, d1, d2);
         return Eigen::VectorXd(C * (q - s.h) - v);
     };
     ReferenceSample s;
     const double th = r.theta_coeff.dot(q0);
-    ref.atTheta(th, Stance::kLeft, E, s);
+    ref.atTheta(th, stride::common::Side::kLeft, E, s);
     PartialJointController::Input in;
     in.q = &q0;
     in.qd = &qd0;

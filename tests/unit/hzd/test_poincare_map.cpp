@@ -71,7 +71,7 @@ TEST(PoincareMap, StateOnTheZeroDynamicsManifold) {
     const Eigen::Vector3d x = map.referencePoint() + Eigen::Vector3d(0.004, -0.03, 0.02);
     Eigen::VectorXd q, qd;
     ASSERT_TRUE(map.stateOnZ(x, q, qd));
-    const StanceRoles& r = a.roles.roles(Stance::kLeft);
+    const StanceRoles& r = a.roles.roles(stride::common::Side::kLeft);
     EXPECT_DOUBLE_EQ(q[r.q2], x[0]);
     EXPECT_DOUBLE_EQ(qd[r.q2], x[1]);
     EXPECT_NEAR(r.theta_coeff.dot(q), map.thetaSection(), 1e-14);
@@ -81,14 +81,14 @@ TEST(PoincareMap, StateOnTheZeroDynamicsManifold) {
     ZmpController::Input in;
     in.q = q;
     in.qd = qd;
-    in.stance = Stance::kLeft;
+    in.stance = stride::common::Side::kLeft;
     const auto& out = ctl.step(in);
     ASSERT_EQ(out.status, ZmpControlStatus::kOk);
     EXPECT_LT(out.y3.cwiseAbs().maxCoeff(), 1e-14);
     EXPECT_LT(out.xi.head<2>().norm(), 1e-13);
     SwingAnkleController ankle(a.model, m.nominal.swing_ankle);
     ReferenceSample s;
-    a.ref.atTheta(map.thetaSection(), Stance::kLeft, a.roles.legExchange(), s);
+    a.ref.atTheta(map.thetaSection(), stride::common::Side::kLeft, a.roles.legExchange(), s);
     TrackingInput ti{&q, &qd, &s.h, &s.dh, &s.ddh, map.thetaSection(), x[2], &r, nullptr};
     SwingAnkleController::Output ao;
     ankle.step(ti, ao);
@@ -108,10 +108,10 @@ TEST(PoincareMap, EventsAreLocatedInsideTheTick) {
     ASSERT_EQ(s.records.size(), 2u);
     const HybridStepRecord& first = s.records[0];
     ASSERT_TRUE(first.landed);
-    const StanceRoles& r = a.roles.roles(Stance::kLeft);
+    const StanceRoles& r = a.roles.roles(stride::common::Side::kLeft);
     EXPECT_NEAR(map.walker().swingSoleHeight(r, first.q_minus), 0.0, 1e-9);
     const HybridStepRecord& next = s.records[1];
-    EXPECT_EQ(next.stance, Stance::kRight);
+    EXPECT_EQ(next.stance, stride::common::Side::kRight);
     EXPECT_NEAR(r.theta_coeff.dot(next.q_section), map.thetaSection(), 1e-9);  // mirrored to left
     // Section to touchdown plus touchdown to section: one nominal step (T = 0.400 s).
     EXPECT_NEAR(first.duration_s + next.time_section_s, a.ref.duration(), 2e-3);

@@ -13,22 +13,22 @@ using test::fixtureRoles;
 TEST(ReferenceGait, ThetaDerivativesMatchDifferences) {
     const ReferenceGait ref = test::syntheticReference();
     const Eigen::MatrixXd& E = fixtureRoles().legExchange();
-    const StanceRoles& r = fixtureRoles().roles(Stance::kLeft);
+    const StanceRoles& r = fixtureRoles().roles(stride::common::Side::kLeft);
     for (double th : {ref.thetaStart() + 0.01, 0.0, ref.thetaEnd() - 0.01}) {
         ReferenceSample s, sp, sm;
-        ref.atTheta(th, Stance::kLeft, E, s);
+        ref.atTheta(th, stride::common::Side::kLeft, E, s);
         EXPECT_NEAR(r.theta_coeff.dot(s.h), th, 1e-12);  // θ(h(θ)) = θ
         const double h = 1e-5;
-        ref.atTheta(th + h, Stance::kLeft, E, sp);
-        ref.atTheta(th - h, Stance::kLeft, E, sm);
+        ref.atTheta(th + h, stride::common::Side::kLeft, E, sp);
+        ref.atTheta(th - h, stride::common::Side::kLeft, E, sm);
         EXPECT_NEAR(((sp.h - sm.h) / (2 * h) - s.dh).norm(), 0.0, 1e-7);
         EXPECT_NEAR(((sp.dh - sm.dh) / (2 * h) - s.ddh).norm(), 0.0, 1e-5);
         // The right-stance step is the mirror image.
         ReferenceSample rs;
-        ref.atTheta(th, Stance::kRight, E, rs);
+        ref.atTheta(th, stride::common::Side::kRight, E, rs);
         EXPECT_NEAR((rs.h - E * s.h).norm(), 0.0, 1e-14);
         EXPECT_DOUBLE_EQ(rs.zmp.y(), -s.zmp.y());
-        EXPECT_NEAR(fixtureRoles().theta(Stance::kRight, rs.h), th, 1e-12);
+        EXPECT_NEAR(fixtureRoles().theta(stride::common::Side::kRight, rs.h), th, 1e-12);
         // θ̇ of the nominal motion: θ_s / T.
         TimeSample ts;
         ref.atPhase(s.s, ts);

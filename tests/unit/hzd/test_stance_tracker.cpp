@@ -36,7 +36,8 @@ TEST(StanceTracker, SwitchesAtTheReferencesTouchdownsAndStartsOnTheFrontFoot) {
     TimeSample ts;
     StanceTracker::Input in;
     in.contact_left = in.contact_right = true;
-    in.estimator_stance = Stance::kRight;  // the estimator's guess in double support: ignored
+    in.estimator_stance =
+        stride::common::Side::kRight;  // the estimator's guess in double support: ignored
     int switches = 0;
     double switch_s = -1.0;
     for (int step = 0; step < 2; ++step) {
@@ -49,13 +50,14 @@ TEST(StanceTracker, SwitchesAtTheReferencesTouchdownsAndStartsOnTheFrontFoot) {
             if (step == 0 && k == 0) {
                 EXPECT_TRUE(out.step_started);
                 EXPECT_EQ(out.cause, StanceSwitch::kStart);
-                EXPECT_EQ(out.stance, Stance::kLeft);
+                EXPECT_EQ(out.stance, stride::common::Side::kLeft);
             }
             in.contact_left = in.contact_right = false;
             if (out.cause == StanceSwitch::kTouchdown) {
                 ++switches;
                 switch_s = s;
-                EXPECT_EQ(out.stance, step == 0 ? Stance::kRight : Stance::kLeft);
+                EXPECT_EQ(out.stance,
+                          step == 0 ? stride::common::Side::kRight : stride::common::Side::kLeft);
                 EXPECT_EQ(out.steps, step + 1);
             }
         }
@@ -73,7 +75,7 @@ TEST(StepStartState, OnTheReferenceAndWithTheS9ErrorsBothFeetStayFlat) {
     EXPECT_LT((exact.qd - t0.qd).norm(), 1e-12);
     const StepStartErrors e{0.01, 0.01, 0.01};
     const auto s9 = stepStartState(a.model, a.roles, a.ref, e);
-    const StanceRoles& r = a.roles.roles(Stance::kLeft);
+    const StanceRoles& r = a.roles.roles(stride::common::Side::kLeft);
     EXPECT_NEAR(s9.q[r.q2] - t0.q[r.q2], 0.01, 1e-12);
     EXPECT_NEAR(s9.qd[r.q2] - t0.qd[r.q2], 0.01, 1e-12);
     EXPECT_NEAR(r.theta_coeff.dot(s9.qd) - r.theta_coeff.dot(t0.qd), 0.01, 1e-12);

@@ -33,7 +33,7 @@ TEST(SwingAnkle, OrientationErrorIsTheRotationError) {
 // Appendix A: ω and the q̈-free part of ω̇ of the swing foot against differences of the model.
 TEST(SwingAnkle, AngularRatesMatchFiniteDifferences) {
     const auto& m = fixtureModel();
-    const StanceRoles& r = fixtureRoles().roles(Stance::kLeft);
+    const StanceRoles& r = fixtureRoles().roles(stride::common::Side::kLeft);
     std::mt19937 rng(2);
     const Eigen::VectorXd q = randomVector(rng, 14, 0.5), qd = randomVector(rng, 14, 2.0);
     auto rot = [&](double t) {
@@ -61,12 +61,12 @@ TEST(SwingAnkle, AngularRatesMatchFiniteDifferences) {
 // modification, ξ̈ = ω̇^d − ω̇ (eq. 14) evaluated by differences of ω and ω^d along a motion.
 TEST(SwingAnkle, AccelerationConstraintIsEquation28) {
     const auto& m = fixtureModel();
-    const StanceRoles& r = fixtureRoles().roles(Stance::kLeft);
+    const StanceRoles& r = fixtureRoles().roles(stride::common::Side::kLeft);
     const ReferenceGait ref = test::syntheticReference();
     const Eigen::MatrixXd& E = fixtureRoles().legExchange();
     std::mt19937 rng(3);
     ReferenceSample s0;
-    ref.atTheta(0.02, Stance::kLeft, E, s0);
+    ref.atTheta(0.02, stride::common::Side::kLeft, E, s0);
     const Eigen::VectorXd q0 = s0.h + randomVector(rng, 14, 0.05);
     const Eigen::VectorXd qd0 = randomVector(rng, 14, 1.0);
     const Eigen::VectorXd qdd = randomVector(rng, 14, 4.0);
@@ -85,7 +85,7 @@ TEST(SwingAnkle, AccelerationConstraintIsEquation28) {
         state(t, q, qd);
         const double th = r.theta_coeff.dot(q), thd = r.theta_coeff.dot(qd);
         ReferenceSample s;
-        ref.atTheta(th, Stance::kLeft, E, s);
+        ref.atTheta(th, stride::common::Side::kLeft, E, s);
         Eigen::Vector3d w, b, wd, bd;
         SwingAnkleController::angularRates(
             r, m.frameJacobian(q, r.swing_foot_link, r.stance_foot_link).bottomRows<3>(), qd, w, b);
@@ -98,7 +98,7 @@ TEST(SwingAnkle, AccelerationConstraintIsEquation28) {
     state(0.0, q, qd);
     const double th = r.theta_coeff.dot(q), thd = r.theta_coeff.dot(qd);
     ReferenceSample s;
-    ref.atTheta(th, Stance::kLeft, E, s);
+    ref.atTheta(th, stride::common::Side::kLeft, E, s);
     SwingAnkleController::Input in;
     in.q = &q;
     in.qd = &qd;

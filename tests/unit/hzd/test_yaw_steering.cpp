@@ -49,9 +49,9 @@ TEST(ZmpController, EventSteeringTermActsOnlyOnTheJointRowsAfterTheSection) {
         a.ref.atPhase(s, t);
         ZmpController::Input in;
         in.q = t.q;
-        in.q[a.roles.roles(Stance::kLeft).q2] += 0.01;  // off the reference
+        in.q[a.roles.roles(stride::common::Side::kLeft).q2] += 0.01;  // off the reference
         in.qd = t.qd;
-        in.stance = Stance::kLeft;
+        in.stance = stride::common::Side::kLeft;
         in.step_started = s == 0.0;
         const auto& po = plain.step(in);
         const Eigen::VectorXd tau = po.tau;
@@ -146,7 +146,7 @@ std::vector<double> headingErrors(bool steer, double yaw0, int steps, double c_r
         Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     opt.on_section = [&](const HybridStepRecord& r) {
         const double q0 = sectionWalkingDirection(r);
-        const double sigma = r.stance == Stance::kLeft ? 1.0 : -1.0;
+        const double sigma = r.stance == stride::common::Side::kLeft ? 1.0 : -1.0;
         errors.push_back(q0 - c_rad - sigma * s.design.w_star);
         if (steer) {
             law.onSection(r);
@@ -156,8 +156,8 @@ std::vector<double> headingErrors(bool steer, double yaw0, int steps, double c_r
     const HybridWalker::Controller plain_ctl = zmpLawController(plain);
     TimeSample t0;
     a.ref.atPhase(0.0, t0);
-    const auto recs =
-        walker.run(t0.q, t0.qd, Stance::kLeft, opt, steer ? law.controller() : plain_ctl);
+    const auto recs = walker.run(t0.q, t0.qd, stride::common::Side::kLeft, opt,
+                                 steer ? law.controller() : plain_ctl);
     EXPECT_EQ(static_cast<int>(recs.size()), steps);
     for (const auto& r : recs) EXPECT_GT(r.min_zmp_margin_m, 0.0);
     return errors;

@@ -19,7 +19,7 @@ TEST(ZmpController, ZmpIsPlacedAtTheReferenceAndOutputsStartOnTheModifiedReferen
     const ReferenceGait ref = test::syntheticReference();
     ZmpController ctl(m, roles, ref, test::kFixtureSoleHeight_m, ZmpControllerParams{});
     std::mt19937 rng(12);
-    for (Stance st : {Stance::kLeft, Stance::kRight}) {
+    for (stride::common::Side st : {stride::common::Side::kLeft, stride::common::Side::kRight}) {
         ReferenceSample s;
         ref.atTheta(-0.1, st, roles.legExchange(), s);
         ZmpController::Input in;

@@ -17,7 +17,7 @@ const Eigen::Vector3d kGravity(0.0, 0.0, -model::kStandardGravity_m_s2);
 TEST(ZmpModel, AffineFormMatchesFiniteDifferencesOfTheFullModel) {
     const auto& m = fixtureModel();
     const ZmpModel zm(m, test::kFixtureSoleHeight_m);
-    const int stance = fixtureRoles().roles(Stance::kLeft).stance_foot_link;
+    const int stance = fixtureRoles().roles(stride::common::Side::kLeft).stance_foot_link;
     std::mt19937 rng(7);
     for (int trial = 0; trial < 5; ++trial) {
         const Eigen::VectorXd q = randomVector(rng, 14, 0.4);
@@ -52,7 +52,7 @@ TEST(ZmpModel, AffineFormMatchesFiniteDifferencesOfTheFullModel) {
 TEST(ZmpModel, GroundWrenchIsTheRateOfWholeBodyMomentum) {
     const auto& m = fixtureModel();
     const ZmpModel zm(m, test::kFixtureSoleHeight_m);
-    const int stance = fixtureRoles().roles(Stance::kRight).stance_foot_link;
+    const int stance = fixtureRoles().roles(stride::common::Side::kRight).stance_foot_link;
     std::mt19937 rng(11);
     const Eigen::VectorXd q0 = randomVector(rng, 14, 0.4);
     const Eigen::VectorXd qd0 = randomVector(rng, 14, 1.0);
@@ -89,7 +89,7 @@ TEST(ZmpModel, GroundWrenchIsTheRateOfWholeBodyMomentum) {
 TEST(ZmpModel, StaticZmpIsTheCentreOfMassProjection) {
     const auto& m = fixtureModel();
     const ZmpModel zm(m, test::kFixtureSoleHeight_m);
-    const int stance = fixtureRoles().roles(Stance::kLeft).stance_foot_link;
+    const int stance = fixtureRoles().roles(stride::common::Side::kLeft).stance_foot_link;
     std::mt19937 rng(3);
     const Eigen::VectorXd q = randomVector(rng, 14, 0.3);
     const Eigen::VectorXd z = Eigen::VectorXd::Zero(14);

@@ -33,7 +33,7 @@ TEST(PreviewMpc, PredictionIsTheExactLipmOnThePlannedFootsteps) {
         in.step_duration_s = 0.5;
         in.com_local.com_m = {0.03, -0.08};
         in.com_local.com_velocity_m_s = {0.4, 0.25};
-        in.stance = sp::Foot::kLeft;
+        in.stance = stride::common::Side::kLeft;
         const sp::PreviewMpcResult& r = mpc.solve(in);
         ASSERT_EQ(r.status, stride::math::QpStatus::kOptimal);
         // Steps start at 0.5 - t, then every 0.5 s, within 1.6 s.
@@ -71,7 +71,8 @@ TEST(PreviewMpc, StepsInPlaceAndTracksAVelocityWithinTheBounds) {
     ASSERT_GE(still.steps.size(), 14u);
     for (const auto& s : still.steps) {
         EXPECT_NEAR(s.duration_s, 0.5, 1e-9);  // fixed timing
-        const double uy = s.landing_local_m.y() * (s.stance == sp::Foot::kLeft ? -1.0 : 1.0);
+        const double uy =
+            s.landing_local_m.y() * (s.stance == stride::common::Side::kLeft ? -1.0 : 1.0);
         EXPECT_GE(uy, 0.1 - 1e-9);
         EXPECT_LE(uy, 0.4 + 1e-9);
     }
@@ -110,7 +111,8 @@ TEST(PreviewMpc, KeepsItsStepsWithinTheBoundsAfterAPush) {
     for (const auto& s : r.steps) {
         EXPECT_GE(s.landing_local_m.x(), -0.5 - 1e-9);
         EXPECT_LE(s.landing_local_m.x(), 0.5 + 1e-9);
-        const double uy = s.landing_local_m.y() * (s.stance == sp::Foot::kLeft ? -1.0 : 1.0);
+        const double uy =
+            s.landing_local_m.y() * (s.stance == stride::common::Side::kLeft ? -1.0 : 1.0);
         EXPECT_GE(uy, 0.1 - 1e-9);
         EXPECT_LE(uy, 0.4 + 1e-9);
         at_bound |= s.hits.width_at_max;

@@ -13,24 +13,25 @@ TEST(DcmLimitCycle, LearnsTheMeanDeviationPerPhaseAndFoot) {
     p.bins = 10;
     p.warmup_visits = 5;
     sp::DcmLimitCycle c(p);
-    EXPECT_EQ(c.expected(sp::Foot::kLeft, 0.3), Eigen::Vector2d::Zero());
+    EXPECT_EQ(c.expected(stride::common::Side::kLeft, 0.3), Eigen::Vector2d::Zero());
     // A gait whose DCM is 4 cm behind and 3 cm outside the LIPM's over the left stance, the
     // mirror over the right, plus +-1 cm alternating noise.
     for (int step = 0; step < 60; ++step) {
         const double noise = (step % 2 ? 0.01 : -0.01);
         for (int k = 0; k < 10; ++k) {
             const double s = (k + 0.5) / 10;
-            c.learn(sp::Foot::kLeft, s, Eigen::Vector2d(-0.04 * s + noise, 0.03));
-            c.learn(sp::Foot::kRight, s, Eigen::Vector2d(-0.04 * s + noise, -0.03));
+            c.learn(stride::common::Side::kLeft, s, Eigen::Vector2d(-0.04 * s + noise, 0.03));
+            c.learn(stride::common::Side::kRight, s, Eigen::Vector2d(-0.04 * s + noise, -0.03));
         }
     }
-    const auto l = c.expected(sp::Foot::kLeft, 0.75), r = c.expected(sp::Foot::kRight, 0.75);
+    const auto l = c.expected(stride::common::Side::kLeft, 0.75),
+               r = c.expected(stride::common::Side::kRight, 0.75);
     EXPECT_NEAR(l.x(), -0.04 * 0.75, 0.006);
     EXPECT_NEAR(l.y(), 0.03, 1e-9);
     EXPECT_NEAR(r.y(), -0.03, 1e-9);
     // A push-sized sample is not learned.
-    c.learn(sp::Foot::kLeft, 0.75, Eigen::Vector2d(0.5, 0.0));
-    EXPECT_NEAR(c.expected(sp::Foot::kLeft, 0.75).x(), l.x(), 1e-12);
+    c.learn(stride::common::Side::kLeft, 0.75, Eigen::Vector2d(0.5, 0.0));
+    EXPECT_NEAR(c.expected(stride::common::Side::kLeft, 0.75).x(), l.x(), 1e-12);
 }
 
 TEST(DcmLimitCycle, WarmsUpAndCanBeDisabled) {
@@ -38,13 +39,13 @@ TEST(DcmLimitCycle, WarmsUpAndCanBeDisabled) {
     p.bins = 4;
     p.warmup_visits = 4;
     sp::DcmLimitCycle c(p);
-    c.learn(sp::Foot::kRight, 0.1, Eigen::Vector2d(0.02, 0.0));
-    EXPECT_NEAR(c.expected(sp::Foot::kRight, 0.1).x(), 0.005, 1e-12);       // 1 of 4 visits
-    EXPECT_EQ(c.expected(sp::Foot::kRight, 0.6), Eigen::Vector2d::Zero());  // other bin
+    c.learn(stride::common::Side::kRight, 0.1, Eigen::Vector2d(0.02, 0.0));
+    EXPECT_NEAR(c.expected(stride::common::Side::kRight, 0.1).x(), 0.005, 1e-12);  // 1 of 4 visits
+    EXPECT_EQ(c.expected(stride::common::Side::kRight, 0.6), Eigen::Vector2d::Zero());  // other bin
     p.enabled = false;
     sp::DcmLimitCycle off(p);
-    off.learn(sp::Foot::kRight, 0.1, Eigen::Vector2d(0.02, 0.0));
-    EXPECT_EQ(off.expected(sp::Foot::kRight, 0.1), Eigen::Vector2d::Zero());
+    off.learn(stride::common::Side::kRight, 0.1, Eigen::Vector2d(0.02, 0.0));
+    EXPECT_EQ(off.expected(stride::common::Side::kRight, 0.1), Eigen::Vector2d::Zero());
     p.bins = 0;
     EXPECT_THROW(sp::DcmLimitCycle{p}, std::invalid_argument);
 }

@@ -9,7 +9,7 @@
 namespace sp = stride::planning;
 
 namespace {
-sp::PlannedStep step(sp::Foot stance, double tt, Eigen::Vector2d u) {
+sp::PlannedStep step(stride::common::Side stance, double tt, Eigen::Vector2d u) {
     sp::PlannedStep s;
     s.valid = true;
     s.stance = stance;
@@ -20,12 +20,12 @@ sp::PlannedStep step(sp::Foot stance, double tt, Eigen::Vector2d u) {
 }  // namespace
 
 TEST(GaitCoupling, PhaseConvention) {
-    EXPECT_EQ(sp::supportFootFromPhase(0.0), sp::Foot::kRight);  // right touchdown at 0
-    EXPECT_EQ(sp::supportFootFromPhase(1.0), sp::Foot::kRight);
-    EXPECT_EQ(sp::supportFootFromPhase(M_PI), sp::Foot::kLeft);  // left touchdown at π
-    EXPECT_EQ(sp::supportFootFromPhase(-M_PI), sp::Foot::kLeft);
-    EXPECT_EQ(sp::supportFootFromPhase(-0.5), sp::Foot::kLeft);
-    EXPECT_EQ(sp::supportFootFromPhase(2.0 * M_PI + 0.5), sp::Foot::kRight);  // wrapped
+    EXPECT_EQ(sp::supportFootFromPhase(0.0), stride::common::Side::kRight);  // right touchdown at 0
+    EXPECT_EQ(sp::supportFootFromPhase(1.0), stride::common::Side::kRight);
+    EXPECT_EQ(sp::supportFootFromPhase(M_PI), stride::common::Side::kLeft);  // left touchdown at π
+    EXPECT_EQ(sp::supportFootFromPhase(-M_PI), stride::common::Side::kLeft);
+    EXPECT_EQ(sp::supportFootFromPhase(-0.5), stride::common::Side::kLeft);
+    EXPECT_EQ(sp::supportFootFromPhase(2.0 * M_PI + 0.5), stride::common::Side::kRight);  // wrapped
     EXPECT_NEAR(sp::phaseToTouchdown(0.0), M_PI, 1e-12);
     EXPECT_NEAR(sp::phaseToTouchdown(M_PI / 2), M_PI / 2, 1e-12);
     EXPECT_NEAR(sp::phaseToTouchdown(M_PI), M_PI, 1e-12);
@@ -40,26 +40,26 @@ TEST(GaitCoupling, PhaseConvention) {
 TEST(GaitCoupling, RateLandsOnThePlannedTouchdown) {
     sp::GaitCouplingParams p;
     // Right support, half the step's phase left, 0.25 s to go: 0.5 step in 0.25 s = 2 steps/s.
-    auto c = sp::coupleGait(p, step(sp::Foot::kRight, 0.25, {0.05, 0.15}), M_PI / 2);
+    auto c = sp::coupleGait(p, step(stride::common::Side::kRight, 0.25, {0.05, 0.15}), M_PI / 2);
     EXPECT_EQ(c.status, sp::GaitCouplingStatus::kOk);
     EXPECT_NEAR(c.frequency_steps_s, 2.0, 1e-12);
     // Integrating mu at π f for the remaining time reaches the touchdown (π) exactly.
     EXPECT_NEAR(M_PI / 2 + M_PI * c.frequency_steps_s * 0.25, M_PI, 1e-12);
     // A shortened step (push): same phase, 0.1 s left → faster.
-    c = sp::coupleGait(p, step(sp::Foot::kRight, 0.1, {0.05, 0.15}), M_PI / 2);
+    c = sp::coupleGait(p, step(stride::common::Side::kRight, 0.1, {0.05, 0.15}), M_PI / 2);
     EXPECT_EQ(c.frequency_steps_s, p.max_frequency_steps_s);  // 5 steps/s, beyond the clamp
     EXPECT_EQ(c.status, sp::GaitCouplingStatus::kFrequencyClamped);
     // The plan's age is subtracted.
-    auto s = step(sp::Foot::kLeft, 0.26, {0.0, -0.15});
+    auto s = step(stride::common::Side::kLeft, 0.26, {0.0, -0.15});
     s.plan_age_s = 0.01;
     c = sp::coupleGait(p, s, -M_PI / 2);
     EXPECT_NEAR(c.frequency_steps_s, 2.0, 1e-12);
     // Touchdown overdue: maximum rate, flagged.
-    c = sp::coupleGait(p, step(sp::Foot::kLeft, 0.0, {0.0, -0.15}), -0.3);
+    c = sp::coupleGait(p, step(stride::common::Side::kLeft, 0.0, {0.0, -0.15}), -0.3);
     EXPECT_EQ(c.status, sp::GaitCouplingStatus::kFrequencyClamped);
     EXPECT_EQ(c.frequency_steps_s, p.max_frequency_steps_s);
     // A very long step: minimum rate.
-    c = sp::coupleGait(p, step(sp::Foot::kLeft, 5.0, {0.0, -0.15}), -M_PI / 2);
+    c = sp::coupleGait(p, step(stride::common::Side::kLeft, 5.0, {0.0, -0.15}), -M_PI / 2);
     EXPECT_EQ(c.frequency_steps_s, p.min_frequency_steps_s);
 }
 
@@ -67,21 +67,21 @@ TEST(GaitCoupling, StepSizesFromTheLandingPoint) {
     sp::GaitCouplingParams p;
     p.pelvis_width_m = 0.15;
     // Left stance: the right foot at −l_p + W. Forward 5 cm, 2 cm to the left.
-    auto c = sp::coupleGait(p, step(sp::Foot::kLeft, 0.2, {0.05, -0.13}), -1.0);
+    auto c = sp::coupleGait(p, step(stride::common::Side::kLeft, 0.2, {0.05, -0.13}), -1.0);
     EXPECT_NEAR(c.sagittal_step_m, 0.05, 1e-12);
     EXPECT_NEAR(c.lateral_step_m, 0.02, 1e-12);
     EXPECT_NEAR(c.gait_command.x(), 0.05 / p.forward_step_per_unit_m, 1e-12);
     EXPECT_NEAR(c.gait_command.y(), 0.02 / p.sideways_step_per_unit_m, 1e-12);
     EXPECT_FALSE(c.command_saturated);
     // Right stance: the left foot at +l_p + W; backwards uses the backward calibration.
-    c = sp::coupleGait(p, step(sp::Foot::kRight, 0.2, {-0.03, 0.12}), 1.0);
+    c = sp::coupleGait(p, step(stride::common::Side::kRight, 0.2, {-0.03, 0.12}), 1.0);
     EXPECT_NEAR(c.lateral_step_m, -0.03, 1e-12);
     EXPECT_NEAR(c.gait_command.x(), -0.03 / p.backward_step_per_unit_m, 1e-12);
     // Nominal in-place step: zero command.
-    c = sp::coupleGait(p, step(sp::Foot::kRight, 0.2, {0.0, 0.15}), 1.0);
+    c = sp::coupleGait(p, step(stride::common::Side::kRight, 0.2, {0.0, 0.15}), 1.0);
     EXPECT_NEAR(c.gait_command.norm(), 0.0, 1e-12);
     // A big recovery step saturates the command at ±1.
-    c = sp::coupleGait(p, step(sp::Foot::kRight, 0.2, {0.3, 0.4}), 1.0);
+    c = sp::coupleGait(p, step(stride::common::Side::kRight, 0.2, {0.3, 0.4}), 1.0);
     EXPECT_TRUE(c.command_saturated);
     EXPECT_EQ(c.gait_command.x(), 1.0);
     EXPECT_EQ(c.gait_command.y(), 1.0);
@@ -89,7 +89,7 @@ TEST(GaitCoupling, StepSizesFromTheLandingPoint) {
 
 TEST(GaitCoupling, InvalidOrMismatchedPlansAreNotUsed) {
     sp::GaitCouplingParams p;
-    auto s = step(sp::Foot::kRight, 0.2, {0.0, 0.15});
+    auto s = step(stride::common::Side::kRight, 0.2, {0.0, 0.15});
     s.valid = false;
     EXPECT_EQ(sp::coupleGait(p, s, 1.0).status, sp::GaitCouplingStatus::kPlanInvalid);
     s.valid = true;

@@ -87,7 +87,7 @@ TEST(GaitStepPlanner, SwitchesSupportWhenTheGaitPhaseEntersTheOtherFoot) {
         in.gait_phase_rad = 1.0;
         const auto& out = p.step(in);
         ASSERT_EQ(out.status, sp::GaitStepPlannerStatus::kWalking);
-        ASSERT_EQ(out.plan.stance_foot, sp::Foot::kRight);
+        ASSERT_EQ(out.plan.stance_foot, stride::common::Side::kRight);
         ASSERT_EQ(out.plan.step_index, 0);
     }
     const Eigen::Vector2d landing = p.output().plan.landing_world_m;
@@ -95,7 +95,7 @@ TEST(GaitStepPlanner, SwitchesSupportWhenTheGaitPhaseEntersTheOtherFoot) {
     in.gait_walking = true;
     in.gait_phase_rad = -3.0;  // left support
     const auto& out = p.step(in);
-    EXPECT_EQ(out.plan.stance_foot, sp::Foot::kLeft);
+    EXPECT_EQ(out.plan.stance_foot, stride::common::Side::kLeft);
     EXPECT_EQ(out.plan.step_index, 1);
     // The new stance foot stands where the last cycle planned the landing.
     EXPECT_LT((out.plan.stance.origin_m - landing).norm(), 1e-12);

@@ -50,7 +50,7 @@ namespace sp = stride::planning;
 
 TEST(NoAllocation, PlannerCycleAfterWarmUp) {
     sp::DcmStepPlanner planner;
-    planner.reset(0.0, sp::Foot::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0, {1.0, 0.0});
+    planner.reset(0.0, stride::common::Side::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0, {1.0, 0.0});
     // Warm-up cycle sizes every workspace.
     planner.update(0.0, {0.15, 0.05}, {1.0, 0.0});
     g_allocs = 0;

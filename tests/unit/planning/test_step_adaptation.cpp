@@ -24,7 +24,7 @@ void expectConstraints(const sp::StepAdaptationResult& r, const sp::StepAdaptati
     const double tol = 1e-9;
     EXPECT_GE(r.landing_local_m.x(), lim.step_length_min_m - tol);
     EXPECT_LE(r.landing_local_m.x(), lim.step_length_max_m + tol);
-    const double side = in.stance == sp::Foot::kLeft ? -1.0 : 1.0;
+    const double side = in.stance == stride::common::Side::kLeft ? -1.0 : 1.0;
     EXPECT_GE(side * r.landing_local_m.y(), lim.step_width_min_m - tol);
     EXPECT_LE(side * r.landing_local_m.y(), lim.step_width_max_m + tol);
     EXPECT_GE(r.step_duration_s, lim.step_duration_min_s - tol);
@@ -49,7 +49,8 @@ TEST(StepAdaptation, UndisturbedReturnsNominal) {
         sp::StepAdaptationQp qp(ap, np.limits, kW);
         for (const Eigen::Vector2d& v : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 0.0),
                                          Eigen::Vector2d(0.5, 0.1), Eigen::Vector2d(-0.4, -0.05)}) {
-            for (sp::Foot stance : {sp::Foot::kLeft, sp::Foot::kRight}) {
+            for (stride::common::Side stance :
+                 {stride::common::Side::kLeft, stride::common::Side::kRight}) {
                 const sp::NominalStep n = sp::computeNominalStep(np, kW, v, stance);
                 for (double frac : {0.0, 0.2, 0.5, 0.8}) {
                     sp::StepAdaptationInput in;
@@ -81,7 +82,8 @@ TEST(StepAdaptation, ConstraintsHoldUnderRandomDisturbances) {
         sp::StepAdaptationQp qp(ap, np.limits, kW);
         for (int trial = 0; trial < 5000; ++trial) {
             const Eigen::Vector2d v(1.2 * U(rng), 0.3 * U(rng));
-            const sp::Foot stance = U(rng) > 0 ? sp::Foot::kLeft : sp::Foot::kRight;
+            const stride::common::Side stance =
+                U(rng) > 0 ? stride::common::Side::kLeft : stride::common::Side::kRight;
             const sp::NominalStep n = sp::computeNominalStep(np, kW, v, stance);
             sp::StepAdaptationInput in;
             in.time_in_step_s = 0.9 * (0.5 + 0.5 * U(rng));  // up to 0.9 s: also overdue steps
@@ -108,14 +110,15 @@ TEST(StepAdaptation, TauLowerBoundLateInStep) {
     sp::NominalStepParams np;
     sp::StepAdaptationParams ap;
     sp::StepAdaptationQp qp(ap, np.limits, kW);
-    const sp::NominalStep n = sp::computeNominalStep(np, kW, {1.0, 0.0}, sp::Foot::kLeft);
+    const sp::NominalStep n =
+        sp::computeNominalStep(np, kW, {1.0, 0.0}, stride::common::Side::kLeft);
     // A large DCM error asks for an immediate step; late in the step the earliest landing is
     // t + margin, never earlier.
     for (double t : {0.1, 0.25, 0.3, 0.34, 0.5, 0.79}) {
         sp::StepAdaptationInput in;
         in.time_in_step_s = t;
         in.dcm_local_m = nominalDcm(n, std::min(t, n.duration_s)) + Eigen::Vector2d(0.0, -0.3);
-        in.stance = sp::Foot::kLeft;
+        in.stance = stride::common::Side::kLeft;
         in.nominal = n;
         const sp::StepAdaptationResult& r = qp.solve(in);
         expectConstraints(r, in, np.limits, ap.min_time_to_touchdown_s);
@@ -134,7 +137,7 @@ TEST(StepAdaptation, TauLowerBoundLateInStep) {
         late.time_in_step_s = 0.347;
         late.previous_step_duration_s = 0.35;
         late.dcm_local_m = nominalDcm(n, 0.347);
-        late.stance = sp::Foot::kLeft;
+        late.stance = stride::common::Side::kLeft;
         late.nominal = n;
         const sp::StepAdaptationResult& rl = qp.solve(late);
         EXPECT_NEAR(rl.step_duration_s, 0.35, 1e-9);
@@ -145,7 +148,7 @@ TEST(StepAdaptation, TauLowerBoundLateInStep) {
     sp::StepAdaptationInput in;
     in.time_in_step_s = 0.85;
     in.dcm_local_m = Eigen::Vector2d(0.3, 0.05);
-    in.stance = sp::Foot::kLeft;
+    in.stance = stride::common::Side::kLeft;
     in.nominal = n;
     const sp::StepAdaptationResult& r = qp.solve(in);
     EXPECT_TRUE(r.duration_overdue);
@@ -156,10 +159,11 @@ TEST(StepAdaptation, PushTowardsSwingSideStepsFasterAndWider) {
     sp::NominalStepParams np;
     sp::StepAdaptationParams ap;
     sp::StepAdaptationQp qp(ap, np.limits, kW);
-    const sp::NominalStep n = sp::computeNominalStep(np, kW, {1.0, 0.0}, sp::Foot::kLeft);
+    const sp::NominalStep n =
+        sp::computeNominalStep(np, kW, {1.0, 0.0}, stride::common::Side::kLeft);
     sp::StepAdaptationInput in;
     in.time_in_step_s = 0.1;
-    in.stance = sp::Foot::kLeft;
+    in.stance = stride::common::Side::kLeft;
     in.nominal = n;
     in.dcm_local_m = nominalDcm(n, 0.1) + Eigen::Vector2d(0.0, -0.2);  // pushed right
     const sp::StepAdaptationResult r = qp.solve(in);
@@ -184,11 +188,12 @@ TEST(StepAdaptation, PushTowardsSwingSideStepsFasterAndWider) {
 TEST(StepAdaptation, InvalidMeasurementFallsBackToNominal) {
     sp::NominalStepParams np;
     sp::StepAdaptationQp qp({}, np.limits, kW);
-    const sp::NominalStep n = sp::computeNominalStep(np, kW, {1.0, 0.0}, sp::Foot::kRight);
+    const sp::NominalStep n =
+        sp::computeNominalStep(np, kW, {1.0, 0.0}, stride::common::Side::kRight);
     sp::StepAdaptationInput in;
     in.time_in_step_s = 0.1;
     in.dcm_local_m = Eigen::Vector2d(std::nan(""), 0.0);
-    in.stance = sp::Foot::kRight;
+    in.stance = stride::common::Side::kRight;
     in.nominal = n;
     const sp::StepAdaptationResult& r = qp.solve(in);
     EXPECT_EQ(r.status, stride::math::QpStatus::kInvalidInput);
@@ -202,10 +207,11 @@ TEST(StepAdaptation, LocationAdaptationDisabledKeepsNominalLanding) {
     sp::StepAdaptationParams ap;
     ap.location_adaptation_enabled = false;
     sp::StepAdaptationQp qp(ap, np.limits, kW);
-    const sp::NominalStep n = sp::computeNominalStep(np, kW, {0.5, 0.0}, sp::Foot::kLeft);
+    const sp::NominalStep n =
+        sp::computeNominalStep(np, kW, {0.5, 0.0}, stride::common::Side::kLeft);
     sp::StepAdaptationInput in;
     in.time_in_step_s = 0.05;
-    in.stance = sp::Foot::kLeft;
+    in.stance = stride::common::Side::kLeft;
     in.nominal = n;
     in.dcm_local_m = nominalDcm(n, 0.05) + Eigen::Vector2d(0.1, -0.1);
     const sp::StepAdaptationResult& r = qp.solve(in);

@@ -12,8 +12,8 @@ namespace sp = stride::planning;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-sp::StepPlanInput plan(sp::Foot stance, double time_to_touchdown_s, Eigen::Vector2d landing,
-                       Eigen::Vector2d nominal) {
+sp::StepPlanInput plan(stride::common::Side stance, double time_to_touchdown_s,
+                       Eigen::Vector2d landing, Eigen::Vector2d nominal) {
     sp::StepPlanInput in;
     in.step.valid = true;
     in.step.stance = stance;
@@ -29,8 +29,8 @@ TEST(StepPlanFollower, NominalPlanLeavesTheGaitAlone) {
     sp::StepPlanFollower f(p);
     // Right support (mu in [0, pi)), a quarter of the step done: 0.375 s to touchdown at 2 /s.
     const Eigen::Vector2d nominal(0.05, 0.15);
-    const auto& o =
-        f.update(0.005, plan(sp::Foot::kRight, 0.375, nominal, nominal), 0.25 * kPi, true);
+    const auto& o = f.update(0.005, plan(stride::common::Side::kRight, 0.375, nominal, nominal),
+                             0.25 * kPi, true);
     EXPECT_TRUE(o.following);
     EXPECT_NEAR(o.frequency_delta_steps_s, 0.0, 1e-12);
     EXPECT_EQ(o.step_offset, Eigen::Vector2d::Zero());
@@ -42,7 +42,7 @@ TEST(StepPlanFollower, EarlierTouchdownSpeedsUpAndTheOffsetSlews) {
     sp::StepPlanFollower f(p);
     const Eigen::Vector2d nominal(0.05, 0.15);
     // Half the step left (pi/2 of phase) in 0.125 s instead of 0.25 s: 4 steps/s.
-    const auto in = plan(sp::Foot::kRight, 0.125, Eigen::Vector2d(0.09, 0.15), nominal);
+    const auto in = plan(stride::common::Side::kRight, 0.125, Eigen::Vector2d(0.09, 0.15), nominal);
     const auto& o = f.update(0.005, in, 0.5 * kPi, true);
     EXPECT_NEAR(o.frequency_delta_steps_s, 2.0, 1e-9);
     // Target offset +0.4 (4 cm / 0.1 m per unit): 0.02 per 5 ms cycle.
@@ -56,12 +56,12 @@ TEST(StepPlanFollower, StaleInvalidOrMismatchedPlansFadeOut) {
     sp::StepPlanFollowerParams p;
     sp::StepPlanFollower f(p);
     const Eigen::Vector2d nominal(0.05, 0.15);
-    auto in = plan(sp::Foot::kRight, 0.2, Eigen::Vector2d(0.10, 0.15), nominal);
+    auto in = plan(stride::common::Side::kRight, 0.2, Eigen::Vector2d(0.10, 0.15), nominal);
     for (int i = 0; i < 200; ++i) f.update(0.005, in, 0.3, true);
     ASSERT_NEAR(f.output().step_offset.x(), 0.5, 1e-12);
     // Left stance in the plan while the phase is in right support: not followed.
     auto mismatch = in;
-    mismatch.step.stance = sp::Foot::kLeft;
+    mismatch.step.stance = stride::common::Side::kLeft;
     f.update(0.005, mismatch, 0.3, true);
     EXPECT_FALSE(f.output().following);
     EXPECT_EQ(f.output().status, sp::GaitCouplingStatus::kSupportMismatch);
@@ -84,11 +84,11 @@ TEST(StepPlanFollower, PlanTimingSupersedesTheTimingFeedbackOnlyWhileFollowed) {
     // Nothing followed yet: the timing feedback alone.
     EXPECT_NEAR(f.phaseRateDelta(feedback_delta), feedback_delta, 1e-12);
     // Followed (4 steps/s planned, +2): the plan alone.
-    f.update(0.005, plan(sp::Foot::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
+    f.update(0.005, plan(stride::common::Side::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
     ASSERT_TRUE(f.output().following);
     EXPECT_NEAR(f.phaseRateDelta(feedback_delta), 2.0, 1e-9);
     // Stale: not followed, the feedback takes over again.
-    auto stale = plan(sp::Foot::kRight, 0.125, nominal, nominal);
+    auto stale = plan(stride::common::Side::kRight, 0.125, nominal, nominal);
     stale.step.plan_age_s = 1.0;
     f.update(0.005, stale, 0.5 * kPi, true);
     ASSERT_FALSE(f.output().following);
@@ -97,12 +97,12 @@ TEST(StepPlanFollower, PlanTimingSupersedesTheTimingFeedbackOnlyWhileFollowed) {
     // Without supersession the two add; with the plan's timing off the feedback is kept.
     p.supersedes_timing_feedback = false;
     sp::StepPlanFollower g(p);
-    g.update(0.005, plan(sp::Foot::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
+    g.update(0.005, plan(stride::common::Side::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
     EXPECT_NEAR(g.phaseRateDelta(feedback_delta), 2.3, 1e-9);
     p.supersedes_timing_feedback = true;
     p.timing_enabled = false;
     sp::StepPlanFollower h(p);
-    h.update(0.005, plan(sp::Foot::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
+    h.update(0.005, plan(stride::common::Side::kRight, 0.125, nominal, nominal), 0.5 * kPi, true);
     EXPECT_NEAR(h.phaseRateDelta(feedback_delta), feedback_delta, 1e-12);
 }
 
@@ -111,7 +111,7 @@ TEST(StepPlanFollower, EachAdaptationCanBeSwitchedOff) {
     p.timing_enabled = false;
     sp::StepPlanFollower timing_off(p);
     const Eigen::Vector2d nominal(0.05, 0.15);
-    const auto in = plan(sp::Foot::kRight, 0.125, Eigen::Vector2d(0.09, 0.15), nominal);
+    const auto in = plan(stride::common::Side::kRight, 0.125, Eigen::Vector2d(0.09, 0.15), nominal);
     EXPECT_EQ(timing_off.update(0.005, in, 0.5 * kPi, true).frequency_delta_steps_s, 0.0);
     EXPECT_GT(timing_off.output().step_offset.x(), 0.0);
     p.timing_enabled = true;

@@ -20,13 +20,13 @@ TEST(StanceFrame, RoundTripAndRotation) {
 
 TEST(DcmStepPlanner, SupportSwitchingAndIndices) {
     sp::DcmStepPlanner planner;
-    planner.reset(0.0, sp::Foot::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0, {1.0, 0.0});
+    planner.reset(0.0, stride::common::Side::kLeft, {0.0, 0.1}, {-0.35, -0.1}, 0.0, {1.0, 0.0});
     EXPECT_EQ(planner.plan().step_index, 0);
-    EXPECT_EQ(planner.plan().stance_foot, sp::Foot::kLeft);
+    EXPECT_EQ(planner.plan().stance_foot, stride::common::Side::kLeft);
     EXPECT_NEAR(planner.plan().nominal.duration_s, 0.35, 1e-12);
     planner.switchSupport(0.35, {0.35, -0.1});
     EXPECT_EQ(planner.plan().step_index, 1);
-    EXPECT_EQ(planner.plan().stance_foot, sp::Foot::kRight);
+    EXPECT_EQ(planner.plan().stance_foot, stride::common::Side::kRight);
     EXPECT_LT((planner.plan().stance.origin_m - Eigen::Vector2d(0.35, -0.1)).norm(), 1e-15);
     // The old stance foot is the new swing foot's lift-off point.
     EXPECT_LT((planner.plan().swing.position_m - Eigen::Vector3d(0.0, 0.1, 0.0)).norm(), 1e-15);
@@ -37,7 +37,7 @@ TEST(DcmStepPlanner, SupportSwitchingAndIndices) {
 TEST(DcmStepPlanner, HeadingRotatesTheLandingPoint) {
     sp::DcmStepPlanner planner;
     const double h = 0.5;
-    planner.reset(0.0, sp::Foot::kRight, {0.0, 0.0}, {0.0, 0.0}, h, {0.5, 0.0});
+    planner.reset(0.0, stride::common::Side::kRight, {0.0, 0.0}, {0.0, 0.0}, h, {0.5, 0.0});
     const sp::NominalStep& n = planner.plan().nominal;
     // Undisturbed DCM expressed in the world frame.
     const Eigen::Vector2d xi_local = (n.landing_m + n.dcm_offset_m) / n.tau;
@@ -54,9 +54,10 @@ TEST(DcmStepPlanner, UndisturbedWalkStaysNominal) {
     const double w = planner.omega();
     const Eigen::Vector2d v(1.0, 0.0);
     Eigen::Vector2d stance(0.0, 0.1);
-    planner.reset(0.0, sp::Foot::kLeft, stance, {-0.35, -0.1}, 0.0, v);
+    planner.reset(0.0, stride::common::Side::kLeft, stance, {-0.35, -0.1}, 0.0, v);
     Eigen::Vector2d xi =
-        stance + sp::computeNominalStep(params.nominal, w, v, sp::Foot::kRight).dcm_offset_m;
+        stance +
+        sp::computeNominalStep(params.nominal, w, v, stride::common::Side::kRight).dcm_offset_m;
     const double dt = 0.005;
     int steps = 0;
     for (int k = 0; steps < 8 && k < 1000; ++k) {
@@ -93,7 +94,7 @@ TEST(DcmStepPlanner, YawRateTurnsTheStepFramePerStepAndTheBoundsWithIt) {
     const Eigen::Vector2d v(0.4, 0.0);
     const double wz = 0.5;
     Eigen::Vector2d stance(0.0, 0.1);
-    planner.reset(0.0, sp::Foot::kLeft, stance, {0.0, -0.1}, 0.0, v, wz);
+    planner.reset(0.0, stride::common::Side::kLeft, stance, {0.0, -0.1}, 0.0, v, wz);
     const double t_nom = planner.plan().nominal.duration_s;
     const double psi = wz * t_nom;
     Eigen::Vector2d xi = stance + Eigen::Vector2d(0.0, -0.05);
@@ -107,7 +108,7 @@ TEST(DcmStepPlanner, YawRateTurnsTheStepFramePerStepAndTheBoundsWithIt) {
         EXPECT_NEAR(plan.stance.heading_rad, steps * psi, 1e-9);
         EXPECT_NEAR(plan.landing_heading_rad - plan.stance.heading_rad, psi, 1e-12);
         const Eigen::Vector2d u = plan.stance.toLocal(plan.landing_world_m);
-        const double side = plan.stance_foot == sp::Foot::kLeft ? -1.0 : 1.0;
+        const double side = plan.stance_foot == stride::common::Side::kLeft ? -1.0 : 1.0;
         EXPECT_GE(u.x(), lim.step_length_min_m - 1e-6);
         EXPECT_LE(u.x(), lim.step_length_max_m + 1e-6);
         EXPECT_GE(side * u.y(), lim.step_width_min_m - 1e-6);

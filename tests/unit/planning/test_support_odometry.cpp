@@ -30,7 +30,7 @@ TEST(SupportOdometry, RecoversFeetOfATurningWalk) {
             const double yaw = 0.2 * (k + s) + 0.05 * std::sin(6.28 * s);  // trunk wobbles
             sp::SupportOdometryInput in;
             in.yaw_rad = yaw;
-            in.support = k % 2 == 0 ? sp::Foot::kLeft : sp::Foot::kRight;
+            in.support = k % 2 == 0 ? stride::common::Side::kLeft : stride::common::Side::kRight;
             in.com_local_m = Eigen::Rotation2Dd(-yaw) * (com - support);
             const auto& o = odo.step(in);
             EXPECT_LT((o.support_world_m - support).norm(), 1e-9) << k << " " << i;

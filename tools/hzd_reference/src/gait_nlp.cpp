@@ -114,7 +114,7 @@ double GaitProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& g) const
         g[row++] = smp.torso_roll_pitch_rad.y();
         // The stance knee stays bent the way the guess bends it (makeInitialGuess): no passage
         // through the straight-leg singularity.
-        const int knee = roles_.roles(Stance::kLeft).stance_knee;
+        const int knee = roles_.roles(stride::common::Side::kLeft).stance_knee;
         g[row++] = smp.q[knee] * (model_.dofJoint(knee).upper_rad > 0.4 ? 1.0 : -1.0);
     }
     return cost;

@@ -20,7 +20,7 @@ double binomial(int n, int k) {
 
 InitialGuess makeInitialGuess(const model::RobotModel& m, const BipedRoles& roles, int torso,
                               const GaitSpec& spec) {
-    const StanceRoles& r = roles.roles(Stance::kLeft);
+    const StanceRoles& r = roles.roles(stride::common::Side::kLeft);
     const int n = m.numDofs();
     const double T = spec.duration_guess_s, L = spec.step_length_m, W = spec.step_width_m;
     const double omega = std::sqrt(model::kStandardGravity_m_s2 / spec.hip_height_m);
@@ -29,7 +29,7 @@ InitialGuess makeInitialGuess(const model::RobotModel& m, const BipedRoles& role
     // Start bent: knees by 0.4 rad in the direction their limits allow, hips and ankles
     // compensating (θ and the torso stay upright).
     Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
-    for (Stance s : {Stance::kLeft, Stance::kRight}) {
+    for (stride::common::Side s : {stride::common::Side::kLeft, stride::common::Side::kRight}) {
         const StanceRoles& rr = roles.roles(s);
         const model::JointInfo& knee = m.dofJoint(rr.stance_knee);
         const double bend = knee.upper_rad > 0.4 ? 0.4 : -0.4;

@@ -45,9 +45,9 @@ bool writeSamplesCsv(const SimResult& r, const std::string& path) {
             "%.2f,%.2f\n",
             x.time_s, x.com_m.x(), x.com_m.y(), x.com_velocity_m_s.x(), x.com_velocity_m_s.y(),
             x.dcm_m.x(), x.dcm_m.y(), x.stance_m.x(), x.stance_m.y(),
-            x.stance == planning::Foot::kLeft ? 1 : 0, x.swing_m.x(), x.swing_m.y(), x.swing_m.z(),
-            x.landing_target_m.x(), x.landing_target_m.y(), x.planned_step_duration_s,
-            x.push_force_n.x(), x.push_force_n.y());
+            x.stance == stride::common::Side::kLeft ? 1 : 0, x.swing_m.x(), x.swing_m.y(),
+            x.swing_m.z(), x.landing_target_m.x(), x.landing_target_m.y(),
+            x.planned_step_duration_s, x.push_force_n.x(), x.push_force_n.y());
         s += buf;
     }
     return writeText(path, s);
@@ -64,11 +64,12 @@ bool writeStepsCsv(const SimResult& r, const std::string& path) {
         std::snprintf(
             buf, sizeof buf,
             "%d,%d,%.6f,%.6f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%d\n",
-            x.index, x.stance == planning::Foot::kLeft ? 1 : 0, x.stance_m.x(), x.stance_m.y(),
-            x.start_time_s, x.duration_s, x.nominal_duration_s, x.landing_local_m.x(),
-            x.landing_local_m.y(), x.realised_offset_m.x(), x.realised_offset_m.y(),
-            x.nominal_offset_m.x(), x.nominal_offset_m.y(), a.length_at_bound, a.width_at_min,
-            a.width_at_max, a.duration_at_min, a.duration_at_elapsed, a.nominal_offset_met);
+            x.index, x.stance == stride::common::Side::kLeft ? 1 : 0, x.stance_m.x(),
+            x.stance_m.y(), x.start_time_s, x.duration_s, x.nominal_duration_s,
+            x.landing_local_m.x(), x.landing_local_m.y(), x.realised_offset_m.x(),
+            x.realised_offset_m.y(), x.nominal_offset_m.x(), x.nominal_offset_m.y(),
+            a.length_at_bound, a.width_at_min, a.width_at_max, a.duration_at_min,
+            a.duration_at_elapsed, a.nominal_offset_met);
         s += buf;
     }
     return writeText(path, s);

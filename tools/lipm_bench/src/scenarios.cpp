@@ -9,7 +9,7 @@ LipmSimParams s6Params(double force_n, double control_rate_hz) {
     LipmSimParams p;
     p.control_rate_hz = control_rate_hz;
     p.velocity_m_s = Eigen::Vector2d(1.0, 0.0);
-    p.first_stance = planning::Foot::kLeft;
+    p.first_stance = stride::common::Side::kLeft;
     p.duration_s = 5.0;
     p.push.enabled = true;
     p.push.start_time_s = 1.4;
@@ -34,8 +34,8 @@ S7Params s7Params(double control_rate_hz) {
     S7Params s;
     s.base.control_rate_hz = control_rate_hz;
     s.base.velocity_m_s = Eigen::Vector2d::Zero();
-    s.base.first_stance = planning::Foot::kLeft;  // steps 0, 2, 4 ... are left stance
-    s.base.planner.swing.enabled = false;         // no effect on the point-foot LIPM: faster
+    s.base.first_stance = stride::common::Side::kLeft;  // steps 0, 2, 4 ... are left stance
+    s.base.planner.swing.enabled = false;               // no effect on the point-foot LIPM: faster
     s.base.record_samples = false;
     s.base.push.enabled = true;
     s.base.push.duration_s = 0.1;
@@ -50,7 +50,8 @@ std::vector<Eigen::Vector2d> undisturbedOffsets(const LipmSimParams& base) {
     std::vector<Eigen::Vector2d> out(2, Eigen::Vector2d::Zero());
     if (r.steps.size() < 2) return out;
     for (std::size_t i = r.steps.size() - 2; i < r.steps.size(); ++i)
-        out[r.steps[i].stance == planning::Foot::kLeft ? 0 : 1] = r.steps[i].realised_offset_m;
+        out[r.steps[i].stance == stride::common::Side::kLeft ? 0 : 1] =
+            r.steps[i].realised_offset_m;
     return out;
 }
 

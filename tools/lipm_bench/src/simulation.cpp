@@ -75,11 +75,11 @@ SimResult runLipmWalk(const LipmSimParams& P) {
     const double dt = 1.0 / P.control_rate_hz;
 
     // Initial state: first stance foot at y = ±l_p/2, DCM and CoM on the nominal orbit.
-    const sp::Foot s0 = P.first_stance;
-    const sp::Foot s1 = stride::common::opposite(s0);
+    const stride::common::Side s0 = P.first_stance;
+    const stride::common::Side s1 = stride::common::opposite(s0);
     const sp::NominalStep n0 = sp::computeNominalStep(P.planner.nominal, w, P.velocity_m_s, s0);
     const sp::NominalStep n1 = sp::computeNominalStep(P.planner.nominal, w, P.velocity_m_s, s1);
-    Eigen::Vector2d stance(0.0, s0 == sp::Foot::kLeft ? 0.5 * lp : -0.5 * lp);
+    Eigen::Vector2d stance(0.0, s0 == stride::common::Side::kLeft ? 0.5 * lp : -0.5 * lp);
     const Eigen::Vector2d b_start = n1.dcm_offset_m;  // offset at the end of the previous step
     sp::LipmState x;
     const Eigen::Vector2d c0 = periodicComOffset(n0, n1, b_start, n0.dcm_offset_m);
@@ -236,7 +236,7 @@ SimResult runLipmWalk(const LipmSimParams& P) {
             const StepRecord& s = res.steps[i];
             const Eigen::Vector2d ref =
                 P.reference_offsets_m.size() == 2
-                    ? P.reference_offsets_m[s.stance == sp::Foot::kLeft ? 0 : 1]
+                    ? P.reference_offsets_m[s.stance == stride::common::Side::kLeft ? 0 : 1]
                     : s.nominal_offset_m;
             // Realised offset in the new stance frame equals the world offset (heading 0).
             ok = ok && (s.realised_offset_m - ref).cwiseAbs().maxCoeff() <=

@@ -53,7 +53,6 @@ struct KinematicStateParams {
 void validate(const KinematicStateParams& p);
 
 /// Transition alias: the side type is common::Side (side.hpp).
-using Foot = common::Side;
 
 struct KinematicStateOutput {
     Eigen::Vector3d com_pos_m = Eigen::Vector3d::Zero();  ///< CoM - support sole, tilt frame
@@ -61,7 +60,7 @@ struct KinematicStateOutput {
     Eigen::Vector3d dcm_m = Eigen::Vector3d::Zero();  ///< x, y: xi = x + xdot / omega0; z: CoM z
     double omega0_rad_s = 0.0;
     double trunk_height_m = 0.0;  ///< trunk origin above the support sole
-    Foot support_foot = Foot::kLeft;
+    common::Side support_foot = common::Side::kLeft;
     bool contact_left = false;
     bool contact_right = false;
     Eigen::Vector3d sole_left_m = Eigen::Vector3d::Zero();   ///< sole points relative to the trunk

@@ -40,11 +40,11 @@ struct StanceFrameInput {
     Eigen::VectorXd q;   ///< joint positions, model order
     Eigen::VectorXd qd;  ///< joint velocities, model order
     Eigen::Quaterniond odom_from_trunk = Eigen::Quaterniond::Identity();  ///< attitude estimate
-    Foot stance = Foot::kLeft;  ///< support foot (KinematicState)
+    common::Side stance = common::Side::kLeft;  ///< support foot (KinematicState)
 };
 
 struct StanceFrameOutput {
-    Foot stance = Foot::kLeft;
+    common::Side stance = common::Side::kLeft;
     Eigen::Vector3d stance_pos_odom_m = Eigen::Vector3d::Zero();
     Eigen::Quaterniond stance_quat_odom = Eigen::Quaterniond::Identity();  ///< odom <- stance
     Eigen::Vector3d base_pos_stance_m = Eigen::Vector3d::Zero();

@@ -21,7 +21,6 @@
 namespace stride::hzd {
 
 /// Transition alias: the side type is common::Side (side.hpp).
-using Stance = common::Side;
 
 /// URDF names of one leg's joints and foot link.
 struct LegNames {
@@ -52,11 +51,13 @@ class BipedRoles {
     /// Throws std::invalid_argument naming the problem (missing joint, not a 14-DOF biped chain).
     BipedRoles(const model::RobotModel& model, const LegNames& left, const LegNames& right);
 
-    const StanceRoles& roles(Stance s) const { return roles_[static_cast<size_t>(s)]; }
+    const StanceRoles& roles(common::Side s) const { return roles_[static_cast<size_t>(s)]; }
     /// Leg exchange E (eq. 7): the mirrored configuration (left ↔ right, roll and yaw angles
     /// negated: a reflection in the sagittal plane), as a signed permutation of q. E·E = I.
     const Eigen::MatrixXd& legExchange() const { return E_; }
-    double theta(Stance s, const Eigen::VectorXd& q) const { return roles(s).theta_coeff.dot(q); }
+    double theta(common::Side s, const Eigen::VectorXd& q) const {
+        return roles(s).theta_coeff.dot(q);
+    }
     int numDofs() const { return static_cast<int>(E_.rows()); }
 
   private:

@@ -38,7 +38,7 @@ class ComputedTorqueController {
   public:
     struct Input {
         Eigen::VectorXd q, qd;
-        Stance stance = Stance::kLeft;
+        common::Side stance = common::Side::kLeft;
         double time_in_step_s = 0.0;  ///< t since this single support phase began
         bool step_started = false;    ///< as ZmpController::Input::step_started
         Eigen::Vector3d gravity_m_s2{0.0, 0.0, -model::kStandardGravity_m_s2};
@@ -62,7 +62,7 @@ class ComputedTorqueController {
     ComputedTorqueParams params_;
     StepStartPolynomial qc_;
     bool have_stance_ = false;
-    Stance last_stance_ = Stance::kLeft;
+    common::Side last_stance_ = common::Side::kLeft;
     TimeSample ts_;
     Output out_;
 };

@@ -62,7 +62,7 @@ struct HybridWalkerParams {
 /// One single-support evaluation as seen by a controller.
 struct HybridState {
     Eigen::VectorXd q, qd;
-    Stance stance = Stance::kLeft;
+    common::Side stance = common::Side::kLeft;
     bool step_started = false;  ///< first evaluation of a step just after its impact
     double time_in_step_s = 0.0;
 };
@@ -70,7 +70,7 @@ struct HybridState {
 /// Per step: the state at the Poincaré section (mirrored to left-stance coordinates), the
 /// touchdown and the feet in the world.
 struct HybridStepRecord {
-    Stance stance = Stance::kLeft;
+    common::Side stance = common::Side::kLeft;
     double duration_s = 0.0;  ///< step start (impact or run start) to touchdown
     bool reached_section = false;
     bool landed = false;
@@ -110,9 +110,9 @@ class HybridWalker {
                  const HybridWalkerParams& params);
     /// Runs `steps` steps from (q, q̇) just after an impact, in single support on `stance`. Stops
     /// early when the controller fails or a step does not end (returns the records so far).
-    std::vector<HybridStepRecord> run(Eigen::VectorXd q, Eigen::VectorXd qd, Stance stance,
+    std::vector<HybridStepRecord> run(Eigen::VectorXd q, Eigen::VectorXd qd, common::Side stance,
                                       int steps, const Controller& controller) const;
-    std::vector<HybridStepRecord> run(Eigen::VectorXd q, Eigen::VectorXd qd, Stance stance,
+    std::vector<HybridStepRecord> run(Eigen::VectorXd q, Eigen::VectorXd qd, common::Side stance,
                                       const HybridRunOptions& options,
                                       const Controller& controller) const;
 

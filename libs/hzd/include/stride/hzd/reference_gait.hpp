@@ -60,7 +60,8 @@ class ReferenceGait {
     /// Phase s with θ(s) = theta (Newton on the monotone θ(s), extrapolating past the ends).
     double phaseOf(double theta) const;
     /// h^d(θ) etc. for `stance` (right stance mirrored by `E`).
-    void atTheta(double theta, Stance stance, const Eigen::MatrixXd& E, ReferenceSample& out) const;
+    void atTheta(double theta, common::Side stance, const Eigen::MatrixXd& E,
+                 ReferenceSample& out) const;
     /// ZMP^d(θ), left stance (clamped at the table ends).
     Eigen::Vector2d zmpAt(double theta) const;
 

@@ -55,11 +55,11 @@ class StanceTracker {
     struct Input {
         Eigen::VectorXd q;  ///< joint positions, model order
         double t_s = 0.0;   ///< time (s), monotone
-        Stance estimator_stance = Stance::kLeft;
+        common::Side estimator_stance = common::Side::kLeft;
         bool contact_left = false, contact_right = false;  ///< the estimator's contact flags
     };
     struct Output {
-        Stance stance = Stance::kLeft;
+        common::Side stance = common::Side::kLeft;
         bool step_started = false;  ///< this tick begins a single support phase
         StanceSwitch cause = StanceSwitch::kNone;
         double time_in_step_s = 0.0;
@@ -78,7 +78,7 @@ class StanceTracker {
     void reset() { started_ = false; }
 
   private:
-    void begin(Stance s, double t_s, StanceSwitch cause);
+    void begin(common::Side s, double t_s, StanceSwitch cause);
     const model::RobotModel& model_;
     const BipedRoles& roles_;
     const ReferenceGait& ref_;
@@ -86,7 +86,7 @@ class StanceTracker {
     StanceTrackerParams params_;
     bool started_ = false;
     double step_start_s_ = 0.0;
-    Stance last_estimator_ = Stance::kLeft;
+    common::Side last_estimator_ = common::Side::kLeft;
     Output out_;
 };
 

@@ -22,7 +22,7 @@ struct StepStartErrors {
 
 struct StepStartState {
     Eigen::VectorXd q, qd;  ///< model order
-    Stance stance = Stance::kLeft;
+    common::Side stance = common::Side::kLeft;
     /// |swing foot pose − nominal| after the re-solve (m, rad; the larger): ~0 when it converged.
     double residual = 0.0;
 };

@@ -85,7 +85,7 @@ class YawSteering {
     ZmpController ctl_;
     double c_rad_ = 0.0, last_dq0_ = 0.0;
     Eigen::VectorXd beta_ = Eigen::VectorXd::Zero(10);
-    Stance beta_stance_ = Stance::kLeft;
+    common::Side beta_stance_ = common::Side::kLeft;
 };
 
 }  // namespace stride::hzd

@@ -50,7 +50,7 @@ class ZmpController {
   public:
     struct Input {
         Eigen::VectorXd q, qd;  ///< joint positions, velocities (model order)
-        Stance stance = Stance::kLeft;
+        common::Side stance = common::Side::kLeft;
         /// A new single support phase begins with this tick (just after the impact): u_c, ξ_xyc are
         /// re-fitted to the present errors (eq. 27). The first tick after construction or after a
         /// stance change always counts as one.
@@ -94,7 +94,7 @@ class ZmpController {
     PartialJointController joints_;
     StepStartPolynomial uc_{10}, xic_{2};
     bool have_stance_ = false;
-    Stance last_stance_ = Stance::kLeft;
+    common::Side last_stance_ = common::Side::kLeft;
     ReferenceSample sample_;
     Eigen::VectorXd hj_, dhj_, ddhj_, us_, us1_, us2_;  // joint rows' reference with u_s
     ZmpAffine zmp_affine_;

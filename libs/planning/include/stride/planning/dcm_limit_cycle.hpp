@@ -46,14 +46,14 @@ class DcmLimitCycle {
     explicit DcmLimitCycle(const DcmLimitCycleParams& params = {});
     /// Learned deviation at the phase fraction s = t / T_nom (clamped to [0, 1)) of a step on
     /// `stance`, weighted by the warm-up (0 before any sample).
-    Eigen::Vector2d expected(Foot stance, double phase_fraction) const;
+    Eigen::Vector2d expected(common::Side stance, double phase_fraction) const;
     /// Adds a measured deviation xi_meas - xi_nom(t) (stance frame).
-    void learn(Foot stance, double phase_fraction, const Eigen::Vector2d& deviation_m);
+    void learn(common::Side stance, double phase_fraction, const Eigen::Vector2d& deviation_m);
     void reset();
     const DcmLimitCycleParams& params() const { return params_; }
 
   private:
-    std::size_t bin(Foot stance, double phase_fraction) const;
+    std::size_t bin(common::Side stance, double phase_fraction) const;
     DcmLimitCycleParams params_;
     std::vector<Eigen::Vector2d> mean_;
     std::vector<int> visits_;

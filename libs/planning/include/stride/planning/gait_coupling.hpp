@@ -59,7 +59,7 @@ struct GaitCouplingParams {
 /// The STEP_PLAN fields the coupling needs.
 struct PlannedStep {
     bool valid = false;
-    Foot stance = Foot::kLeft;
+    common::Side stance = common::Side::kLeft;
     double time_to_touchdown_s = 0.0;  ///< T − t when the plan was made
     double plan_age_s = 0.0;           ///< now − plan time; subtracted from time_to_touchdown_s
     Eigen::Vector2d landing_m = Eigen::Vector2d::Zero();  ///< u_T − u0, stance frame
@@ -87,7 +87,7 @@ struct GaitCoupling {
 };
 
 /// Support foot of the gait phase mu (convention above).
-Foot supportFootFromPhase(double mu_rad);
+common::Side supportFootFromPhase(double mu_rad);
 /// Phase left until the next touchdown, in (0, π].
 double phaseToTouchdown(double mu_rad);
 

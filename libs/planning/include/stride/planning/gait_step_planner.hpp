@@ -122,7 +122,7 @@ struct GaitStepPlannerInput {
     bool walking = false;        ///< a fresh command to walk
     bool have_estimate = false;  ///< a fresh state estimate (the fields below)
     bool new_estimate = false;   ///< the estimate is a sample not given before (odometry)
-    Foot estimate_support = Foot::kLeft;
+    common::Side estimate_support = common::Side::kLeft;
     Eigen::Vector2d dcm_m = Eigen::Vector2d::Zero();  ///< relative to estimate_support, yaw frame
     Eigen::Vector2d com_m = Eigen::Vector2d::Zero();  ///< relative to estimate_support, yaw frame
     double yaw_rad = 0.0;                             ///< trunk yaw, world

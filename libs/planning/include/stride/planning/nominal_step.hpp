@@ -10,7 +10,6 @@
 namespace stride::planning {
 
 /// Transition alias: the side type is common::Side (side.hpp).
-using Foot = common::Side;
 
 /// Bounds on the landing point relative to the stance foot (stance frame) and on the step
 /// duration. Defaults: Table I of the step-timing paper.
@@ -84,7 +83,7 @@ struct NominalStep {
 /// stance frame; the DCM offset of eq. (10) is that of the straight step turned by R(ψ) (the
 /// periodic gait repeats in the rotating frame, so b is the same relative to each new foot).
 NominalStep computeNominalStep(const NominalStepParams& params, double omega,
-                               const Eigen::Vector2d& velocity_m_s, Foot stance,
+                               const Eigen::Vector2d& velocity_m_s, common::Side stance,
                                double yaw_rate_rad_s = 0.0);
 
 }  // namespace stride::planning

@@ -55,7 +55,7 @@ struct PreviewMpcInput {
     double step_duration_s = 0.5;  ///< the fixed T_step of every previewed step
     /// CoM position relative to the stance foot and CoM velocity (stance frame).
     LipmState com_local;
-    Foot stance = Foot::kLeft;
+    common::Side stance = common::Side::kLeft;
     Eigen::Vector2d velocity_ref_m_s = Eigen::Vector2d::Zero();  ///< ẋ_ref (stance frame)
     double pelvis_width_m = 0.2;  ///< l_p: the nominal step is (v_ref T, ∓l_p + v_ref,y T)
 };

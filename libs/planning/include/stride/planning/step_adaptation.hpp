@@ -37,7 +37,7 @@ struct StepAdaptationInput {
     double time_in_step_s = 0.0;  ///< t, time since the current step started (touchdown)
     /// ξ_mea − u0 in the stance frame (u0 = stance foot = CoP of the point-foot LIPM).
     Eigen::Vector2d dcm_local_m = Eigen::Vector2d::Zero();
-    Foot stance = Foot::kLeft;
+    common::Side stance = common::Side::kLeft;
     NominalStep nominal;  ///< stage-1 values for this step
     /// T planned by the previous cycle of this step (< 0: none, first cycle). When it is less than
     /// one margin ahead, the earliest landing is that time instead of t + margin: otherwise each

@@ -30,7 +30,7 @@ struct StepPlannerParams {
 
 struct StepPlan {
     int step_index = 0;  ///< 0 for the first step after reset(), +1 at every support switch
-    Foot stance_foot = Foot::kLeft;
+    common::Side stance_foot = common::Side::kLeft;
     StanceFrame stance;
     double step_start_time_s = 0.0;  ///< time of the touchdown that started this step
     double time_in_step_s = 0.0;     ///< t
@@ -51,7 +51,7 @@ class DcmStepPlanner {
     /// Start walking: `stance` foot is on the ground at stance_world_m since time_s, the other
     /// foot lifts off from swing_liftoff_world_m. Runs stage 1 with `velocity_m_s` and
     /// `yaw_rate_rad_s`.
-    void reset(double time_s, Foot stance, const Eigen::Vector2d& stance_world_m,
+    void reset(double time_s, common::Side stance, const Eigen::Vector2d& stance_world_m,
                const Eigen::Vector2d& swing_liftoff_world_m, double heading_rad,
                const Eigen::Vector2d& velocity_m_s, double yaw_rate_rad_s = 0.0);
 
@@ -89,7 +89,7 @@ class DcmStepPlanner {
     double omega() const { return omega_; }
 
   private:
-    void beginStep(double time_s, Foot stance, const Eigen::Vector2d& stance_world_m,
+    void beginStep(double time_s, common::Side stance, const Eigen::Vector2d& stance_world_m,
                    const Eigen::Vector2d& liftoff_world_m);
 
     StepPlannerParams params_;

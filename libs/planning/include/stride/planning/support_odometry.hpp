@@ -14,7 +14,7 @@ namespace stride::planning {
 
 struct SupportOdometryInput {
     double yaw_rad = 0.0;  ///< trunk yaw, world
-    Foot support = Foot::kLeft;
+    common::Side support = common::Side::kLeft;
     Eigen::Vector2d com_local_m = Eigen::Vector2d::Zero();  ///< CoM − support foot, yaw frame
 };
 
@@ -36,7 +36,7 @@ class SupportOdometry {
   private:
     bool started_ = false;
     Eigen::Vector2d start_com_m_ = Eigen::Vector2d::Zero();
-    Foot support_ = Foot::kLeft;
+    common::Side support_ = common::Side::kLeft;
     Eigen::Vector2d last_com_world_m_ = Eigen::Vector2d::Zero();
     Eigen::Vector2d last_increment_m_ = Eigen::Vector2d::Zero();  ///< CoM motion, last sample
     bool had_sample_ = false;

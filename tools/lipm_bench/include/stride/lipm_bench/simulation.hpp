@@ -41,7 +41,7 @@ struct LipmSimParams {
     double control_rate_hz = 200.0;  ///< replanning rate (5 ms)
     double duration_s = 5.0;
     Eigen::Vector2d velocity_m_s = Eigen::Vector2d(1.0, 0.0);
-    planning::Foot first_stance = planning::Foot::kLeft;
+    stride::common::Side first_stance = stride::common::Side::kLeft;
     PushParams push;
     /// Fallen when the DCM is this far from the stance foot (no bounded step sequence can
     /// capture it: the nominal gait keeps it within ≈ 0.5 m).
@@ -55,7 +55,7 @@ struct LipmSimParams {
 struct SimSample {
     double time_s = 0;
     Eigen::Vector2d com_m, com_velocity_m_s, dcm_m, stance_m;
-    planning::Foot stance = planning::Foot::kLeft;
+    stride::common::Side stance = stride::common::Side::kLeft;
     Eigen::Vector3d swing_m = Eigen::Vector3d::Zero();
     Eigen::Vector2d landing_target_m = Eigen::Vector2d::Zero();
     double planned_step_duration_s = 0;
@@ -64,7 +64,7 @@ struct SimSample {
 
 struct StepRecord {
     int index = 0;
-    planning::Foot stance = planning::Foot::kLeft;
+    stride::common::Side stance = stride::common::Side::kLeft;
     Eigen::Vector2d stance_m = Eigen::Vector2d::Zero();
     double start_time_s = 0;
     double duration_s = 0;  ///< realised T
