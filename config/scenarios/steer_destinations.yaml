@@ -1,10 +1,8 @@
-# Event-based steering on the kid robot (steering paper §7.4, Fig. 26, scaled to the kid's
-# 0.1 m/s: the paper's (6, ±1) m become (1.5, ±0.5) m): walk to (1.5, 0.5) m, then to (1.5, -0.5)
-# m. For by-hand runs (not in the test suite):
-#   tools/stride launch sim --set SCENARIO=$PWD/config/scenarios/steer_destinations.yaml \
+# S11 (d) on the kid robot (steering paper §7.4, Fig. 26, scaled to the kid's 0.1 m/s: the
+# paper's (6, +-1) m become (1.5, +-0.5) m): walk to (1.5, 0.5) m, then to (1.5, -0.5) m.
+# tests/integration/test_steering.cpp runs it. By hand:
+#   tools/stride launch sim --fast --set SCENARIO=$PWD/config/scenarios/steer_destinations.yaml \
 #     --set CONFIG_OVERLAY=$PWD/config/overlays/closed-loop.yaml:$PWD/config/overlays/step-plan.yaml:$PWD/config/overlays/steering.yaml
-# Measured (2026-12-18, SIM_TRUTH base): no fall; (1.5, 0.5) passed at 0.027 m (t = 21.9 s),
-# (1.5, -0.5) at 0.134 m (t = 39.3 s); arrival radius 0.15 m.
 name: steer_destinations
 duration_s: 50
 end_after_fall_s: 1.0

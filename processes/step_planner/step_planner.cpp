@@ -1,10 +1,8 @@
 // step_planner: a thin adapter over stride::planning::GaitStepPlanner (gait_step_planner.hpp: the
-// step-timing paper's DCM planner beside the gait, its support switching, limit cycle, steering
-// and swing samples).
-//
-// Each tick (200 Hz) it reads the newest EST_STATE (DCM relative to the support foot, trunk yaw),
-// WALK_CMD (velocity, walk flag), GAIT_STATE (gait phase) and NAV_GOAL (steering target) and
-// publishes STEP_PLAN:
+// step-timing paper's DCM planner beside the gait, its support switching, limit cycle, walking
+// direction, steering and swing samples). Each tick (200 Hz) it reads the newest EST_STATE (DCM
+// relative to the support foot, trunk yaw, stance foot orientation), WALK_CMD (velocity, walk
+// flag), GAIT_STATE (gait phase) and NAV_GOAL (steering target) and publishes STEP_PLAN:
 //   - valid while WALK_CMD.walk is set (and fresh) and EST_STATE is fresh; otherwise valid=false
 //     (the other fields keep the last plan's) and the gait keeps its own timing;
 //   - `support_switching: gait` switches when the gait's phase enters the other foot's support,
@@ -26,8 +24,10 @@
 
 #include "step_planner.hpp"
 #include "step_planner_config.hpp"
+#include "stride/math/fused_angles.hpp"
 #include "stride/node/message_checks.hpp"
 #include "stride/node/options.hpp"
+#include "stride/node/wire_vectors.hpp"
 #include "stride/planning/gait_step_planner.hpp"
 
 namespace stride::processes {
@@ -39,8 +39,15 @@ namespace {
 std::string checkEst(const est_state_t& m) {
     const std::string why = node::checkEstState(m);
     if (!why.empty()) return why;
+    if (!node::allFinite(m.stance_foot_quat_wxyz, 4)) return "nan";
     if (std::abs(m.dcm_m[0]) > 2.0 || std::abs(m.dcm_m[1]) > 2.0) return "range";
     return "";
+}
+
+// Yaw of EST_STATE's stance foot (odom <- foot; zero before the estimator's stance frame runs).
+double footYaw(const double q[4]) {
+    const Eigen::Quaterniond f(q[0], q[1], q[2], q[3]);
+    return f.norm() > 1e-9 ? math::fusedFromQuat(f.normalized()).fused_yaw : 0.0;
 }
 
 planning::SteeringTarget steeringTarget(const nav_goal_t& m) {
@@ -53,12 +60,10 @@ planning::SteeringTarget steeringTarget(const nav_goal_t& m) {
     return t;
 }
 
-// NAV_GOAL: finite, a known mode, a target the steering law accepts.
+// NAV_GOAL beyond the shared check: a target the steering law accepts.
 std::string checkNav(const nav_goal_t& m) {
-    if (!std::isfinite(m.heading_rad) || !std::isfinite(m.target_x_m) ||
-        !std::isfinite(m.target_y_m) || !std::isfinite(m.door_y_m) || !std::isfinite(m.door_gain))
-        return "nan";
-    if (m.mode < nav_goal_t::MODE_NONE || m.mode > nav_goal_t::MODE_DESTINATION) return "range";
+    const std::string why = node::checkNavGoal(m);
+    if (!why.empty()) return why;
     try {
         planning::validate(steeringTarget(m));
     } catch (const std::invalid_argument&) {
@@ -115,6 +120,7 @@ class StepPlanner : public node::Process {
         in_.dcm_m = {est_.dcm_m[0], est_.dcm_m[1]};
         in_.com_m = {est_.com_pos_m[0], est_.com_pos_m[1]};
         in_.yaw_rad = est_.fused_yaw_rad;
+        in_.support_foot_yaw_rad = footYaw(est_.stance_foot_quat_wxyz);
         // The phase only tells touchdowns while the gait walks (standing, it rests at 0).
         in_.gait_walking = fresh(gait_rx_, params_.input_timeout_s) && gait_.walking;
         in_.gait_phase_rad = gait_.phase_rad;
@@ -124,38 +130,19 @@ class StepPlanner : public node::Process {
         if (out.steered_step) node_.counters().increment("steering/steps");
         if (out.status == planning::GaitStepPlannerStatus::kNoEstimate)
             node_.counters().increment("EST_STATE/stale");
-        node_.setState(stateText(out.status));
+        node_.setState(out.status == planning::GaitStepPlannerStatus::kSteering
+                           ? std::string("steering: ") + planning::toString(in_.target.mode)
+                           : planning::toString(out.status));
         encode(now, out);
         node_.publish("STEP_PLAN", plan_);
     }
 
   private:
-    std::string stateText(planning::GaitStepPlannerStatus s) const {
-        using S = planning::GaitStepPlannerStatus;
-        switch (s) {
-            case S::kStanding:
-                return "standing";
-            case S::kNoEstimate:
-                return "no EST_STATE: plan invalid";
-            case S::kWalkingOnTimer:
-                return "walking (gait not walking: timer)";
-            case S::kWalking:
-                return "walking";
-            case S::kDestinationReached:
-                return "walking, destination reached";
-            case S::kSteering:
-                return std::string("walking, steering: ") + planning::toString(in_.target.mode);
-        }
-        return "";
-    }
-
     void encode(int64_t now, const planning::GaitStepPlannerOutput& out) {
         plan_.utime = now;
         plan_.valid = out.valid;
-        plan_.measured_dcm_m[0] = out.measured_dcm_m.x();
-        plan_.measured_dcm_m[1] = out.measured_dcm_m.y();
-        plan_.planned_dcm_m[0] = out.planned_dcm_m.x();
-        plan_.planned_dcm_m[1] = out.planned_dcm_m.y();
+        node::put2(out.measured_dcm_m, plan_.measured_dcm_m);
+        node::put2(out.planned_dcm_m, plan_.planned_dcm_m);
         const auto ns = out.swing_time_s.size();
         plan_.num_swing_samples = static_cast<int32_t>(ns);
         plan_.swing_time_s = out.swing_time_s;
@@ -175,16 +162,12 @@ class StepPlanner : public node::Process {
         plan_.time_in_step_s = p.time_in_step_s;
         plan_.step_duration_s = a.step_duration_s;
         plan_.time_to_touchdown_s = a.time_to_touchdown_s;
-        plan_.landing_pos_m[0] = a.landing_local_m.x();
-        plan_.landing_pos_m[1] = a.landing_local_m.y();
+        node::put2(a.landing_local_m, plan_.landing_pos_m);
         plan_.landing_yaw_rad = p.nominal.yaw_change_rad;
-        plan_.dcm_offset_m[0] = a.dcm_offset_m.x();
-        plan_.dcm_offset_m[1] = a.dcm_offset_m.y();
+        node::put2(a.dcm_offset_m, plan_.dcm_offset_m);
         plan_.nominal_step_duration_s = p.nominal.duration_s;
-        plan_.nominal_landing_pos_m[0] = p.nominal.landing_m.x();
-        plan_.nominal_landing_pos_m[1] = p.nominal.landing_m.y();
-        plan_.nominal_dcm_offset_m[0] = p.nominal.dcm_offset_m.x();
-        plan_.nominal_dcm_offset_m[1] = p.nominal.dcm_offset_m.y();
+        node::put2(p.nominal.landing_m, plan_.nominal_landing_pos_m);
+        node::put2(p.nominal.dcm_offset_m, plan_.nominal_dcm_offset_m);
     }
 
     node::Node& node_;

@@ -19,7 +19,8 @@ foreach(_t ${_tests})
   # The group's programs must be built before the test runs.
   add_dependencies(integration_${_n} stride-sim stride-servo-driver stride-state-estimator
                    stride-step-planner stride-walking-control stride-scenario stride-launch stride-fuzz stride-lcm-count
-                   stride-spy stride-teleop stride-push stride-nav stride-fast stride-logdiff)
+                   stride-spy stride-teleop stride-push stride-nav stride-fast stride-logdiff
+                   stride-truth-csv)
   if(TARGET stride_lcmtypes_jar)  # lcm-spy's types (test_live_tools)
     add_dependencies(integration_${_n} stride_lcmtypes_jar)
   endif()

@@ -1,19 +1,31 @@
-// Event-based steering on the kid robot (steering paper §7, issue 16 item 5; issue 19 item 2):
-// the full group in lockstep with the closed-loop gait on the step plan and the steering overlay
-// (config/overlays/closed-loop.yaml + step-plan.yaml + steering.yaml). The scenario player sends
-// NAV_GOAL (config/scenarios/steer_turn_round.yaml): direction 180° at 4 s, destination
-// (−1.9, 0.4) m at 20 s. From SIM_TRUTH: no fall; the trunk heading turns round to 180°; the
-// robot passes within a radius of the destination. The planner's frame is its odometry, with the
-// origin at the standing robot's CoM: the truth is taken relative to the base at the start.
+// S11 on the kid robot (steering paper §7, issue 16 item 5; issue 19 item 2): event-based steering
+// with the closed-loop gait on the step plan (config/overlays/closed-loop.yaml + step-plan.yaml +
+// steering.yaml), the four targets of the paper's Fig. 20–26 scaled to the kid's 0.1 m/s (the
+// paper's robot walks ~0.4 m/s over 6 m; here distances are divided by 4, the door offset 0.5 m
+// -> 0.3 m as it is the kid's lateral reach in ~10 steps):
+//   (a) steer_initial_error: 2 s turning at 0.3 rad/s (a yaw and a lateral error), then C = 0;
+//   (b) steer_turn_round: C = 180°;
+//   (c) steer_door: door y = −0.3 m, k1 = 0.8 (eq. 53);
+//   (d) steer_destinations: (1.5, 0.5) m then (1.5, −0.5) m (eq. 54–55).
+// All on the fast lockstep runner (runFast: the same processes in one OS process, simulated
+// time; these tests do not test the transport). From SIM_TRUTH: no fall; the walking direction
+// q0 = (q_l + q_r)/2 (eq. 39) from the true foot yaws at each touchdown (stride-truth-csv
+// --impacts, the feet-at-impact plot's data) and the CoM path, both relative to the robot's start
+// pose (the planner's odometry frame: origin at the standing robot's CoM, x along its heading).
 
 #include <gtest/gtest.h>
 
 #include <stride/sim_truth_t.hpp>
 #include <stride/step_plan_t.hpp>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "harness.hpp"
 
@@ -21,64 +33,166 @@ using namespace stride::testing;
 
 namespace {
 
+constexpr double kDeg = M_PI / 180.0;
+
 double yawOf(const double q[4]) {
     return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
 }
+double wrap(double a) {
+    return std::remainder(a, 2.0 * M_PI);
+}
 
-// Heading error bound at the end of the turn, and destination radius (the planner's arrival
-// radius is 0.15 m; odometry drift over ~30 s of walking adds to it).
-constexpr double kHeadingTolDeg = 15.0;
-constexpr double kDestinationRadius_m = 0.3;
-constexpr double kDestination_m[2] = {-1.9, 0.4};  // as in the scenario
+struct Impact {
+    double t_s = 0.0;
+    double q0_rad = 0.0;  // relative to the start heading
+};
+
+struct Steered {
+    bool fell = false;
+    double fell_at_s = -1.0, end_s = 0.0;
+    std::vector<Impact> impacts;
+    std::vector<double> t_s;                            // SIM_TRUTH samples
+    std::vector<Eigen::Vector2d> com_m;                 // CoM, start frame
+    double max_turn_rad = 0.0;                          // largest planned turn per step (STEP_PLAN)
+    double mean_q0(double from_s, double to_s) const {  // circular mean over [from, to]
+        double s = 0, c = 0;
+        for (const auto& i : impacts)
+            if (i.t_s >= from_s && i.t_s <= to_s) s += std::sin(i.q0_rad), c += std::cos(i.q0_rad);
+        return std::atan2(s, c);
+    }
+    Eigen::Vector2d meanCom(double from_s, double to_s) const {
+        Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+        int n = 0;
+        for (std::size_t k = 0; k < t_s.size(); ++k)
+            if (t_s[k] >= from_s && t_s[k] <= to_s) sum += com_m[k], ++n;
+        return n > 0 ? Eigen::Vector2d(sum / n) : Eigen::Vector2d::Constant(NAN);
+    }
+};
+
+// Runs the scenario on the steering stack and reads the truth back.
+Steered runSteered(const std::string& scenario) {
+    const std::string o = sourceDir() + "/config/overlays/";
+    const auto run = runFast("steering_" + scenario, scenario,
+                             {"CONFIG_OVERLAY=" + o + "closed-loop.yaml:" + o +
+                              "step-plan.yaml:" + o + "steering.yaml"});
+    EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
+    Steered r;
+    const LogReader log(run.logPath());
+    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
+    EXPECT_GT(truth.size(), 1000u);
+    if (truth.empty()) return r;
+    const Eigen::Vector2d c0(truth.front().com_pos_m[0], truth.front().com_pos_m[1]);
+    const double yaw0 = yawOf(truth.front().base_quat_wxyz);
+    const Eigen::Matrix2d to_start = Eigen::Rotation2Dd(-yaw0).toRotationMatrix();
+    for (const auto& t : truth) {
+        const double ts = t.utime * 1e-6;
+        r.end_s = ts;
+        if (t.fallen && !r.fell) r.fell = true, r.fell_at_s = ts;
+        r.t_s.push_back(ts);
+        r.com_m.push_back(to_start * (Eigen::Vector2d(t.com_pos_m[0], t.com_pos_m[1]) - c0));
+    }
+    for (const auto& p : log.decode<stride::step_plan_t>("STEP_PLAN"))
+        if (p.valid) r.max_turn_rad = std::max(r.max_turn_rad, std::abs(p.landing_yaw_rad));
+    // q0 at every touchdown, from the tool that draws the feet-at-impact plot.
+    const std::string csv = run.dir + "/impacts.csv";
+    EXPECT_EQ(shell(binDir() + "/stride-truth-csv " + run.logPath() + " --impacts --out " + csv),
+              0);
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);  // utime,foot,x_m,y_m,yaw_rad,other_yaw_rad,q0_rad,...
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::string f[7];
+        for (auto& x : f) std::getline(ss, x, ',');
+        r.impacts.push_back({std::stod(f[0]) * 1e-6, wrap(std::stod(f[6]) - yaw0)});
+    }
+    EXPECT_GT(r.impacts.size(), 20u);
+    EXPECT_FALSE(r.fell) << scenario << " fell at " << r.fell_at_s << " s";
+    // The per-step turn is the saturated error of eq. (51): at most Q_sat = 9°.
+    EXPECT_LE(r.max_turn_rad, 9.0 * kDeg + 1e-9);
+    return r;
+}
+
+// The first time after from_s from which q0 stays within tol of target (impacts), or -1.
+double settleTime(const Steered& r, double from_s, double target_rad, double tol_rad) {
+    double since = -1.0;
+    for (const auto& i : r.impacts) {
+        if (i.t_s < from_s) continue;
+        if (std::abs(wrap(i.q0_rad - target_rad)) <= tol_rad) {
+            if (since < 0) since = i.t_s;
+        } else {
+            since = -1.0;
+        }
+    }
+    return since;
+}
 
 }  // namespace
 
-TEST(Steering, KidTurnsRoundThenWalksToADestinationOnThePlan) {
-    const std::string o = sourceDir() + "/config/overlays/";
-    const auto run = runGroup("steer_turn_round", "steer_turn_round",
-                              {"CONFIG_OVERLAY=" + o + "closed-loop.yaml:" + o +
-                               "step-plan.yaml:" + o + "steering.yaml"});
-    ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
-    const LogReader log(run.logPath());
-    const auto truth = log.decode<stride::sim_truth_t>("SIM_TRUTH");
-    const auto plans = log.decode<stride::step_plan_t>("STEP_PLAN");
-    ASSERT_GT(truth.size(), 1000u);
-    const double x0 = truth.front().base_pos_m[0], y0 = truth.front().base_pos_m[1];
-    const double yaw0 = yawOf(truth.front().base_quat_wxyz);
-
-    bool fell = false;
-    double fell_at = -1, last_t = 0;
-    double heading_sin = 0, heading_cos = 0;  // mean direction over [17, 20] s
-    double min_dist = 1e9, min_dist_t = -1;
-    for (const auto& t : truth) {
-        const double ts = t.utime * 1e-6;
-        last_t = ts;
-        if (t.fallen && !fell) fell = true, fell_at = ts;
-        const double yaw = yawOf(t.base_quat_wxyz) - yaw0;
-        if (ts >= 17.0 && ts <= 20.0) heading_sin += std::sin(yaw), heading_cos += std::cos(yaw);
-        if (ts >= 20.0) {
-            // Base relative to the start, in the start heading's frame (the planner's frame).
-            const double dx = t.base_pos_m[0] - x0, dy = t.base_pos_m[1] - y0;
-            const double px = std::cos(yaw0) * dx + std::sin(yaw0) * dy;
-            const double py = -std::sin(yaw0) * dx + std::cos(yaw0) * dy;
-            const double d = std::hypot(px - kDestination_m[0], py - kDestination_m[1]);
-            if (d < min_dist) min_dist = d, min_dist_t = ts;
-        }
-    }
-    const double heading_deg = std::atan2(heading_sin, heading_cos) * 180.0 / M_PI;
-    double max_landing_yaw = 0.0;
-    for (const auto& p : plans)
-        if (p.valid) max_landing_yaw = std::max(max_landing_yaw, std::abs(p.landing_yaw_rad));
+// (a) A yaw and lateral error, then C = 0 (eq. 49): q0 returns to the x axis.
+TEST(Steering, KidInitialErrorWalkingDirectionReturnsToTheXAxis) {
+    const Steered r = runSteered("steer_initial_error");
+    const double q0_before = r.mean_q0(3.5, 4.0), q0_end = r.mean_q0(r.end_s - 4.0, r.end_s);
+    const double settle = settleTime(r, 4.0, 0.0, 5.0 * kDeg);
+    const Eigen::Vector2d end = r.meanCom(r.end_s - 2.0, r.end_s);
     std::printf(
-        "steering: heading over [17, 20] s %.1f deg (target 180), closest to the "
-        "destination (%.1f, %.1f) %.3f m at t = %.1f s, largest planned turn %.2f deg/step, "
-        "fell %d at %.1f s, run to %.1f s\n",
-        heading_deg, kDestination_m[0], kDestination_m[1], min_dist, min_dist_t,
-        max_landing_yaw * 180.0 / M_PI, fell, fell_at, last_t);
-    EXPECT_FALSE(fell) << "fell at " << fell_at << " s";
-    EXPECT_LT(180.0 - std::abs(heading_deg), kHeadingTolDeg);
-    EXPECT_LT(min_dist, kDestinationRadius_m);
-    // The per-step turn is the saturated error of eq. (51): at most Q_sat = 9°.
-    EXPECT_LE(max_landing_yaw, 9.0 * M_PI / 180.0 + 1e-9);
-    EXPECT_GT(max_landing_yaw, 8.0 * M_PI / 180.0);  // saturated while turning round
+        "S11a kid: q0 at the start of steering %.1f deg, over the last 4 s %.1f deg (target 0), "
+        "within 5 deg from t = %.1f s, lateral offset at the end %.3f m, planned turn max "
+        "%.2f deg/step, fell %d\n",
+        q0_before / kDeg, q0_end / kDeg, settle, end.y(), r.max_turn_rad / kDeg, r.fell);
+    EXPECT_GT(std::abs(q0_before), 15.0 * kDeg);  // there was an error to correct
+    EXPECT_LT(std::abs(q0_end), 5.0 * kDeg);
+    EXPECT_GT(settle, 0.0);
+}
+
+// (b) C = 180°: the robot turns round and walks along −x (q0 → 180°).
+TEST(Steering, KidTurnsRoundAndWalksAlongMinusX) {
+    const Steered r = runSteered("steer_turn_round");
+    const double q0_end = r.mean_q0(r.end_s - 4.0, r.end_s);
+    const double settle = settleTime(r, 4.0, M_PI, 10.0 * kDeg);
+    const Eigen::Vector2d a = r.meanCom(r.end_s - 5.0, r.end_s - 4.0);
+    const Eigen::Vector2d b = r.meanCom(r.end_s - 1.0, r.end_s);
+    std::printf(
+        "S11b kid: q0 over the last 4 s %.1f deg (target 180), within 10 deg of 180 from t = "
+        "%.1f s, CoM x velocity over the last 4 s %.3f m/s, largest planned turn %.2f "
+        "deg/step, fell %d\n",
+        q0_end / kDeg, settle, (b.x() - a.x()) / 4.0, r.max_turn_rad / kDeg, r.fell);
+    EXPECT_LT(std::abs(wrap(q0_end - M_PI)), 10.0 * kDeg);
+    EXPECT_GT(settle, 0.0);
+    EXPECT_LT(b.x() - a.x(), -0.15);        // walking along −x
+    EXPECT_GT(r.max_turn_rad, 8.0 * kDeg);  // saturated while turning round
+}
+
+// (c) The door y^d = −0.3 m with k1 = 0.8 (eq. 53): the path converges to the line, q0 → 0.
+TEST(Steering, KidDoorPathConvergesToTheLine) {
+    constexpr double kDoorY_m = -0.3;  // as in the scenario
+    const Steered r = runSteered("steer_door");
+    const double q0_end = r.mean_q0(r.end_s - 6.0, r.end_s);
+    const Eigen::Vector2d end = r.meanCom(r.end_s - 6.0, r.end_s);
+    std::printf(
+        "S11c kid: CoM y over the last 6 s %.3f m (door %.2f, error %.3f m), q0 %.1f deg "
+        "(target 0), fell %d\n",
+        end.y(), kDoorY_m, end.y() - kDoorY_m, q0_end / kDeg, r.fell);
+    EXPECT_LT(std::abs(end.y() - kDoorY_m), 0.08);
+    EXPECT_LT(std::abs(q0_end), 6.0 * kDeg);
+}
+
+// (d) Destinations (1.5, 0.5) m and (1.5, −0.5) m (eq. 54–55): each passed within a radius.
+TEST(Steering, KidReachesBothDestinations) {
+    constexpr double kRadius_m = 0.25;  // arrival radius 0.15 m + the odometry's drift
+    const Eigen::Vector2d d1(1.5, 0.5), d2(1.5, -0.5);
+    constexpr double kSwitch_s = 24.0;  // the second NAV_GOAL (scenario)
+    const Steered r = runSteered("steer_destinations");
+    double best[2] = {1e9, 1e9}, at[2] = {-1, -1};
+    for (std::size_t k = 0; k < r.t_s.size(); ++k) {
+        const int i = r.t_s[k] < kSwitch_s ? 0 : 1;
+        const double d = (r.com_m[k] - (i == 0 ? d1 : d2)).norm();
+        if (d < best[i]) best[i] = d, at[i] = r.t_s[k];
+    }
+    std::printf(
+        "S11d kid: closest to (1.5, 0.5) %.3f m at t = %.1f s, to (1.5, -0.5) %.3f m at t = "
+        "%.1f s (radius %.2f m), fell %d\n",
+        best[0], at[0], best[1], at[1], kRadius_m, r.fell);
+    EXPECT_LT(best[0], kRadius_m);
+    EXPECT_LT(best[1], kRadius_m);
 }

@@ -458,6 +458,58 @@ unset multiplot
 EOF
 fi
 
+# --- 9. feet at impact (steering paper Fig. 20-26 style) --------------------------------------
+# Top view: the landed sole (SIM_TRUTH pose; kid foot 0.21 x 0.13 m, --foot-size of
+# stride-truth-csv for another) at every touchdown, the CoM path and the walking direction
+# q0 = (q_l + q_r)/2 (eq. 39) at each touchdown as an arrow; below, q0 against time and the
+# planner's turn per step (STEP_PLAN landing_yaw_rad) when the log has it.
+if [[ -n "${have[SIM_TRUTH]:-}" ]] &&
+    "$TRUTHCSV" "$log" --impacts --out "$csv/impacts.csv" 2>"$csv/impacts.err"; then
+    rm -f "$csv/impacts.err"
+    f="$csv/impacts.csv"; ft=$(col "$f" foot); q0=$(col "$f" q0_rad)
+    x=$(col "$f" x_m); y=$(col "$f" y_m); u=$(col "$f" utime)
+    rect=""
+    for foot in 0 1; do
+        lc=$([[ $foot -eq 0 ]] && echo "rgb '#1f77b4'" || echo "rgb '#d62728'")
+        name=$([[ $foot -eq 0 ]] && echo left || echo right)
+        for c in 1 2 3 4; do
+            n=$((c % 4 + 1))
+            ax=$(col "$f" "c${c}x_m"); ay=$(col "$f" "c${c}y_m")
+            bx=$(col "$f" "c${n}x_m"); by=$(col "$f" "c${n}y_m")
+            t="notitle"; [[ $c -eq 1 ]] && t="title '$name foot at touchdown'"
+            rect+="'$f' using $ax:(\$$ft == $foot ? \$$ay : NaN):(\$$bx-\$$ax):(\$$by-\$$ay) with vectors nohead lc $lc $t, "
+        done
+    done
+    com=""
+    if export_ch SIM_TRUTH; then
+        g="$csv/SIM_TRUTH.csv"
+        com=", '$g' every $(every "$g")::1 using $(col "$g" "com_pos_m[0]"):$(col "$g" "com_pos_m[1]") with lines lc rgb 'gray' title 'CoM'"
+    fi
+    turn="plot '$f' using ((\$$u-t0)/1e6):(\$$q0*180/pi) with linespoints pt 7 ps 0.5 title 'q0 at touchdown (SIM_TRUTH feet) [deg]'"
+    if export_ch STEP_PLAN; then
+        g="$csv/STEP_PLAN.csv"
+        turn+=", '$g' every $(every "$g")::1 using ((\$$(col "$g" utime)-t0)/1e6):(\$$(col "$g" valid) > 0 ? \$$(col "$g" landing_yaw_rad)*1800/pi : NaN) with lines title 'planned turn per step x10 (STEP_PLAN) [deg]'"
+    fi
+    run_gnuplot feet_at_impact 1200,1200 <<EOF
+set multiplot title 'Feet at impact (SIM_TRUTH), top view; walking direction q0 = (q_l + q_r)/2 (eq. 39)'
+set size 1,0.68
+set origin 0,0.32
+set size ratio -1
+set xlabel 'x [m]'
+set ylabel 'y [m]'
+plot ${rect%, }$com, '$f' using $x:$y:(0.08*cos(\$$q0)):(0.08*sin(\$$q0)) with vectors lc rgb 'black' title 'q0'
+set size noratio
+set size 1,0.3
+set origin 0,0
+set xlabel 't [s]'
+set ylabel '[deg]'
+$turn
+unset multiplot
+EOF
+else
+    skip feet_at_impact "no SIM_TRUTH touchdowns"
+fi
+
 echo "$prog: ${#made[@]} plots in $out$([[ $keep_csv -eq 1 ]] && echo " (CSV and gnuplot scripts in $csv)")"
 for p in "${made[@]}"; do echo "  $p"; done
 if [[ ${#skipped[@]} -gt 0 ]]; then

@@ -1,5 +1,7 @@
 #include "stride/planning/gait_step_planner.hpp"
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "stride/math/rotations.hpp"
@@ -9,9 +11,10 @@ namespace stride::planning {
 
 void validate(const GaitStepPlannerParams& p) {
     if (p.swing_samples < 0) throw std::invalid_argument("swing_samples must be >= 0");
+    if (p.steering_lag_steps < 0 || p.steering_lag_steps > p.kMaxSteeringLagSteps)
+        throw std::invalid_argument("steering.lag_steps must be in [0, 4]");
     if (p.steering_enabled && !p.heading_from_estimator)
-        throw std::invalid_argument(
-            "steering needs heading_from_estimator (q0 is the measured trunk yaw)");
+        throw std::invalid_argument("steering needs heading_from_estimator (q0 is measured)");
 }
 
 const char* toString(GaitStepPlannerStatus s) {
@@ -40,13 +43,20 @@ GaitStepPlanner::GaitStepPlanner(const GaitStepPlannerParams& params)
     out_.swing_pos_m.reserve(static_cast<std::size_t>(params_.swing_samples));
 }
 
-// The steering law once per step, at its start (the Poincaré section of §7): q0 is the trunk yaw
-// at the touchdown, the position the midpoint of the last two supports.
+// The steering law once per step, at its start (the Poincaré section of §7): q0 at the touchdown
+// (eq. 39), the position the midpoint of the last two supports.
 void GaitStepPlanner::steerStep(const GaitStepPlannerInput& in, double heading_rad,
                                 double step_duration_s) {
+    // Predicted q0: the measured one plus the turns planned but not yet walked.
+    double pending_rad = 0.0;
+    for (int j = 0; j < params_.steering_lag_steps; ++j) pending_rad += recent_turns_rad_[j];
     steering_ = steer_on_ ? steer(params_.steering, in.target,
-                                  {odometry_.output().feet_midpoint_m, heading_rad})
+                                  {odometry_.output().feet_midpoint_m,
+                                   math::wrapAngle(heading_rad + pending_rad)})
                           : SteeringOutput{};
+    for (int j = GaitStepPlannerParams::kMaxSteeringLagSteps - 1; j > 0; --j)
+        recent_turns_rad_[j] = recent_turns_rad_[j - 1];
+    recent_turns_rad_[0] = steering_.turn_rad;
     steer_yaw_rate_rad_s_ = steer_on_ ? steering_.turn_rad / step_duration_s : 0.0;
     out_.steered_step = steer_on_;
 }
@@ -58,7 +68,7 @@ double GaitStepPlanner::yawRate(const GaitStepPlannerInput& in) const {
 const GaitStepPlannerOutput& GaitStepPlanner::step(const GaitStepPlannerInput& in) {
     out_.steered_step = false;
     if (in.have_estimate && in.new_estimate)
-        odometry_.step({in.yaw_rad, in.estimate_support, in.com_m});
+        odometry_.step({in.yaw_rad, in.estimate_support, in.com_m, in.support_foot_yaw_rad});
     if (!in.walking || !in.have_estimate) {
         active_ = false;
         out_.valid = false;
@@ -73,24 +83,26 @@ const GaitStepPlannerOutput& GaitStepPlanner::step(const GaitStepPlannerInput& i
     const common::Side phase_support =
         in.gait_walking ? supportFootFromPhase(in.gait_phase_rad) : in.estimate_support;
     const double heading_now = math::wrapAngle(in.yaw_rad);
+    const double q0 = params_.q0_from_feet ? odometry_.output().walking_direction_rad : heading_now;
+    out_.walking_direction_rad = q0;
     steer_on_ = params_.steering_enabled && in.target.mode != SteeringMode::kNone;
     if (!active_) {
+        std::fill(std::begin(recent_turns_rad_), std::end(recent_turns_rad_), 0.0);
         // Stance foot at the origin, the swing foot beside it at the pelvis width.
         const double lp = params_.planner.nominal.pelvis_width_m;
         const Eigen::Vector2d swing(0.0, phase_support == common::Side::kLeft ? -lp : lp);
-        steerStep(in, heading_now,
+        steerStep(in, q0,
                   computeNominalStep(params_.planner.nominal, planner_.omega(), in.velocity_m_s,
                                      phase_support)
                       .duration_s);
         planner_.reset(t, phase_support, Eigen::Vector2d::Zero(), swing,
-                       params_.heading_from_estimator ? heading_now : 0.0, in.velocity_m_s,
-                       yawRate(in));
+                       params_.heading_from_estimator ? q0 : 0.0, in.velocity_m_s, yawRate(in));
         active_ = true;
     } else if (params_.switch_on_gait_phase && in.gait_walking
                    ? phase_support != planner_.plan().stance_foot
                    : planner_.touchdownDue(t)) {
-        if (params_.heading_from_estimator) planner_.setHeading(heading_now);
-        steerStep(in, heading_now, planner_.plan().nominal.duration_s);
+        if (params_.heading_from_estimator) planner_.setHeading(q0);
+        steerStep(in, q0, planner_.plan().nominal.duration_s);
         planner_.setYawRate(yawRate(in));
         planner_.switchSupport(t, planner_.plan().landing_world_m);
     }

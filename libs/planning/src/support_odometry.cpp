@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 
+#include "stride/planning/steering.hpp"
+
 namespace stride::planning {
 
 void SupportOdometry::reset(const Eigen::Vector2d& com_world_m) {
@@ -15,9 +17,11 @@ void SupportOdometry::reset(const Eigen::Vector2d& com_world_m) {
 const SupportOdometryOutput& SupportOdometry::step(const SupportOdometryInput& in) {
     const Eigen::Vector2d com = Eigen::Rotation2Dd(in.yaw_rad) * in.com_local_m;
     out_.switched = false;
+    const std::size_t s = common::index(in.support);
     if (!started_) {
         started_ = true;
         support_ = in.support;
+        out_.foot_yaw_rad[1 - s] = in.support_foot_yaw_rad;
         out_.support_world_m = start_com_m_ - com;
         previous_support_m_ = out_.support_world_m;
     } else if (in.support != support_) {
@@ -30,6 +34,11 @@ const SupportOdometryOutput& SupportOdometry::step(const SupportOdometryInput& i
         out_.switched = true;
         ++out_.switches;
     }
+    // The old support foot keeps its yaw of the last sample it stood on (set below, then).
+    out_.foot_yaw_rad[s] = in.support_foot_yaw_rad;
+    out_.walking_direction_rad =
+        walkingDirection(out_.foot_yaw_rad[common::index(common::Side::kLeft)],
+                         out_.foot_yaw_rad[common::index(common::Side::kRight)]);
     out_.com_world_m = out_.support_world_m + com;
     last_increment_m_ = out_.switched || !had_sample_
                             ? Eigen::Vector2d::Zero().eval()

@@ -3,9 +3,11 @@
 // undisturbed but biased DCM still plans nominal steps, steering once per step, swing samples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "stride/planning/gait_step_planner.hpp"
 
@@ -162,6 +164,7 @@ TEST(GaitStepPlanner, SteersOncePerStepTowardsTheDirection) {
         in.target.direction_rad = std::numbers::pi / 2;
         in.yaw_rate_rad_s = -1.0;  // the command's yaw rate is replaced while steering
         in.yaw_rad = yaw;
+        in.support_foot_yaw_rad = yaw;
         if (p.output().valid) in.estimate_support = p.output().plan.stance_foot;
         const auto& out = p.step(in);
         steered += out.steered_step;
@@ -172,7 +175,7 @@ TEST(GaitStepPlanner, SteersOncePerStepTowardsTheDirection) {
             EXPECT_GT(out.plan.nominal.yaw_change_rad, 0.0);
             EXPECT_LE(out.plan.nominal.yaw_change_rad, params.steering.saturation_rad + 1e-9);
         }
-        // The trunk follows the planned heading.
+        // The trunk and the feet follow the planned heading.
         yaw = out.plan.stance.heading_rad;
     }
     EXPECT_EQ(steered, steps + 1);  // the first step at reset, then one per switch
@@ -184,4 +187,87 @@ TEST(GaitStepPlanner, SteeringWithoutTheMeasuredHeadingIsRejected) {
     sp::GaitStepPlannerParams params;
     params.steering_enabled = true;
     EXPECT_THROW(sp::GaitStepPlanner{params}, std::invalid_argument);
+}
+
+// q0 (eq. 39) from the feet, not the trunk: feet along the target direction and a trunk yawed
+// 0.2 rad off it (the gait's hip yaw): from the feet no step is turned; with q0_from_feet off the
+// trunk's offset is steered against at Q_sat per step. The step frames take q0's heading.
+TEST(GaitStepPlanner, WalkingDirectionFromTheFeetNotTheTrunk) {
+    for (const bool from_feet : {true, false}) {
+        sp::GaitStepPlannerParams params;
+        params.switch_on_gait_phase = false;
+        params.heading_from_estimator = true;
+        params.steering_enabled = true;
+        params.q0_from_feet = from_feet;
+        sp::GaitStepPlanner p(params);
+        double largest_turn = 0.0, largest_heading = 0.0;
+        int steps = 0;
+        for (double t = 0.0; t < 3.0; t += kDt) {
+            auto in = walkingInput(t);
+            in.target.mode = sp::SteeringMode::kDirection;
+            in.yaw_rad = 0.2;
+            in.support_foot_yaw_rad = 0.0;
+            if (p.output().valid) in.estimate_support = p.output().plan.stance_foot;
+            const auto& out = p.step(in);
+            if (out.steered_step) ++steps;
+            largest_turn = std::max(largest_turn, std::abs(out.plan.nominal.yaw_change_rad));
+            largest_heading = std::max(largest_heading, std::abs(out.plan.stance.heading_rad));
+            EXPECT_NEAR(out.walking_direction_rad, from_feet ? 0.0 : 0.2, 1e-12);
+        }
+        EXPECT_GT(steps, 4);
+        if (from_feet) {
+            EXPECT_EQ(largest_turn, 0.0);
+            EXPECT_EQ(largest_heading, 0.0);
+        } else {
+            EXPECT_NEAR(largest_turn, params.steering.saturation_rad, 1e-12);
+            EXPECT_NEAR(largest_heading, 0.2, 1e-12);
+        }
+    }
+}
+
+// The steering lag (a Smith predictor on the per-step turn): a gait whose feet show a planned turn
+// only `lag` steps later. Steering on the measured q0 overshoots the target direction by about the
+// turns still in flight (and at gain 1 keeps swinging round it); with lag_steps = lag the planner
+// steers on the predicted direction and the walked heading reaches the target without overshoot.
+TEST(GaitStepPlanner, SteeringLagStepsRemovesTheOvershootOfADelayedGait) {
+    constexpr int kLag = 2;
+    constexpr double kTarget = std::numbers::pi / 2;
+    for (const int lag_steps : {0, kLag}) {
+        sp::GaitStepPlannerParams params;
+        params.switch_on_gait_phase = false;
+        params.heading_from_estimator = true;
+        params.steering_enabled = true;
+        params.steering_lag_steps = lag_steps;
+        params.q0_from_feet = false;  // q0 = the walked heading itself: the delay alone
+        sp::GaitStepPlanner p(params);
+        std::vector<double> turns;  // planned per step
+        double walked = 0.0, most = 0.0;
+        int last_index = -1;
+        for (double t = 0.0; t < 12.0; t += kDt) {
+            auto in = walkingInput(t);
+            in.target.mode = sp::SteeringMode::kDirection;
+            in.target.direction_rad = kTarget;
+            in.yaw_rad = in.support_foot_yaw_rad = walked;
+            if (p.output().valid) in.estimate_support = p.output().plan.stance_foot;
+            const auto& out = p.step(in);
+            if (out.plan.step_index != last_index) {
+                last_index = out.plan.step_index;
+                turns.push_back(out.plan.nominal.yaw_change_rad);
+                // The gait: the feet show every planned turn but the newest kLag.
+                walked = 0.0;
+                for (std::size_t j = 0; j + kLag < turns.size(); ++j) walked += turns[j];
+                most = std::max(most, walked);
+            }
+        }
+        std::printf("lag_steps %d: walked heading %.4f rad (target %.4f), largest %.4f rad\n",
+                    lag_steps, walked, kTarget, most);
+        if (lag_steps == kLag) {
+            EXPECT_NEAR(walked, kTarget, 1e-9);
+            EXPECT_LT(most, kTarget + 1e-9);
+        } else {
+            // The turns in flight walk past the target, and at Q_sat per step the loop keeps
+            // swinging round it (the ±25° swing of the kid's S11 runs with a 2–3 step lag).
+            EXPECT_GT(most, kTarget + 0.05);
+        }
+    }
 }

@@ -1,6 +1,7 @@
 // Stage 1, eq. (6)–(10), against hand-computed values for several velocities.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "stride/planning/lipm.hpp"
@@ -162,5 +163,37 @@ TEST(NominalStep, TurningLandingHeldWithinBounds) {
             EXPECT_GE(s.landing_m.x(), p.limits.step_length_min_m - 1e-12);
             EXPECT_LE(s.landing_m.x(), p.limits.step_length_max_m + 1e-12);
         }
+    }
+}
+
+// A constant (v_x, ω_z) plan, stage 1 chained step by step with the frame turned by ψ = ω_z T per
+// step, is a circle: the body path has radius r = v_x / ω_z, so the inner (left, turning left)
+// foot lands on radius r − l_p/2 and the outer on r + l_p/2, and a full turn takes 2π / ψ steps.
+TEST(NominalStep, ConstantYawRatePlanIsACircleOfTheRightRadius) {
+    sp::NominalStepParams p;  // the kid's: stride::planning::kidRobotStepPlanner().nominal
+    p.pelvis_width_m = 0.15;
+    p.limits = {-0.15, 0.15, 0.11, 0.26, 0.3, 0.7};
+    const double w = std::sqrt(9.81 / 0.45);
+    for (const double wz : {0.2, 0.5, -0.4}) {
+        const double vx = 0.1, r = vx / wz;
+        // Left stance at the origin, heading 0: the body centre l_p/2 to its right, the centre of
+        // the turn r to the body's left.
+        Eigen::Vector2d foot(0.0, 0.0);
+        double heading = 0.0, turned = 0.0;
+        stride::common::Side stance = stride::common::Side::kLeft;
+        const Eigen::Vector2d centre(0.0, -0.5 * p.pelvis_width_m + r);
+        for (int k = 0; k < 140; ++k) {
+            const sp::NominalStep s = sp::computeNominalStep(p, w, {vx, 0.0}, stance, wz);
+            EXPECT_NEAR(s.yaw_change_rad, wz * s.duration_s, 1e-15);
+            const double side = stance == stride::common::Side::kLeft ? 1.0 : -1.0;  // on the left
+            // Inner foot: the one on the turn's side (left for ω_z > 0).
+            const double radius = std::abs(r) - (side * wz > 0 ? 0.5 : -0.5) * p.pelvis_width_m;
+            EXPECT_NEAR((foot - centre).norm(), radius, 1e-9) << wz << " step " << k;
+            foot += Eigen::Rotation2Dd(heading) * s.landing_m;
+            heading += s.yaw_change_rad;
+            turned += std::abs(s.yaw_change_rad);
+            stance = stride::common::opposite(stance);
+        }
+        EXPECT_GT(turned, 2.0 * M_PI);  // at least one full circle walked
     }
 }

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "stride/planning/steering.hpp"
 #include "stride/planning/support_odometry.hpp"
 
 namespace sp = stride::planning;
@@ -42,4 +43,42 @@ TEST(SupportOdometry, RecoversFeetOfATurningWalk) {
         }
     }
     EXPECT_EQ(odo.output().switches, 19);
+}
+
+// q0 of eq. (39): the mean of the support foot's yaw now and the other foot's at its liftoff (not
+// the trunk's); wrap-safe across ±π (feet at ±(π − 0.05) walk along π, not along 0).
+TEST(SupportOdometry, WalkingDirectionIsTheMeanOfTheFeetYawsAtTheirLastSupport) {
+    const double pi = std::acos(-1.0);
+    sp::SupportOdometry odo;
+    odo.reset();
+    // Left foot stands at yaw a_k, the right at b_k; each foot's yaw drifts while it stands (the
+    // estimate's yaw drift), so the liftoff value is its last sample's.
+    const double left_yaw[3] = {pi - 0.05, pi - 0.02, 0.3};
+    const double right_yaw[3] = {-pi + 0.05, -pi + 0.01, 0.1};
+    for (int k = 0; k < 6; ++k) {
+        const bool left = k % 2 == 0;
+        const int pair = k / 2;
+        for (int i = 0; i < 20; ++i) {
+            sp::SupportOdometryInput in;
+            in.support = left ? stride::common::Side::kLeft : stride::common::Side::kRight;
+            in.yaw_rad = 0.4 * std::sin(0.3 * i);  // the trunk swings: not q0
+            const double drift = 0.001 * i;
+            in.support_foot_yaw_rad = (left ? left_yaw[pair] : right_yaw[pair]) + drift;
+            const auto& o = odo.step(in);
+            const double other = k == 0 ? left_yaw[0]  // both feet start parallel
+                                 : left ? right_yaw[(k - 1) / 2] + 0.019
+                                        : left_yaw[pair] + 0.019;
+            const double expect = left ? sp::walkingDirection(in.support_foot_yaw_rad, other)
+                                       : sp::walkingDirection(other, in.support_foot_yaw_rad);
+            EXPECT_NEAR(o.walking_direction_rad, expect, 1e-12) << k << " " << i;
+        }
+    }
+    // The last pair's mean: (0.3 + 0.019 + 0.1 + 0.019) / 2 (the right foot's last sample).
+    EXPECT_NEAR(odo.output().walking_direction_rad, 0.219, 1e-12);
+    // A pair across ±π: q0 near π, not near 0 (the arithmetic mean's answer).
+    sp::SupportOdometry wrap;
+    wrap.reset();
+    wrap.step({0.0, stride::common::Side::kLeft, {0.0, 0.0}, pi - 0.05});
+    const auto& w = wrap.step({0.0, stride::common::Side::kRight, {0.0, 0.0}, -pi + 0.03});
+    EXPECT_NEAR(std::abs(w.walking_direction_rad), pi - 0.01, 1e-12);
 }

@@ -14,9 +14,13 @@
 //   - limit cycle: the planner plans on the measured DCM minus the gait's learned deviation from
 //     the LIPM's nominal DCM at this phase of the step (DcmLimitCycle), so the undisturbed plan is
 //     nominal and only disturbances are answered;
+//   - walking direction: q0 of eq. (39), the mean yaw of the two feet (SupportOdometry, from the
+//     estimator's stance foot orientation) or, `steering.q0_from_feet` off, the trunk yaw (which
+//     swings with the gait's hip yaw over each step). With heading_from_estimator, q0 at the
+//     touchdown is the new step frame's heading;
 //   - steering (steering paper §7): at each step start the saturated direction error from the
-//     feet's midpoint (SupportOdometry) and the trunk yaw as q0 is that step's yaw change,
-//     replacing the commanded yaw rate;
+//     feet's midpoint (SupportOdometry) and q0 is that step's yaw change, replacing the commanded
+//     yaw rate;
 //   - swing samples: `swing_samples` points of this cycle's swing polynomials from now to the
 //     touchdown, in the stance frame (z above the stance sole).
 #pragma once
@@ -81,6 +85,14 @@ struct GaitStepPlannerParams {
     DcmLimitCycleParams limit_cycle;
     bool heading_from_estimator = false;  ///< step frames and DCM from the measured trunk yaw
     bool steering_enabled = false;        ///< needs heading_from_estimator (q0 is measured)
+    /// q0 of eq. (39) from the feet's yaws; false: the trunk yaw.
+    bool q0_from_feet = true;
+    /// Steps between a planned turn and the feet's yaw showing it (the gait's command limiter and
+    /// the two-feet mean of eq. 39): the steering acts on q0 plus the planned turns of that many
+    /// previous steps, the walking direction predicted once they are walked (a Smith predictor
+    /// on the per-step turn). 0: on q0 as measured.
+    int steering_lag_steps = 0;
+    static constexpr int kMaxSteeringLagSteps = 4;
     SteeringParams steering;
 
     /// The numbers and flags (switch_on_gait_phase and the nominal step's lateral timing bound
@@ -97,17 +109,25 @@ struct GaitStepPlannerParams {
         StepAdaptationDescription adaptation{planner.adaptation};
         v.section("adaptation", adaptation);
         v.section("swing", planner.swing);
-        Steering st{steering_enabled, steering};
+        Steering st{steering_enabled, q0_from_feet, steering_lag_steps, steering};
         v.section("steering", st);
     }
 
   private:
     struct Steering {
         bool& enabled;
+        bool& q0_from_feet;
+        int& lag_steps;
         SteeringParams& p;
         template <class V>
         void describe(V& v) {
             v.flag("enabled", enabled, "NAV_GOAL -> per-step turn (steering paper §7)");
+            v.flag("q0_from_feet", q0_from_feet,
+                   "q0 (eq. 39) and the step frames' heading from the mean yaw of the feet; "
+                   "false: the trunk yaw");
+            v.param("lag_steps", lag_steps, {0, kMaxSteeringLagSteps}, "steps",
+                    "steer on q0 plus the planned turns of this many previous steps (the gait's "
+                    "lag from a planned turn to the feet's yaw)");
             p.describe(v);
         }
     };
@@ -126,6 +146,7 @@ struct GaitStepPlannerInput {
     Eigen::Vector2d dcm_m = Eigen::Vector2d::Zero();  ///< relative to estimate_support, yaw frame
     Eigen::Vector2d com_m = Eigen::Vector2d::Zero();  ///< relative to estimate_support, yaw frame
     double yaw_rad = 0.0;                             ///< trunk yaw, world
+    double support_foot_yaw_rad = 0.0;                ///< estimate_support foot's yaw, world
     bool gait_walking = false;  ///< a fresh gait state that walks (its phase tells touchdowns)
     double gait_phase_rad = 0.0;
     Eigen::Vector2d velocity_m_s = Eigen::Vector2d::Zero();  ///< commanded, heading frame
@@ -146,8 +167,9 @@ const char* toString(GaitStepPlannerStatus s);
 struct GaitStepPlannerOutput {
     bool valid = false;  ///< a plan this cycle (walking with an estimate)
     GaitStepPlannerStatus status = GaitStepPlannerStatus::kStanding;
-    bool steered_step = false;  ///< a new step was steered this cycle
-    StepPlan plan;              ///< valid only
+    bool steered_step = false;           ///< a new step was steered this cycle
+    double walking_direction_rad = 0.0;  ///< q0 (eq. 39, or the trunk yaw), world
+    StepPlan plan;                       ///< valid only
     /// The measured DCM and the one planned on (minus the limit cycle), stance frame.
     Eigen::Vector2d measured_dcm_m = Eigen::Vector2d::Zero();
     Eigen::Vector2d planned_dcm_m = Eigen::Vector2d::Zero();
@@ -176,6 +198,9 @@ class GaitStepPlanner {
     bool steer_on_ = false;
     double steer_yaw_rate_rad_s_ = 0.0;
     SteeringOutput steering_;
+    /// The planned steering turns of the last steps, newest first (steering_lag_steps of them
+    /// count as not yet walked).
+    double recent_turns_rad_[GaitStepPlannerParams::kMaxSteeringLagSteps] = {};
     GaitStepPlannerOutput out_;
 };
 

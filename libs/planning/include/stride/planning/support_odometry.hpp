@@ -4,6 +4,10 @@
 //   p_new = p_old + R(yaw) (c_old − c_new)
 // (c_old the last CoM before the change, c_new the first after). The steering paper's Poincaré
 // section state (the midpoint of the two feet, eq. 53–54) is then the mean of the two.
+// The walking direction q0 = (q_l + q_r)/2 of eq. (39) is the circular mean of the two feet's
+// yaws: the stance foot's now (EST_STATE's stance foot orientation) and the other foot's as it was
+// when it left the ground (its last sample as the stance foot). Unlike the trunk yaw it does not
+// swing with the gait's hip yaw over the step.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,6 +20,7 @@ struct SupportOdometryInput {
     double yaw_rad = 0.0;  ///< trunk yaw, world
     common::Side support = common::Side::kLeft;
     Eigen::Vector2d com_local_m = Eigen::Vector2d::Zero();  ///< CoM − support foot, yaw frame
+    double support_foot_yaw_rad = 0.0;                      ///< yaw of the support foot, world
 };
 
 struct SupportOdometryOutput {
@@ -24,6 +29,10 @@ struct SupportOdometryOutput {
     Eigen::Vector2d support_world_m = Eigen::Vector2d::Zero();
     Eigen::Vector2d feet_midpoint_m = Eigen::Vector2d::Zero();  ///< of the last two supports
     Eigen::Vector2d com_world_m = Eigen::Vector2d::Zero();
+    /// Yaw of each foot (common::index order): the support foot's now, the other's at its liftoff
+    /// (before the first switch: the support foot's, both feet taken as parallel).
+    double foot_yaw_rad[2] = {0.0, 0.0};
+    double walking_direction_rad = 0.0;  ///< q0 of eq. (39) from foot_yaw_rad
 };
 
 class SupportOdometry {

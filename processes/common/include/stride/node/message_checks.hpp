@@ -7,6 +7,7 @@
 
 #include <stride/est_state_t.hpp>
 #include <stride/gait_state_t.hpp>
+#include <stride/nav_goal_t.hpp>
 #include <stride/step_plan_t.hpp>
 #include <stride/walk_cmd_t.hpp>
 
@@ -26,6 +27,16 @@ inline std::string checkWalkCmd(const walk_cmd_t& m) {
         return "nan";
     if (std::abs(m.vx_m_s) > 2.0 || std::abs(m.vy_m_s) > 2.0 || std::abs(m.wz_rad_s) > 5.0)
         return "range";
+    return "";
+}
+
+// NAV_GOAL: the target's numbers finite, a known mode (the step planner's steering law checks
+// the target's ranges).
+inline std::string checkNavGoal(const nav_goal_t& m) {
+    if (!std::isfinite(m.heading_rad) || !std::isfinite(m.target_x_m) ||
+        !std::isfinite(m.target_y_m) || !std::isfinite(m.door_y_m) || !std::isfinite(m.door_gain))
+        return "nan";
+    if (m.mode < nav_goal_t::MODE_NONE || m.mode > nav_goal_t::MODE_DESTINATION) return "range";
     return "";
 }
 

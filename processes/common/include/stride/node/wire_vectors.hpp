@@ -10,6 +10,10 @@ namespace stride::node {
 inline Eigen::Vector3d v3(const double* p) {
     return Eigen::Vector3d(p[0], p[1], p[2]);
 }
+inline void put2(const Eigen::Vector2d& v, double* out) {
+    out[0] = v.x();
+    out[1] = v.y();
+}
 inline void put3(const Eigen::Vector3d& v, double* out) {
     for (int i = 0; i < 3; ++i) out[i] = v[i];
 }
