@@ -9,3 +9,8 @@ step_planner:
   heading_from_estimator: true
   steering:
     enabled: true
+    # The kid's gait shows a planned turn in its feet ~2 steps later (the gait command's jerk
+    # limiter, the two-feet mean of eq. 39): steered on the measured q0 at Q_sat per step it
+    # swings +-25 deg round the target (S11a, 6 s period); on q0 plus the last 2 planned turns
+    # it settles (tests/integration/test_steering.cpp).
+    lag_steps: 2

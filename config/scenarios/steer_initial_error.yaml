@@ -6,7 +6,7 @@
 #   tools/stride launch sim --fast --set SCENARIO=$PWD/config/scenarios/steer_initial_error.yaml \
 #     --set CONFIG_OVERLAY=$PWD/config/overlays/closed-loop.yaml:$PWD/config/overlays/step-plan.yaml:$PWD/config/overlays/steering.yaml
 name: steer_initial_error
-duration_s: 20
+duration_s: 24
 end_after_fall_s: 1.0
 events:
   - {t: 2.0, walk: {vx_m_s: 0.1, vy_m_s: 0.0, wz_rad_s: 0.3}}
