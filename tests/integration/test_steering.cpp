@@ -44,7 +44,8 @@ double wrap(double a) {
 
 struct Impact {
     double t_s = 0.0;
-    double q0_rad = 0.0;  // relative to the start heading
+    double q0_rad = 0.0;              // relative to the start heading
+    double trunk_minus_q0_rad = 0.0;  // the trunk's yaw (SIM_TRUTH base) minus q0
 };
 
 struct Steered {
@@ -52,6 +53,7 @@ struct Steered {
     double fell_at_s = -1.0, end_s = 0.0;
     std::vector<Impact> impacts;
     std::vector<double> t_s;                            // SIM_TRUTH samples
+    std::vector<double> trunk_yaw_rad;                  // SIM_TRUTH base yaw, start frame
     std::vector<Eigen::Vector2d> com_m;                 // CoM, start frame
     double max_turn_rad = 0.0;                          // largest planned turn per step (STEP_PLAN)
     double mean_q0(double from_s, double to_s) const {  // circular mean over [from, to]
@@ -89,6 +91,7 @@ Steered runSteered(const std::string& scenario) {
         r.end_s = ts;
         if (t.fallen && !r.fell) r.fell = true, r.fell_at_s = ts;
         r.t_s.push_back(ts);
+        r.trunk_yaw_rad.push_back(wrap(yawOf(t.base_quat_wxyz) - yaw0));
         r.com_m.push_back(to_start * (Eigen::Vector2d(t.com_pos_m[0], t.com_pos_m[1]) - c0));
     }
     for (const auto& p : log.decode<stride::step_plan_t>("STEP_PLAN"))
@@ -104,7 +107,12 @@ Steered runSteered(const std::string& scenario) {
         std::stringstream ss(line);
         std::string f[7];
         for (auto& x : f) std::getline(ss, x, ',');
-        r.impacts.push_back({std::stod(f[0]) * 1e-6, wrap(std::stod(f[6]) - yaw0)});
+        Impact i{std::stod(f[0]) * 1e-6, wrap(std::stod(f[6]) - yaw0)};
+        // The touchdown is a SIM_TRUTH sample: its trunk yaw is the sample's at that time.
+        const auto k = static_cast<std::size_t>(
+            std::lower_bound(r.t_s.begin(), r.t_s.end(), i.t_s - 1e-7) - r.t_s.begin());
+        if (k < r.t_s.size()) i.trunk_minus_q0_rad = wrap(r.trunk_yaw_rad[k] - i.q0_rad);
+        r.impacts.push_back(i);
     }
     EXPECT_GT(r.impacts.size(), 20u);
     EXPECT_FALSE(r.fell) << scenario << " fell at " << r.fell_at_s << " s";
@@ -166,10 +174,22 @@ TEST(Steering, KidDoorPathConvergesToTheLine) {
     const Steered r = runSteered("steer_door");
     const double q0_end = r.mean_q0(r.end_s - 8.0, r.end_s);
     const Eigen::Vector2d end = r.meanCom(r.end_s - 8.0, r.end_s);
+    double reached = -1.0;  // first time the CoM is within 5 cm of the line
+    for (std::size_t k = 0; k < r.t_s.size() && reached < 0; ++k)
+        if (std::abs(r.com_m[k].y() - kDoorY_m) < 0.05) reached = r.t_s[k];
+    // The trunk's yaw against q0 at the touchdowns (what steering on the trunk yaw would see).
+    double sq = 0.0, most = 0.0;
+    for (const auto& i : r.impacts) {
+        sq += i.trunk_minus_q0_rad * i.trunk_minus_q0_rad;
+        most = std::max(most, std::abs(i.trunk_minus_q0_rad));
+    }
     std::printf(
-        "S11c kid: CoM y over the last 8 s %.3f m (door %.2f, error %.3f m), q0 %.1f deg "
-        "(target 0), fell %d\n",
-        end.y(), kDoorY_m, end.y() - kDoorY_m, q0_end / kDeg, r.fell);
+        "S11c kid: CoM y over the last 8 s %.3f m (door %.2f, error %.3f m), first within 5 cm "
+        "at t = %.1f s, q0 %.1f deg (target 0); trunk yaw - q0 at touchdowns RMS %.2f deg, max "
+        "%.2f deg; fell %d\n",
+        end.y(), kDoorY_m, end.y() - kDoorY_m, reached, q0_end / kDeg,
+        std::sqrt(sq / std::max<double>(1.0, static_cast<double>(r.impacts.size()))) / kDeg,
+        most / kDeg, r.fell);
     EXPECT_LT(std::abs(end.y() - kDoorY_m), 0.1);
     EXPECT_LT(std::abs(q0_end), 10.0 * kDeg);
 }
