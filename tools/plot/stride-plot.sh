@@ -460,9 +460,9 @@ fi
 
 # --- 9. feet at impact (steering paper Fig. 20-26 style) --------------------------------------
 # Top view: the landed sole (SIM_TRUTH pose; kid foot 0.21 x 0.13 m, --foot-size of
-# stride-truth-csv for another) at every touchdown, the CoM path and the walking direction
-# q0 = (q_l + q_r)/2 (eq. 39) at each touchdown as an arrow; below, q0 against time and the
-# planner's turn per step (STEP_PLAN landing_yaw_rad) when the log has it.
+# stride-truth-csv for another) at every touchdown, the CoM path, the estimator's stance foot and
+# the walking direction q0 = (q_l + q_r)/2 (eq. 39) at each touchdown as an arrow; below, q0
+# against time and the planner's turn per step (STEP_PLAN landing_yaw_rad) when the log has it.
 if [[ -n "${have[SIM_TRUTH]:-}" ]] &&
     "$TRUTHCSV" "$log" --impacts --out "$csv/impacts.csv" 2>"$csv/impacts.err"; then
     rm -f "$csv/impacts.err"
@@ -485,6 +485,15 @@ if [[ -n "${have[SIM_TRUTH]:-}" ]] &&
         g="$csv/SIM_TRUTH.csv"
         com=", '$g' every $(every "$g")::1 using $(col "$g" "com_pos_m[0]"):$(col "$g" "com_pos_m[1]") with lines lc rgb 'gray' title 'CoM'"
     fi
+    # The estimator's stance foot (EST_STATE, odometry frame: origin below the trunk at start,
+    # so shifted by SIM_TRUTH's first trunk position) on the same axes.
+    if export_ch EST_STATE && [[ -n "$(col "$csv/EST_STATE.csv" "stance_foot_pos_m[0]")" ]] &&
+        export_ch SIM_TRUTH; then
+        g="$csv/SIM_TRUTH.csv"; e="$csv/EST_STATE.csv"
+        read -r bx by < <(awk -F, -v a="$(col "$g" "base_pos_m[0]")" -v b="$(col "$g" "base_pos_m[1]")" \
+            'NR == 2 { print $a, $b; exit }' "$g")
+        com+=", '$e' every $(every "$e")::1 using (\$$(col "$e" "stance_foot_pos_m[0]")+$bx):(\$$(col "$e" "stance_foot_pos_m[1]")+$by) with points pt 1 ps 0.8 lc rgb 'dark-green' title 'stance foot (EST_STATE odometry)'"
+    fi
     turn="plot '$f' using ((\$$u-t0)/1e6):(\$$q0*180/pi) with linespoints pt 7 ps 0.5 title 'q0 at touchdown (SIM_TRUTH feet) [deg]'"
     if export_ch STEP_PLAN; then
         g="$csv/STEP_PLAN.csv"
@@ -492,13 +501,15 @@ if [[ -n "${have[SIM_TRUTH]:-}" ]] &&
     fi
     run_gnuplot feet_at_impact 1200,1200 <<EOF
 set multiplot title 'Feet at impact (SIM_TRUTH), top view; walking direction q0 = (q_l + q_r)/2 (eq. 39)'
-set size 1,0.68
+set size 1,0.66
 set origin 0,0.32
+set tmargin 3
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'
 plot ${rect%, }$com, '$f' using $x:$y:(0.08*cos(\$$q0)):(0.08*sin(\$$q0)) with vectors lc rgb 'black' title 'q0'
 set size noratio
+set tmargin 1
 set size 1,0.3
 set origin 0,0
 set xlabel 't [s]'
