@@ -50,10 +50,20 @@ void GaitStepPlanner::steerStep(const GaitStepPlannerInput& in, double heading_r
     // Predicted q0: the measured one plus the turns planned but not yet walked.
     double pending_rad = 0.0;
     for (int j = 0; j < params_.steering_lag_steps; ++j) pending_rad += recent_turns_rad_[j];
-    steering_ = steer_on_ ? steer(params_.steering, in.target,
-                                  {odometry_.output().feet_midpoint_m,
-                                   math::wrapAngle(heading_rad + pending_rad)})
-                          : SteeringOutput{};
+    // A destination once reached stays reached until another target comes: walking on past it,
+    // eq. (54) would turn the robot round to it again (and again), circling it.
+    const bool stays_reached = in.target.mode == SteeringMode::kDestination &&
+                               reached_destination_ &&
+                               in.target.destination_m == reached_destination_m_;
+    steering_ = steer_on_ && !stays_reached ? steer(params_.steering, in.target,
+                                                    {odometry_.output().feet_midpoint_m,
+                                                     math::wrapAngle(heading_rad + pending_rad)})
+                                            : SteeringOutput{};
+    if (steer_on_ && stays_reached) steering_.reached = true;
+    if (steering_.reached) {
+        reached_destination_ = true;
+        reached_destination_m_ = in.target.destination_m;
+    }
     for (int j = GaitStepPlannerParams::kMaxSteeringLagSteps - 1; j > 0; --j)
         recent_turns_rad_[j] = recent_turns_rad_[j - 1];
     recent_turns_rad_[0] = steering_.turn_rad;

@@ -271,3 +271,45 @@ TEST(GaitStepPlanner, SteeringLagStepsRemovesTheOvershootOfADelayedGait) {
         }
     }
 }
+
+// A destination once reached stays reached: the robot (its CoM carried along x at 0.3 m/s by the
+// estimate, the feet straight) walks past (0.6, 0) and on to x = 1.5 m without a turn; without
+// the latch eq. (54) would flip by π past it and turn it round. A new destination steers again.
+TEST(GaitStepPlanner, ADestinationOnceReachedStaysReached) {
+    sp::GaitStepPlannerParams params;
+    params.switch_on_gait_phase = false;
+    params.heading_from_estimator = true;
+    params.steering_enabled = true;
+    sp::GaitStepPlanner p(params);
+    const double v = 0.3;
+    double step_start = 0.0, reached_at_x = -1.0, turn_after = 0.0;
+    int last_index = 0;
+    Eigen::Vector2d destination(0.6, 0.0);
+    bool steered_to_second = false;
+    for (double t = 0.0; t < 6.0; t += kDt) {
+        auto in = walkingInput(t);
+        in.target.mode = sp::SteeringMode::kDestination;
+        if (t > 5.0) destination = {2.0, 1.0};  // a new target, ahead and to the left
+        in.target.destination_m = destination;
+        if (p.output().valid) in.estimate_support = p.output().plan.stance_foot;
+        // The CoM at v t along x: relative to the support foot placed under it at the switch.
+        in.com_m = {v * (t - step_start), 0.0};
+        const auto& out = p.step(in);
+        if (out.plan.step_index != last_index) {
+            last_index = out.plan.step_index;
+            step_start = t;
+            const bool reached = out.status == sp::GaitStepPlannerStatus::kDestinationReached;
+            if (reached && reached_at_x < 0) reached_at_x = v * t;
+            if (t <= 5.0 && reached_at_x >= 0)
+                turn_after = std::max(turn_after, std::abs(out.plan.nominal.yaw_change_rad));
+            if (t > 5.0 && out.plan.nominal.yaw_change_rad > 0.0) steered_to_second = true;
+        }
+    }
+    std::printf("reached at x = %.2f m, largest turn after it %.3f rad\n", reached_at_x,
+                turn_after);
+    // Reached by the feet's midpoint, which trails the CoM by up to a step length (0.15 m).
+    EXPECT_GT(reached_at_x, 0.6 - params.steering.arrival_radius_m);
+    EXPECT_LT(reached_at_x, 0.6 + params.steering.arrival_radius_m + 0.15);
+    EXPECT_EQ(turn_after, 0.0);  // up to x = 1.5 m, 0.9 m past the destination
+    EXPECT_TRUE(steered_to_second);
+}

@@ -20,7 +20,7 @@
 //     touchdown is the new step frame's heading;
 //   - steering (steering paper §7): at each step start the saturated direction error from the
 //     feet's midpoint (SupportOdometry) and q0 is that step's yaw change, replacing the commanded
-//     yaw rate;
+//     yaw rate; a destination once reached stays reached (no more turns) until another target;
 //   - swing samples: `swing_samples` points of this cycle's swing polynomials from now to the
 //     touchdown, in the stance frame (z above the stance sole).
 #pragma once
@@ -201,6 +201,8 @@ class GaitStepPlanner {
     /// The planned steering turns of the last steps, newest first (steering_lag_steps of them
     /// count as not yet walked).
     double recent_turns_rad_[GaitStepPlannerParams::kMaxSteeringLagSteps] = {};
+    bool reached_destination_ = false;  ///< the destination below was reached: no more turning
+    Eigen::Vector2d reached_destination_m_ = Eigen::Vector2d::Zero();
     GaitStepPlannerOutput out_;
 };
 
