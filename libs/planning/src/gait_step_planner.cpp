@@ -60,6 +60,7 @@ void GaitStepPlanner::steerStep(const GaitStepPlannerInput& in, double heading_r
                                                      math::wrapAngle(heading_rad + pending_rad)})
                                             : SteeringOutput{};
     if (steer_on_ && stays_reached) steering_.reached = true;
+    if (in.target.mode != SteeringMode::kDestination) reached_destination_ = false;
     if (steering_.reached) {
         reached_destination_ = true;
         reached_destination_m_ = in.target.destination_m;

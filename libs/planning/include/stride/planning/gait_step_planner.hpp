@@ -15,9 +15,9 @@
 //     the LIPM's nominal DCM at this phase of the step (DcmLimitCycle), so the undisturbed plan is
 //     nominal and only disturbances are answered;
 //   - walking direction: q0 of eq. (39), the mean yaw of the two feet (SupportOdometry, from the
-//     estimator's stance foot orientation) or, `steering.q0_from_feet` off, the trunk yaw (which
-//     swings with the gait's hip yaw over each step). With heading_from_estimator, q0 at the
-//     touchdown is the new step frame's heading;
+//     estimator's stance foot orientation) or, `steering.q0_from_feet` off, the trunk yaw (they
+//     differ by the hip yaws: 0.56° RMS at the touchdowns of the kid's S11 door run). With
+//     heading_from_estimator, q0 at the touchdown is the new step frame's heading;
 //   - steering (steering paper §7): at each step start the saturated direction error from the
 //     feet's midpoint (SupportOdometry) and q0 is that step's yaw change, replacing the commanded
 //     yaw rate; a destination once reached stays reached (no more turns) until another target;
@@ -83,7 +83,7 @@ struct GaitStepPlannerParams {
     bool switch_on_gait_phase = true;  ///< false: at the planned touchdown (timer)
     int swing_samples = 10;            ///< swing foot samples from now to touchdown
     DcmLimitCycleParams limit_cycle;
-    bool heading_from_estimator = false;  ///< step frames and DCM from the measured trunk yaw
+    bool heading_from_estimator = false;  ///< step frames from q0, the DCM by the trunk yaw
     bool steering_enabled = false;        ///< needs heading_from_estimator (q0 is measured)
     /// q0 of eq. (39) from the feet's yaws; false: the trunk yaw.
     bool q0_from_feet = true;
@@ -101,8 +101,9 @@ struct GaitStepPlannerParams {
     void describe(V& v) {
         v.param("swing_samples", swing_samples, {0, 100}, "", "swing samples in STEP_PLAN");
         v.flag("heading_from_estimator", heading_from_estimator,
-               "each step's frame from the trunk yaw at touchdown, the DCM turned by the yaw; "
-               "false: the planned heading (straight walking)");
+               "each step's frame from the measured walking direction q0 at touchdown "
+               "(steering.q0_from_feet), the DCM turned by the trunk yaw; false: the planned "
+               "heading");
         v.section("limit_cycle", limit_cycle);
         v.section("lipm", planner.lipm);
         v.section("nominal", planner.nominal);

@@ -6,8 +6,8 @@
 // section state (the midpoint of the two feet, eq. 53–54) is then the mean of the two.
 // The walking direction q0 = (q_l + q_r)/2 of eq. (39) is the circular mean of the two feet's
 // yaws: the stance foot's now (EST_STATE's stance foot orientation) and the other foot's as it was
-// when it left the ground (its last sample as the stance foot). Unlike the trunk yaw it does not
-// swing with the gait's hip yaw over the step.
+// when it left the ground (its last sample as the stance foot). The trunk yaw differs from it by
+// the legs' hip yaws.
 #pragma once
 
 #include <Eigen/Core>
