@@ -17,6 +17,15 @@ namespace {
 
 constexpr double kDt = 0.005;  // the step planner's 200 Hz
 
+// Steering on the measured heading, support switching on the planned touchdown (no gait).
+sp::GaitStepPlannerParams steeringOnTimer() {
+    sp::GaitStepPlannerParams params;
+    params.switch_on_gait_phase = false;
+    params.heading_from_estimator = true;
+    params.steering_enabled = true;
+    return params;
+}
+
 sp::GaitStepPlannerInput walkingInput(double t) {
     sp::GaitStepPlannerInput in;
     in.time_s = t;
@@ -151,10 +160,7 @@ TEST(GaitStepPlanner, LimitCycleMakesABiasedButUndisturbedWalkPlanNominalSteps) 
 }
 
 TEST(GaitStepPlanner, SteersOncePerStepTowardsTheDirection) {
-    sp::GaitStepPlannerParams params;
-    params.switch_on_gait_phase = false;
-    params.heading_from_estimator = true;
-    params.steering_enabled = true;
+    sp::GaitStepPlannerParams params = steeringOnTimer();
     sp::GaitStepPlanner p(params);
     double yaw = 0.0;
     int steered = 0, steps = 0, last_index = 0;
@@ -194,10 +200,7 @@ TEST(GaitStepPlanner, SteeringWithoutTheMeasuredHeadingIsRejected) {
 // trunk's offset is steered against at Q_sat per step. The step frames take q0's heading.
 TEST(GaitStepPlanner, WalkingDirectionFromTheFeetNotTheTrunk) {
     for (const bool from_feet : {true, false}) {
-        sp::GaitStepPlannerParams params;
-        params.switch_on_gait_phase = false;
-        params.heading_from_estimator = true;
-        params.steering_enabled = true;
+        sp::GaitStepPlannerParams params = steeringOnTimer();
         params.q0_from_feet = from_feet;
         sp::GaitStepPlanner p(params);
         double largest_turn = 0.0, largest_heading = 0.0;
@@ -233,10 +236,7 @@ TEST(GaitStepPlanner, SteeringLagStepsRemovesTheOvershootOfADelayedGait) {
     constexpr int kLag = 2;
     constexpr double kTarget = std::numbers::pi / 2;
     for (const int lag_steps : {0, kLag}) {
-        sp::GaitStepPlannerParams params;
-        params.switch_on_gait_phase = false;
-        params.heading_from_estimator = true;
-        params.steering_enabled = true;
+        sp::GaitStepPlannerParams params = steeringOnTimer();
         params.steering_lag_steps = lag_steps;
         params.q0_from_feet = false;  // q0 = the walked heading itself: the delay alone
         sp::GaitStepPlanner p(params);
@@ -276,10 +276,7 @@ TEST(GaitStepPlanner, SteeringLagStepsRemovesTheOvershootOfADelayedGait) {
 // estimate, the feet straight) walks past (0.6, 0) and on to x = 1.5 m without a turn; without
 // the latch eq. (54) would flip by π past it and turn it round. A new destination steers again.
 TEST(GaitStepPlanner, ADestinationOnceReachedStaysReached) {
-    sp::GaitStepPlannerParams params;
-    params.switch_on_gait_phase = false;
-    params.heading_from_estimator = true;
-    params.steering_enabled = true;
+    sp::GaitStepPlannerParams params = steeringOnTimer();
     sp::GaitStepPlanner p(params);
     const double v = 0.3;
     double step_start = 0.0, reached_at_x = -1.0, turn_after = 0.0;
