@@ -233,9 +233,9 @@ void writeLog(const fs::path& path, const LogSpec& s) {
     }
 }
 
-const std::vector<std::string> kAllPlots = {"fused_angles",     "zmp_cop", "com_dcm",
-                                            "footsteps",        "gait",    "leg_joints",
-                                            "compute_fraction", "feedback"};
+const std::vector<std::string> kAllPlots = {"fused_angles",     "zmp_cop",  "com_dcm",
+                                            "footsteps",        "gait",     "leg_joints",
+                                            "compute_fraction", "feedback", "feet_at_impact"};
 
 std::vector<std::string> pngs(const fs::path& dir) {
     std::vector<std::string> v;
@@ -306,7 +306,7 @@ TEST(StridePlot, SkipsPlotsWhoseChannelsAreAbsent) {
     ASSERT_EQ(r.code, 0) << r.out;
     const std::vector<std::string> want = {"com_dcm", "compute_fraction", "fused_angles"};
     EXPECT_EQ(pngs(tmp.path() / "plots"), want) << r.out;
-    for (const char* p : {"zmp_cop", "footsteps", "gait", "leg_joints"})
+    for (const char* p : {"zmp_cop", "footsteps", "gait", "leg_joints", "feet_at_impact"})
         EXPECT_NE(r.out.find(std::string("skipped ") + p), std::string::npos) << p << "\n" << r.out;
 }
 
@@ -365,6 +365,45 @@ TEST(TruthCsv, ConvertsSimTruthQuaternionsToFusedAngles) {
         ++rows;
     }
     EXPECT_EQ(rows, 11);
+}
+
+// --impacts: one row per touchdown after >= 50 ms in the air (the synthetic feet alternate every
+// 0.25 s after both stand for 0.25 s: left lands at 0.5, 1.0, 1.5, 2.0 s, right at 0.75, 1.25,
+// 1.75 s), with the sole's corners and q0 of eq. (39) (feet straight: 0).
+TEST(TruthCsv, ImpactsOneRowPerTouchdownWithTheSoleCorners) {
+    TmpDir tmp;
+    writeLog(tmp.path() / "log.lcmlog", LogSpec{});
+    const auto csv = tmp.path() / "i.csv";
+    const auto r = run(tool("stride-truth-csv") + " " + (tmp.path() / "log.lcmlog").string() +
+                       " --impacts --foot-size 0.2 0.1 --out " + csv.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream in(csv);
+    std::string header, row;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("utime,foot,x_m,y_m,yaw_rad,other_yaw_rad,q0_rad,c1x_m,c1y_m", 0), 0u);
+    std::vector<std::pair<int64_t, int>> got;
+    while (std::getline(in, row)) {
+        std::vector<double> v;
+        std::stringstream ss(row);
+        std::string c;
+        while (std::getline(ss, c, ',')) v.push_back(std::stod(c));
+        ASSERT_EQ(v.size(), 15u) << row;
+        const int f = static_cast<int>(v[1]);
+        got.emplace_back(static_cast<int64_t>(v[0]), f);
+        const double t = v[0] * 1e-6;
+        EXPECT_NEAR(v[2], 0.1 * std::floor(t * 2 + f * 0.5), 1e-9) << row;
+        EXPECT_NEAR(v[3], f == 0 ? 0.066 : -0.066, 1e-9);
+        EXPECT_NEAR(v[6], 0.0, 1e-12);
+        // Corners rear-right, front-right, front-left, rear-left of the 0.2 x 0.1 sole.
+        EXPECT_NEAR(v[7], v[2] - 0.1, 1e-9);
+        EXPECT_NEAR(v[8], v[3] - 0.05, 1e-9);
+        EXPECT_NEAR(v[11], v[2] + 0.1, 1e-9);
+        EXPECT_NEAR(v[12], v[3] + 0.05, 1e-9);
+    }
+    const std::vector<std::pair<int64_t, int>> want = {{500000, 0},  {750000, 1},  {1000000, 0},
+                                                       {1250000, 1}, {1500000, 0}, {1750000, 1},
+                                                       {2000000, 0}};
+    EXPECT_EQ(got, want);
 }
 
 TEST(TruthCsv, NoSimTruthIsAnError) {
