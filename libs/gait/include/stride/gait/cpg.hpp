@@ -47,43 +47,6 @@ double legLift(double phi, double double_support_rad);
 /// single support, 1 -> 0 over the other leg's double support (pi, pi + DS), 0 in swing (C1).
 double supportWeight(double phi, double double_support_rad);
 
-/// describe() of the halt pose (halt_pose.hpp), config section cpg.halt_pose: a view, so the
-/// gait's only config reader declares the ranges once without halt_pose.hpp depending on it.
-struct HaltPoseParamsView {
-    HaltPoseParams& p;
-    template <class V>
-    void describe(V& v) {
-        v.param("leg_extension", p.leg_extension, {-0.1, 0.5}, "1", "eta, leg shortening");
-        v.param("leg_angle_x_rad", p.leg_angle_x_rad, {-0.3, 0.5}, "rad", "leg roll, outwards");
-        v.param("leg_angle_y_rad", p.leg_angle_y_rad, {-0.5, 0.5}, "rad", "leg pitch, + = back");
-        v.param("leg_angle_z_rad", p.leg_angle_z_rad, {-0.5, 0.5}, "rad", "leg yaw, + = toes out");
-        v.param("foot_angle_x_rad", p.foot_angle_x_rad, {-0.3, 0.3}, "rad", "foot roll");
-        v.param("foot_angle_y_rad", p.foot_angle_y_rad, {-0.3, 0.3}, "rad", "foot pitch");
-        v.param("arm_extension", p.arm_extension, {0.0, 0.8}, "1", "arm shortening");
-        v.param("arm_angle_x_rad", p.arm_angle_x_rad, {-0.5, 1.0}, "rad", "arm roll, outwards");
-        v.param("arm_angle_y_rad", p.arm_angle_y_rad, {-1.0, 1.0}, "rad", "arm pitch, + = back");
-        v.param("leg_angle_x_bias_rad", p.leg_angle_x_bias_rad, {-0.2, 0.2}, "rad",
-                "unmirrored leg roll trim");
-        v.param("foot_angle_x_bias_rad", p.foot_angle_x_bias_rad, {-0.2, 0.2}, "rad",
-                "unmirrored foot roll trim");
-    }
-};
-
-/// describe() of the per-joint compliance (halt_pose.hpp), config section cpg.compliance: the
-/// YAML lists `leg: [6]` and `arm: [3]`, each effort in [0, 1].
-struct CompliancePerJointView {
-    CompliancePerJoint& p;
-    template <class V>
-    void describe(V& v) {
-        std::vector<double> leg(p.leg.begin(), p.leg.end());
-        std::vector<double> arm(p.arm.begin(), p.arm.end());
-        v.vector("leg", leg, {0.0, 1.0}, "1", "leg efforts, canonical leg order");
-        v.vector("arm", arm, {0.0, 1.0}, "1", "arm efforts: shoulder pitch, roll, elbow");
-        std::copy(leg.begin(), leg.end(), p.leg.begin());
-        std::copy(arm.begin(), arm.end(), p.arm.begin());
-    }
-};
-
 struct CpgParams {
     HaltPoseParams halt;
     CompliancePerJoint compliance;
@@ -148,10 +111,8 @@ struct CpgParams {
     // start_leg_deadband and abs_smoothing are not configurable (not read today).
     template <class V>
     void describe(V& v) {
-        HaltPoseParamsView h{halt};
-        v.section("halt_pose", h);
-        CompliancePerJointView c{compliance};
-        v.section("compliance", c);
+        v.section("halt_pose", halt);
+        v.section("compliance", compliance);
         v.param("frequency_steps_s", frequency_steps_s, {0.2, 4.0}, "steps/s", "f_g, eq. (7)");
         v.param("double_support_rad", double_support_rad, {0.0, 2.0}, "rad", "DS phase length");
         v.param("step_height", step_height, {0.0, 0.3}, "1", "leg lift at v_g = 0");

@@ -3,7 +3,9 @@
 // the joint compliances (efforts) the gait commands.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <vector>
 
 #include "stride/gait/pose_spaces.hpp"
 
@@ -25,6 +27,24 @@ struct HaltPoseParams {
     /// Unmirrored biases added to both legs (trims, e.g. of a sideways-leaning robot).
     double leg_angle_x_bias_rad = 0.0;
     double foot_angle_x_bias_rad = 0.0;
+
+    /// Config section cpg.halt_pose.
+    template <class V>
+    void describe(V& v) {
+        v.param("leg_extension", leg_extension, {-0.1, 0.5}, "1", "eta, leg shortening");
+        v.param("leg_angle_x_rad", leg_angle_x_rad, {-0.3, 0.5}, "rad", "leg roll, outwards");
+        v.param("leg_angle_y_rad", leg_angle_y_rad, {-0.5, 0.5}, "rad", "leg pitch, + = back");
+        v.param("leg_angle_z_rad", leg_angle_z_rad, {-0.5, 0.5}, "rad", "leg yaw, + = toes out");
+        v.param("foot_angle_x_rad", foot_angle_x_rad, {-0.3, 0.3}, "rad", "foot roll");
+        v.param("foot_angle_y_rad", foot_angle_y_rad, {-0.3, 0.3}, "rad", "foot pitch");
+        v.param("arm_extension", arm_extension, {0.0, 0.8}, "1", "arm shortening");
+        v.param("arm_angle_x_rad", arm_angle_x_rad, {-0.5, 1.0}, "rad", "arm roll, outwards");
+        v.param("arm_angle_y_rad", arm_angle_y_rad, {-1.0, 1.0}, "rad", "arm pitch, + = back");
+        v.param("leg_angle_x_bias_rad", leg_angle_x_bias_rad, {-0.2, 0.2}, "rad",
+                "unmirrored leg roll trim");
+        v.param("foot_angle_x_bias_rad", foot_angle_x_bias_rad, {-0.2, 0.2}, "rad",
+                "unmirrored foot roll trim");
+    }
 };
 
 /// Abstract halt pose from its parameters (left limbs as given, right limbs mirrored).
@@ -39,6 +59,18 @@ struct CompliancePerJoint {
 
     /// The 18 compliances in the project-wide joint order.
     std::array<double, 18> toArray() const;
+
+    /// Config section cpg.compliance: the YAML lists `leg: [6]` and `arm: [3]`, each effort in
+    /// [0, 1].
+    template <class V>
+    void describe(V& v) {
+        std::vector<double> leg_v(leg.begin(), leg.end());
+        std::vector<double> arm_v(arm.begin(), arm.end());
+        v.vector("leg", leg_v, {0.0, 1.0}, "1", "leg efforts, canonical leg order");
+        v.vector("arm", arm_v, {0.0, 1.0}, "1", "arm efforts: shoulder pitch, roll, elbow");
+        std::copy(leg_v.begin(), leg_v.end(), leg.begin());
+        std::copy(arm_v.begin(), arm_v.end(), arm.begin());
+    }
 };
 
 /// Smooth blend between two poses in the joint space, t in [0, 1] (smoothstep, C1 at both ends):
