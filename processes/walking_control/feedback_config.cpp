@@ -10,8 +10,13 @@ namespace stride::walking_control {
 
 namespace {
 
-double rd(const common::Config& c, const std::string& k, double v, double lo, double hi) {
-    return c.getInRange(k, v, lo, hi);
+// The corrective action called `n` (gait::name); anything else fails on `key`.
+gait::CorrectiveAction actionNamed(const common::Config& c, const char* key, const std::string& n) {
+    for (std::size_t a = 0; a < gait::kCorrectiveActions; ++a) {
+        const auto action = static_cast<gait::CorrectiveAction>(a);
+        if (gait::name(action) == n) return action;
+    }
+    c.fail(key, "unknown corrective action '" + n + "'");
 }
 
 }  // namespace
@@ -27,7 +32,7 @@ gait::FusedAngleFeedbackParams feedbackParams(const common::Config& f) {
 
     const auto ac = f.optionalSection("actions");  // eq. (9)
     auto& A = p.actions;
-    A.enabled = ac.get<bool>("enabled", A.enabled);
+    A = common::readParams(ac, A);
     if (ac.has("gains")) {
         const auto gc = ac.section("gains");
         A.gains.setZero();
@@ -38,20 +43,12 @@ gait::FusedAngleFeedbackParams feedbackParams(const common::Config& f) {
             for (std::size_t t = 0; t < gait::kFeedbackTerms; ++t) {
                 const std::string tn(gait::name(static_cast<gait::FeedbackTerm>(t)));
                 A.gains(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(t)) =
-                    rd(row, tn, 0.0, -1e3, 1e3);
+                    row.getInRange(tn, 0.0, -1e3, 1e3);
             }
         }
     }
-    for (const auto& d : ac.get<std::vector<std::string>>("disabled", {})) {
-        bool found = false;
-        for (std::size_t a = 0; a < gait::kCorrectiveActions; ++a) {
-            if (gait::name(static_cast<gait::CorrectiveAction>(a)) == d) {
-                A.action_enabled[a] = false;
-                found = true;
-            }
-        }
-        if (!found) ac.fail("disabled", "unknown corrective action '" + d + "'");
-    }
+    for (const auto& d : ac.get<std::vector<std::string>>("disabled", {}))
+        A.action_enabled[static_cast<std::size_t>(actionNamed(ac, "disabled", d))] = false;
 
     p.support_fade = common::readParams(f.optionalSection("support_fade"), p.support_fade);
     p.timing = common::readParams(f.optionalSection("timing"), p.timing);  // eq. (15)-(17)
@@ -59,26 +56,9 @@ gait::FusedAngleFeedbackParams feedbackParams(const common::Config& f) {
 
     const auto ec = f.optionalSection("excitation");  // §VI tuning (tools/tune)
     auto& E = p.excitation;
-    E.enabled = ec.get<bool>("enabled", E.enabled);
-    const auto action = ec.get<std::string>("action", std::string(gait::name(E.action)));
-    bool known = false;
-    for (std::size_t a = 0; a < gait::kCorrectiveActions; ++a) {
-        if (gait::name(static_cast<gait::CorrectiveAction>(a)) == action) {
-            E.action = static_cast<gait::CorrectiveAction>(a);
-            known = true;
-        }
-    }
-    if (!known) ec.fail("action", "unknown corrective action '" + action + "'");
-    E.start_after_s = rd(ec, "start_after_s", E.start_after_s, 0.0, 600.0);
-    auto& S = E.signal;
-    S.frequencies_hz = ec.get<std::vector<double>>("frequencies_hz", S.frequencies_hz);
-    S.base_frequency_hz = rd(ec, "base_frequency_hz", S.base_frequency_hz, 1e-3, 100.0);
-    S.min_frequency_hz = rd(ec, "min_frequency_hz", S.min_frequency_hz, 1e-3, 100.0);
-    S.max_frequency_hz = rd(ec, "max_frequency_hz", S.max_frequency_hz, 1e-3, 100.0);
-    S.count = static_cast<int>(rd(ec, "count", S.count, 1, 200));
-    S.peak_amplitude = rd(ec, "peak_amplitude", S.peak_amplitude, 0.0, 1.0);
-    S.offset = rd(ec, "offset", S.offset, -1.0, 1.0);
-    S.ramp_in_s = rd(ec, "ramp_in_s", S.ramp_in_s, 0.0, 60.0);
+    E = common::readParams(ec, E);
+    E.action =
+        actionNamed(ec, "action", ec.get<std::string>("action", std::string(gait::name(E.action))));
     return p;
 }
 

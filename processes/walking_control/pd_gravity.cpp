@@ -14,25 +14,14 @@
 namespace stride::walking_control {
 
 PdGravitySettings pdGravitySettings(const common::Config& section) {
-    PdGravitySettings s;
+    auto s = common::readParams<PdGravitySettings>(section);
     for (const auto& g : section.sectionList("gains")) {
-        PdGravityGains e;
+        for (const char* key : {"stiffness_nm_rad", "damping_nm_s_rad"})
+            if (!g.has(key)) g.fail(key, "missing required key");
+        auto e = common::readParams<PdGravityGains>(g);
         e.joints = g.get<std::vector<std::string>>("joints");
-        e.stiffness_nm_rad = g.getInRange("stiffness_nm_rad", 0.0, 1e4);
-        e.damping_nm_s_rad = g.getInRange("damping_nm_s_rad", 0.0, 1e3);
         s.gains.push_back(std::move(e));
     }
-    using Ref = control::PdGravityHoldParams::GravityReference;
-    const auto ref = section.get<std::string>("gravity_reference", "feet_flat");
-    if (ref == "feet_flat")
-        s.gravity_reference = Ref::kFeetFlat;
-    else if (ref == "attitude")
-        s.gravity_reference = Ref::kAttitude;
-    else if (ref == "upright_trunk")
-        s.gravity_reference = Ref::kUprightTrunk;
-    else
-        section.fail("gravity_reference", "must be feet_flat, attitude or upright_trunk");
-    s.est_timeout_s = section.getInRange("est_timeout_s", s.est_timeout_s, 0.001, 10.0);
     return s;
 }
 

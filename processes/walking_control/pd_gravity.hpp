@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "stride/common/config.hpp"
+#include "stride/common/params.hpp"
 #include "stride/control/pd_gravity_hold.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/process.hpp"
@@ -20,23 +21,39 @@
 
 namespace stride::walking_control {
 
+/// One entry of walking_control.pd_gravity.gains: the PD gains of a set of joints (`joints`, and
+/// both gains, are required in each entry).
 struct PdGravityGains {
     std::vector<std::string> joints;
     double stiffness_nm_rad = 0.0;
     double damping_nm_s_rad = 0.0;
+    template <class V>
+    void describe(V& v) {
+        v.param("stiffness_nm_rad", stiffness_nm_rad, {0.0, 1e4}, "N m/rad", "joint P gain");
+        v.param("damping_nm_s_rad", damping_nm_s_rad, {0.0, 1e3}, "N m s/rad", "joint D gain");
+    }
 };
 
+/// walking_control.pd_gravity. `gains` is a list of PdGravityGains; every joint of the robot must
+/// be in exactly one entry (only checked when the controller runs: the kid robot's group never
+/// selects it).
 struct PdGravitySettings {
+    using Ref = control::PdGravityHoldParams::GravityReference;
     std::vector<PdGravityGains> gains;
-    control::PdGravityHoldParams::GravityReference gravity_reference =
-        control::PdGravityHoldParams::GravityReference::kFeetFlat;
-    double est_timeout_s = 0.05;  // EST_STATE older than this: stop commanding
+    Ref gravity_reference = Ref::kFeetFlat;
+    double est_timeout_s = 0.05;
+    template <class V>
+    void describe(V& v) {
+        v.choice("gravity_reference", gravity_reference,
+                 {{"feet_flat", Ref::kFeetFlat},
+                  {"attitude", Ref::kAttitude},
+                  {"upright_trunk", Ref::kUprightTrunk}},
+                 "which gravity the feed-forward compensates (PdGravityHoldParams)");
+        v.param("est_timeout_s", est_timeout_s, {0.001, 10.0}, "s",
+                "EST_STATE older than this: stop commanding");
+    }
 };
 
-/// walking_control.pd_gravity: `gains` is a list of {joints: [...], stiffness_nm_rad,
-/// damping_nm_s_rad}; every joint of the robot must be in exactly one entry (only checked when the
-/// controller runs: the kid robot's group never selects it). `gravity_reference` (feet_flat,
-/// attitude, upright_trunk), `est_timeout_s`.
 PdGravitySettings pdGravitySettings(const common::Config& section);
 
 /// The controller's factory (a stride::node::Process on the node it is given). Throws

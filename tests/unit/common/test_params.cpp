@@ -87,3 +87,43 @@ TEST(Params, TheTableListsEveryParameterWithDefaultRangeUnitAndDoc) {
     EXPECT_EQ(t[5].name, "inner.gain");
     EXPECT_EQ(t[5].doc, "a gain");
 }
+
+namespace {
+
+enum class Law { kZmp, kPd, kHold };
+
+struct ChoiceParams {
+    Law law = Law::kPd;
+    template <class V>
+    void describe(V& v) {
+        v.choice("law", law, {{"zmp", Law::kZmp}, {"pd", Law::kPd}, {"hold", Law::kHold}},
+                 "which law");
+    }
+};
+
+}  // namespace
+
+TEST(Params, AChoiceIsReadByNameDefaultsToTheMemberAndRefusesOtherNames) {
+    EXPECT_EQ(readParams<ChoiceParams>(Config::fromString("{}")).law, Law::kPd);
+    for (const auto& [name, law] :
+         {std::pair{"zmp", Law::kZmp}, std::pair{"pd", Law::kPd}, std::pair{"hold", Law::kHold}}) {
+        EXPECT_EQ(readParams<ChoiceParams>(Config::fromString(std::string("law: ") + name)).law,
+                  law)
+            << name;
+    }
+    for (const char* bad : {"law: ZMP", "law: 1", "law: ''"}) {
+        try {
+            readParams<ChoiceParams>(Config::fromString(bad));
+            ADD_FAILURE() << bad << " was accepted";
+        } catch (const ConfigError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("law"), std::string::npos) << what;
+            EXPECT_NE(what.find("zmp, pd, hold"), std::string::npos) << what;
+        }
+    }
+    const auto t = paramTable<ChoiceParams>();
+    ASSERT_EQ(t.size(), 1u);
+    EXPECT_EQ(t[0].type, "choice");
+    EXPECT_EQ(t[0].default_value, "pd");
+    EXPECT_EQ(t[0].doc, "which law (zmp, pd, hold)");
+}

@@ -18,9 +18,13 @@
 // member's own default, so the YAML, the resolved dump and the docs cannot disagree), and
 // paramTable() lists name / default / range / unit / doc for documentation and tests. Nested
 // structs: v.section("name", sub) (sub has its own describe()). Fixed-size vectors:
-// v.vector("name", vec, {lo, hi}, "unit", "doc") keeps the default's length.
+// v.vector("name", vec, {lo, hi}, "unit", "doc") keeps the default's length; v.list(...) (same
+// arguments) takes any length. Enumerations by name:
+// v.choice("name", e, {{"a", E::kA}, {"b", E::kB}}, "doc") (any other name is refused).
 
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stride/common/config.hpp"
@@ -32,10 +36,14 @@ struct ParamRange {
     double hi;
 };
 
+// The names of an enumeration's values, in the order a doc lists them.
+template <class E>
+using ParamChoices = std::initializer_list<std::pair<const char*, E>>;
+
 // One row of paramTable(): a parameter as declared.
 struct ParamInfo {
     std::string name;  // dotted path inside the struct ("halt.leg_extension")
-    std::string type;  // "double", "int", "bool", "string", "vector"
+    std::string type;  // "double", "int", "bool", "string", "vector", "list", "choice"
     std::string default_value;
     double lo = 0.0;
     double hi = 0.0;  // lo == hi == 0 for types without a range
@@ -44,6 +52,22 @@ struct ParamInfo {
 };
 
 namespace detail {
+
+// The name of `v` among `choices` ("" if it has none).
+template <class E>
+std::string choiceName(E v, ParamChoices<E> choices) {
+    for (const auto& [name, value] : choices)
+        if (value == v) return name;
+    return "";
+}
+
+// "a, b, c".
+template <class E>
+std::string choiceList(ParamChoices<E> choices) {
+    std::string s;
+    for (const auto& c : choices) s += (s.empty() ? "" : ", ") + std::string(c.first);
+    return s;
+}
 
 // Reads every described field from a Config section, range-checked.
 class ParamReader {
@@ -61,11 +85,22 @@ class ParamReader {
     void text(const char* key, std::string& v, const char*) { v = c_.get<std::string>(key, v); }
     void vector(const char* key, std::vector<double>& v, ParamRange r, const char*, const char*) {
         v = c_.getVector(key, v.size(), v);
-        for (double x : v) {
-            if (x < r.lo || x > r.hi)
-                c_.fail(key, "value " + std::to_string(x) + " out of range [" +
-                                 std::to_string(r.lo) + ", " + std::to_string(r.hi) + "]");
+        checkRange(key, v, r);
+    }
+    void list(const char* key, std::vector<double>& v, ParamRange r, const char*, const char*) {
+        v = c_.get<std::vector<double>>(key, v);
+        checkRange(key, v, r);
+    }
+    template <class E>
+    void choice(const char* key, E& v, ParamChoices<E> choices, const char*) {
+        const auto name = c_.get<std::string>(key, choiceName(v, choices));
+        for (const auto& [n, value] : choices) {
+            if (name == n) {
+                v = value;
+                return;
+            }
         }
+        c_.fail(key, "unknown value '" + name + "' (" + choiceList(choices) + ")");
     }
     template <class Sub>
     void section(const char* key, Sub& s) {
@@ -74,6 +109,13 @@ class ParamReader {
     }
 
   private:
+    void checkRange(const char* key, const std::vector<double>& v, ParamRange r) const {
+        for (double x : v) {
+            if (x < r.lo || x > r.hi)
+                c_.fail(key, "value " + std::to_string(x) + " out of range [" +
+                                 std::to_string(r.lo) + ", " + std::to_string(r.hi) + "]");
+        }
+    }
     Config c_;
 };
 
@@ -99,6 +141,16 @@ class ParamLister {
         std::string s = "[";
         for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
         out_.push_back({prefix_ + key, "vector", s + "]", r.lo, r.hi, unit, doc});
+    }
+    void list(const char* key, std::vector<double>& v, ParamRange r, const char* unit,
+              const char* doc) {
+        vector(key, v, r, unit, doc);
+        out_.back().type = "list";
+    }
+    template <class E>
+    void choice(const char* key, E& v, ParamChoices<E> choices, const char* doc) {
+        out_.push_back({prefix_ + key, "choice", choiceName(v, choices), 0.0, 0.0, "",
+                        std::string(doc) + " (" + choiceList(choices) + ")"});
     }
     template <class Sub>
     void section(const char* key, Sub& s) {

@@ -60,6 +60,13 @@ struct CorrectiveActionParams {
     /// Per-action switch; a disabled action has exactly zero activation.
     std::array<bool, kCorrectiveActions> action_enabled = {true, true, true, true, true,
                                                            true, true, true, true, true};
+
+    /// walking_control.feedback.actions: `enabled`; the gains (by action and term) and the
+    /// `disabled` list are read by name in walking_control's feedback_config.
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "corrective actions u_a = K_a e, eq. (9)");
+    }
 };
 
 /// Activations u_a of the corrective actions.

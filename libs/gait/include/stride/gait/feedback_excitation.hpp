@@ -15,6 +15,15 @@ struct ActionExcitationParams {
     CorrectiveAction action = CorrectiveAction::ArmAngleSag;
     double start_after_s = 2.0;  ///< of steady walking, so the gait has settled first
     math::MultisineParams signal;
+
+    /// walking_control.feedback.excitation; the signal's keys sit in the same section. `action`
+    /// is read by name (gait::name) in walking_control's feedback_config.
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled, "add the excitation (section VI tuning)");
+        v.param("start_after_s", start_after_s, {0.0, 600.0}, "s", "of steady walking");
+        signal.describe(v);
+    }
 };
 
 class ActionExcitation {

@@ -29,6 +29,20 @@ struct MultisineParams {
     double offset = 0.0;
     double ramp_in_s =
         1.0;  ///< smooth (C1) fade-in from 0 so the signal does not start with a jump
+
+    template <class V>
+    void describe(V& v) {
+        v.list("frequencies_hz", frequencies_hz, {1e-3, 100.0}, "Hz",
+               "explicit frequencies (empty: count log-spaced harmonics)");
+        v.param("base_frequency_hz", base_frequency_hz, {1e-3, 100.0}, "Hz",
+                "fundamental: the period is its inverse");
+        v.param("min_frequency_hz", min_frequency_hz, {1e-3, 100.0}, "Hz", "lowest harmonic");
+        v.param("max_frequency_hz", max_frequency_hz, {1e-3, 100.0}, "Hz", "highest harmonic");
+        v.param("count", count, {1, 200}, "1", "number of log-spaced harmonics");
+        v.param("peak_amplitude", peak_amplitude, {0.0, 1.0}, "1", "peak |u - offset|");
+        v.param("offset", offset, {-1.0, 1.0}, "1", "constant added to u");
+        v.param("ramp_in_s", ramp_in_s, {0.0, 60.0}, "s", "C1 fade-in from 0");
+    }
 };
 
 class MultisineExcitation {
