@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 
 namespace stride::estimation {
 
@@ -78,6 +81,28 @@ std::string formatImuCalibration(const ImuCalibration& c, const std::string& not
     }
     out += "info:\n  last: \"" + quoted + "\"\n";
     return out;
+}
+
+LoadedImuCalibration loadImuCalibrationFile(const std::string& path,
+                                            const Eigen::Quaterniond& nominal_imu_to_trunk) {
+    LoadedImuCalibration l;
+    l.from_file = std::filesystem::exists(path);
+    if (l.from_file)
+        l.calibration = parseImuCalibration(common::Config::loadFile(path), nominal_imu_to_trunk);
+    else
+        l.calibration.imu_to_trunk = nominal_imu_to_trunk;
+    return l;
+}
+
+void saveImuCalibrationFile(const std::string& path, const ImuCalibration& c,
+                            const std::string& note) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream o(tmp);
+        o << formatImuCalibration(c, note);
+        if (!o) throw std::runtime_error("cannot write the calibration file " + tmp);
+    }
+    std::filesystem::rename(tmp, path);
 }
 
 }  // namespace stride::estimation

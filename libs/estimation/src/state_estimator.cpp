@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "stride/math/rotations.hpp"
+
 namespace stride::estimation {
 
 namespace {
@@ -123,6 +125,21 @@ const StateEstimatorOutput& StateEstimator::step(const StateEstimatorInput& in) 
     out_.baseline_fused = math::fusedFromQuat(out_.baseline_orientation);
     out_.baseline_gyro_bias_rad_s = imu_.toImuRaw(base.gyroBias());
     return out_;
+}
+
+StateEstimatorRobotFile readStateEstimatorRobot(const common::Config& robot_yaml) {
+    StateEstimatorRobotFile f;
+    const auto imu = robot_yaml.optionalSection("imu");
+    const auto rpy = imu.getVector("rpy_rad", 3, {0, 0, 0});
+    f.nominal_imu_to_trunk = math::quatFromEuler({rpy[2], rpy[1], rpy[0]});
+    const auto p = imu.getVector("position_m", 3, {0, 0, 0});
+    auto& geo = f.geometry;
+    geo.imu_position_m = Eigen::Vector3d(p[0], p[1], p[2]);
+    const auto robot = robot_yaml.section("robot");
+    geo.sole_below_ankle_m =
+        robot.getInRange("sole_below_ankle_m", geo.sole_below_ankle_m, 0.0, 1.0);
+    geo.trunk_link = robot.get<std::string>("trunk_link", geo.trunk_link);
+    return f;
 }
 
 }  // namespace stride::estimation

@@ -45,4 +45,18 @@ ImuCalibration parseImuCalibration(const common::Config& file,
 /// digits); `note` goes to info.last (quotes and backslashes escaped).
 std::string formatImuCalibration(const ImuCalibration& c, const std::string& note);
 
+/// The calibration file at `path` (parseImuCalibration), or the nominal IMU model (no bias, unit
+/// scale, `nominal_imu_to_trunk`) when there is no such file; `from_file` says which.
+struct LoadedImuCalibration {
+    ImuCalibration calibration;
+    bool from_file = false;
+};
+LoadedImuCalibration loadImuCalibrationFile(const std::string& path,
+                                            const Eigen::Quaterniond& nominal_imu_to_trunk);
+
+/// Writes formatImuCalibration(c, note) to `path` through a temporary file and a rename, so a
+/// crash never leaves half a calibration. Throws std::runtime_error if it cannot be written.
+void saveImuCalibrationFile(const std::string& path, const ImuCalibration& c,
+                            const std::string& note);
+
 }  // namespace stride::estimation

@@ -5,8 +5,11 @@
 // relies on); what only one consumer needs (e.g. the step planner's DCM within reach) stays with
 // that consumer. Header-only: the checks are a few comparisons each.
 
+#include <stride/calib_cmd_t.hpp>
 #include <stride/est_state_t.hpp>
 #include <stride/gait_state_t.hpp>
+#include <stride/imu_t.hpp>
+#include <stride/joint_state_t.hpp>
 #include <stride/step_plan_t.hpp>
 #include <stride/walk_cmd_t.hpp>
 
@@ -58,6 +61,32 @@ inline std::string checkStepPlan(const step_plan_t& m) {
         !std::isfinite(m.landing_yaw_rad) || !std::isfinite(m.nominal_step_duration_s))
         return "nan";
     if (std::abs(m.landing_yaw_rad) > 3.2 || !common::fromWire(m.support_foot).ok) return "range";
+    return "";
+}
+
+// IMU: finite; |gyro| <= 50 rad/s per axis, beyond any MEMS gyro's full scale.
+inline std::string checkImu(const imu_t& m) {
+    if (!allFinite(m.gyro_rad_s, 3) || !allFinite(m.accel_m_s2, 3) ||
+        !std::isfinite(m.temperature_c))
+        return "nan";
+    for (double g : m.gyro_rad_s) {
+        if (std::abs(g) > 50.0) return "range";
+    }
+    return "";
+}
+
+// JOINT_STATE: as many names as num_joints says (the arrays are sized by it), positions and
+// velocities finite.
+inline std::string checkJointState(const joint_state_t& m) {
+    if (m.num_joints < 0 || static_cast<std::size_t>(m.num_joints) != m.name.size()) return "size";
+    return allFinite(m.position_rad) && allFinite(m.velocity_rad_s) ? "" : "nan";
+}
+
+// CALIB_CMD: a known kind, duration in (0, 600] s, the reference angle finite.
+inline std::string checkCalibCmd(const calib_cmd_t& m) {
+    if (m.kind < calib_cmd_t::GYRO_SCALE_LOW || m.kind > calib_cmd_t::GYRO_BIAS) return "kind";
+    if (!std::isfinite(m.duration_s) || m.duration_s <= 0 || m.duration_s > 600) return "range";
+    if (!std::isfinite(m.reference_angle_rad)) return "nan";
     return "";
 }
 
