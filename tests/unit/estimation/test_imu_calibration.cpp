@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
+#include "../temp_dir.hpp"
 #include "stride/common/config.hpp"
 #include "stride/estimation/imu_calibration.hpp"
+#include "stride/estimation/state_estimator.hpp"
 
 namespace se = stride::estimation;
 using Eigen::Quaterniond;
@@ -102,4 +106,52 @@ TEST(ImuCalibrationFile, UntrustedValuesAreRejectedNamingTheKey) {
     EXPECT_THROW(parse("gyro_scale: {low_temperature_c: 50, high_temperature_c: 40}"),
                  std::invalid_argument);
     EXPECT_EQ(error("gyro_scale: {low_scale: 0.98}\ninfo: {last: anything}"), "");
+}
+
+TEST(ImuCalibrationFile, SavedThenLoadedIsTheSameAndNoFileIsTheNominalModel) {
+    stride::test_util::TempDir dir("imu_calibration_file");
+    const std::string path = dir.str() + "/calibration.yaml";
+    const auto none = se::loadImuCalibrationFile(path, kNominal);
+    EXPECT_FALSE(none.from_file);
+    EXPECT_EQ(none.calibration.imu_to_trunk.coeffs(), kNominal.coeffs());
+    EXPECT_FALSE(none.calibration.have_bias);
+
+    se::ImuCalibration c;
+    c.gyro_bias_rad_s = Vector3d(0.01, -0.02, 0.003);
+    c.gyro_bias_temperature_c = 31.5;
+    c.have_bias = true;
+    c.imu_to_trunk = kNominal;
+    se::saveImuCalibrationFile(path, c, "test \"note\"");
+    EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+    const auto back = se::loadImuCalibrationFile(path, Quaterniond::Identity());
+    EXPECT_TRUE(back.from_file);
+    EXPECT_TRUE(back.calibration.have_bias);
+    EXPECT_EQ(back.calibration.gyro_bias_rad_s, c.gyro_bias_rad_s);
+    EXPECT_EQ(back.calibration.gyro_bias_temperature_c, 31.5);
+    // No offset in the file: the nominal mounting passed in is kept.
+    EXPECT_EQ(back.calibration.imu_to_trunk.coeffs(), Quaterniond::Identity().coeffs());
+
+    EXPECT_THROW(se::saveImuCalibrationFile(dir.str() + "/no/such/dir/c.yaml", c, ""),
+                 std::runtime_error);
+}
+
+TEST(StateEstimatorRobotFile, ReadsTheImuMountingAndTheSoleOffsetOrKeepsTheDefaults) {
+    const auto f = se::readStateEstimatorRobot(
+        Config::fromString("imu: {rpy_rad: [0.1, -0.2, 0.3], position_m: [-0.03, 0.0, 0.05]}\n"
+                           "robot: {sole_below_ankle_m: 0.04, trunk_link: torso}\n"));
+    const Eigen::Matrix3d expected =
+        (Eigen::AngleAxisd(0.3, Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.2, Vector3d::UnitY()) *
+         Eigen::AngleAxisd(0.1, Vector3d::UnitX()))
+            .toRotationMatrix();
+    EXPECT_LT((f.nominal_imu_to_trunk.toRotationMatrix() - expected).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_EQ(f.geometry.imu_position_m, Vector3d(-0.03, 0.0, 0.05));
+    EXPECT_EQ(f.geometry.sole_below_ankle_m, 0.04);
+    EXPECT_EQ(f.geometry.trunk_link, "torso");
+
+    const auto d = se::readStateEstimatorRobot(Config::fromString("robot: {}\n"));
+    EXPECT_EQ(d.nominal_imu_to_trunk.coeffs(), Quaterniond::Identity().coeffs());
+    EXPECT_EQ(d.geometry.sole_below_ankle_m, se::StateEstimatorRobot{}.sole_below_ankle_m);
+    EXPECT_EQ(d.geometry.trunk_link, "trunk");
+    EXPECT_THROW(se::readStateEstimatorRobot(Config::fromString("robot: {sole_below_ankle_m: 2}")),
+                 ConfigError);
 }
