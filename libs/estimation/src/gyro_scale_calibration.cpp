@@ -5,29 +5,22 @@
 #include <limits>
 #include <stdexcept>
 
+#include "stride/estimation/timed_calibration.hpp"
 #include "stride/math/fused_angles.hpp"
 
 namespace stride::estimation {
-namespace {
-
-[[noreturn]] void fail(const char* type, const char* field, double v, const char* what) {
-    throw std::invalid_argument(std::string(type) + "." + field + " = " + std::to_string(v) + ": " +
-                                what);
-}
-
-}  // namespace
 
 void validate(const GyroScaleModelParams& p) {
     const char* t = "GyroScaleModelParams";
     if (!std::isfinite(p.low_temperature_c))
-        fail(t, "low_temperature_c", p.low_temperature_c, "must be finite");
+        throwInvalidArgument(t, "low_temperature_c", p.low_temperature_c, "must be finite");
     if (!(std::isfinite(p.high_temperature_c) && p.high_temperature_c > p.low_temperature_c))
-        fail(t, "high_temperature_c", p.high_temperature_c,
-             "must be finite and greater than low_temperature_c");
+        throwInvalidArgument(t, "high_temperature_c", p.high_temperature_c,
+                             "must be finite and greater than low_temperature_c");
     if (!(std::isfinite(p.low_scale) && p.low_scale > 0.0))
-        fail(t, "low_scale", p.low_scale, "must be finite and > 0");
+        throwInvalidArgument(t, "low_scale", p.low_scale, "must be finite and > 0");
     if (!(std::isfinite(p.high_scale) && p.high_scale > 0.0))
-        fail(t, "high_scale", p.high_scale, "must be finite and > 0");
+        throwInvalidArgument(t, "high_scale", p.high_scale, "must be finite and > 0");
 }
 
 GyroScaleModel::GyroScaleModel(const GyroScaleModelParams& params) : params_(params) {
@@ -47,13 +40,14 @@ double GyroScaleModel::scale(double temperature_c) const {
 void validate(const GyroScaleCalibrationParams& p) {
     const char* t = "GyroScaleCalibrationParams";
     if (!(std::isfinite(p.min_reference_angle_rad) && p.min_reference_angle_rad > 0.0))
-        fail(t, "min_reference_angle_rad", p.min_reference_angle_rad, "must be finite and > 0");
+        throwInvalidArgument(t, "min_reference_angle_rad", p.min_reference_angle_rad,
+                             "must be finite and > 0");
     if (!(p.max_tilt_rad > 0.0 && p.max_tilt_rad < 1.5))
-        fail(t, "max_tilt_rad", p.max_tilt_rad, "must be in (0, 1.5)");
+        throwInvalidArgument(t, "max_tilt_rad", p.max_tilt_rad, "must be in (0, 1.5)");
     if (!(std::isfinite(p.min_scale) && p.min_scale > 0.0))
-        fail(t, "min_scale", p.min_scale, "must be finite and > 0");
+        throwInvalidArgument(t, "min_scale", p.min_scale, "must be finite and > 0");
     if (!(std::isfinite(p.max_scale) && p.max_scale > p.min_scale))
-        fail(t, "max_scale", p.max_scale, "must be finite and > min_scale");
+        throwInvalidArgument(t, "max_scale", p.max_scale, "must be finite and > min_scale");
 }
 
 GyroScaleCalibrator::GyroScaleCalibrator(const GyroScaleCalibrationParams& params)
@@ -63,15 +57,15 @@ GyroScaleCalibrator::GyroScaleCalibrator(const GyroScaleCalibrationParams& param
 
 void GyroScaleCalibrator::start(double reference_angle_rad, double duration_s) {
     if (!(std::isfinite(reference_angle_rad) && reference_angle_rad > 0.0))
-        fail("GyroScaleCalibrator::start", "reference_angle_rad", reference_angle_rad,
-             "must be finite and > 0 (total angle the robot is turned through)");
+        throwInvalidArgument("GyroScaleCalibrator::start", "reference_angle_rad",
+                             reference_angle_rad,
+                             "must be finite and > 0 (total angle the robot is turned through)");
     if (!(std::isfinite(duration_s) && duration_s > 0.0))
-        fail("GyroScaleCalibrator::start", "duration_s", duration_s, "must be finite and > 0");
-    active_ = true;
+        throwInvalidArgument("GyroScaleCalibrator::start", "duration_s", duration_s,
+                             "must be finite and > 0");
+    window_.start(duration_s);
     have_first_ = false;
     reference_angle_rad_ = reference_angle_rad;
-    duration_s_ = duration_s;
-    elapsed_s_ = 0.0;
     yaw_prev_ = yaw_unwrapped_ = yaw_extreme_ = 0.0;
     scale_sum_ = temperature_sum_ = 0.0;
     temperature_count_ = samples_ = tilted_samples_ = 0;
@@ -80,7 +74,7 @@ void GyroScaleCalibrator::start(double reference_angle_rad, double duration_s) {
 std::optional<GyroScaleCalibrationResult> GyroScaleCalibrator::addSample(
     double dt_s, const Eigen::Quaterniond& orientation, double applied_scale,
     double temperature_c) {
-    if (!active_) return std::nullopt;
+    if (!window_.active()) return std::nullopt;
     if (!std::isfinite(dt_s) || dt_s < 0.0 || !orientation.coeffs().allFinite() ||
         !(std::isfinite(applied_scale) && applied_scale > 0.0)) {
         return std::nullopt;
@@ -96,26 +90,24 @@ std::optional<GyroScaleCalibrationResult> GyroScaleCalibrator::addSample(
         yaw_prev_ = t.fused_yaw;
         if (std::fabs(yaw_unwrapped_) > std::fabs(yaw_extreme_)) yaw_extreme_ = yaw_unwrapped_;
     }
-    elapsed_s_ += dt_s;
     scale_sum_ += applied_scale;
     ++samples_;
     if (std::isfinite(temperature_c)) {
         temperature_sum_ += temperature_c;
         ++temperature_count_;
     }
-    if (elapsed_s_ + 1e-9 >= duration_s_) return finish();
+    if (window_.advance(dt_s)) return finish();
     return std::nullopt;
 }
 
 GyroScaleCalibrationResult GyroScaleCalibrator::finish() {
     GyroScaleCalibrationResult r;
-    if (!active_) {
+    if (!window_.close()) {
         r.message = "gyro scale calibration: not running (call start first)";
         return r;
     }
-    active_ = false;
     r.reference_angle_rad = reference_angle_rad_;
-    r.duration_s = elapsed_s_;
+    r.duration_s = window_.elapsedS();
     r.samples = samples_;
     r.temperature_c = temperature_count_ > 0
                           ? temperature_sum_ / static_cast<double>(temperature_count_)

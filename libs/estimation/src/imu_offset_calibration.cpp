@@ -4,30 +4,26 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "stride/estimation/timed_calibration.hpp"
 #include "stride/math/fused_angles.hpp"
 
 namespace stride::estimation {
-namespace {
-
-[[noreturn]] void fail(const char* type, const char* field, double v, const char* what) {
-    throw std::invalid_argument(std::string(type) + "." + field + " = " + std::to_string(v) + ": " +
-                                what);
-}
-
-}  // namespace
 
 void validate(const ImuOffsetCalibrationParams& p) {
     const char* t = "ImuOffsetCalibrationParams";
     if (!(std::isfinite(p.gravity_m_s2) && p.gravity_m_s2 > 0.0))
-        fail(t, "gravity_m_s2", p.gravity_m_s2, "must be finite and > 0");
+        throwInvalidArgument(t, "gravity_m_s2", p.gravity_m_s2, "must be finite and > 0");
     if (!(p.max_acc_norm_error_m_s2 > 0.0))
-        fail(t, "max_acc_norm_error_m_s2", p.max_acc_norm_error_m_s2, "must be > 0");
-    if (!(p.max_acc_std_m_s2 > 0.0)) fail(t, "max_acc_std_m_s2", p.max_acc_std_m_s2, "must be > 0");
+        throwInvalidArgument(t, "max_acc_norm_error_m_s2", p.max_acc_norm_error_m_s2,
+                             "must be > 0");
+    if (!(p.max_acc_std_m_s2 > 0.0))
+        throwInvalidArgument(t, "max_acc_std_m_s2", p.max_acc_std_m_s2, "must be > 0");
     if (!(p.max_mean_gyro_rad_s > 0.0))
-        fail(t, "max_mean_gyro_rad_s", p.max_mean_gyro_rad_s, "must be > 0");
+        throwInvalidArgument(t, "max_mean_gyro_rad_s", p.max_mean_gyro_rad_s, "must be > 0");
     if (!(std::isfinite(p.min_duration_s) && p.min_duration_s >= 0.0))
-        fail(t, "min_duration_s", p.min_duration_s, "must be finite and >= 0");
-    if (!(p.max_offset_rad > 0.0)) fail(t, "max_offset_rad", p.max_offset_rad, "must be > 0");
+        throwInvalidArgument(t, "min_duration_s", p.min_duration_s, "must be finite and >= 0");
+    if (!(p.max_offset_rad > 0.0))
+        throwInvalidArgument(t, "max_offset_rad", p.max_offset_rad, "must be > 0");
 }
 
 ImuOffsetCalibrator::ImuOffsetCalibrator(const ImuOffsetCalibrationParams& params)
@@ -38,15 +34,13 @@ ImuOffsetCalibrator::ImuOffsetCalibrator(const ImuOffsetCalibrationParams& param
 void ImuOffsetCalibrator::start(double duration_s,
                                 const Eigen::Quaterniond& known_trunk_orientation) {
     if (!(std::isfinite(duration_s) && duration_s > 0.0 && duration_s >= params_.min_duration_s))
-        fail("ImuOffsetCalibrator::start", "duration_s", duration_s,
-             "must be finite and >= ImuOffsetCalibrationParams.min_duration_s");
+        throwInvalidArgument("ImuOffsetCalibrator::start", "duration_s", duration_s,
+                             "must be finite and >= ImuOffsetCalibrationParams.min_duration_s");
     const double n = known_trunk_orientation.norm();
     if (!(std::isfinite(n) && n > 0.5))
-        fail("ImuOffsetCalibrator::start", "known_trunk_orientation norm", n,
-             "must be a unit quaternion");
-    active_ = true;
-    duration_s_ = duration_s;
-    elapsed_s_ = 0.0;
+        throwInvalidArgument("ImuOffsetCalibrator::start", "known_trunk_orientation norm", n,
+                             "must be a unit quaternion");
+    window_.start(duration_s);
     trunk_ = known_trunk_orientation.normalized();
     acc_ref_.setZero();
     acc_sum_.setZero();
@@ -57,7 +51,7 @@ void ImuOffsetCalibrator::start(double duration_s,
 
 std::optional<ImuOffsetCalibrationResult> ImuOffsetCalibrator::addSample(
     double dt_s, const Eigen::Vector3d& gyro_rad_s, const Eigen::Vector3d& acc_m_s2) {
-    if (!active_) return std::nullopt;
+    if (!window_.active()) return std::nullopt;
     if (!std::isfinite(dt_s) || dt_s < 0.0 || !gyro_rad_s.allFinite() || !acc_m_s2.allFinite())
         return std::nullopt;
     if (n_ == 0) acc_ref_ = acc_m_s2;
@@ -66,23 +60,21 @@ std::optional<ImuOffsetCalibrationResult> ImuOffsetCalibrator::addSample(
     acc_sq_sum_ += d.cwiseAbs2();
     gyro_sum_ += gyro_rad_s;
     ++n_;
-    elapsed_s_ += dt_s;
-    if (elapsed_s_ + 1e-9 >= duration_s_) return finish();
+    if (window_.advance(dt_s)) return finish();
     return std::nullopt;
 }
 
 ImuOffsetCalibrationResult ImuOffsetCalibrator::finish() {
     ImuOffsetCalibrationResult r;
-    if (!active_) {
+    if (!window_.close()) {
         r.message = "IMU offset calibration: not running (call start first)";
         return r;
     }
-    active_ = false;
     r.samples = n_;
-    r.duration_s = elapsed_s_;
-    if (n_ < 2 || elapsed_s_ + 1e-9 < params_.min_duration_s) {
+    r.duration_s = window_.elapsedS();
+    if (n_ < 2 || window_.elapsedS() + 1e-9 < params_.min_duration_s) {
         r.message =
-            "IMU offset calibration: only " + std::to_string(elapsed_s_) +
+            "IMU offset calibration: only " + std::to_string(window_.elapsedS()) +
             " s of samples, need min_duration_s = " + std::to_string(params_.min_duration_s);
         return r;
     }

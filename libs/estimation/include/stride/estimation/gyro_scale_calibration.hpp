@@ -22,6 +22,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "stride/estimation/timed_calibration.hpp"
+
 namespace stride::estimation {
 
 struct GyroScaleModelParams {
@@ -95,17 +97,15 @@ class GyroScaleCalibrator {
 
     /// Ends the calibration now (stop trigger) and returns its result; invalid if not active.
     GyroScaleCalibrationResult finish();
-    void cancel() { active_ = false; }
-    bool active() const { return active_; }
-    double elapsedTime() const { return elapsed_s_; }
+    void cancel() { window_.cancel(); }
+    bool active() const { return window_.active(); }
+    double elapsedTime() const { return window_.elapsedS(); }
 
   private:
     GyroScaleCalibrationParams params_;
-    bool active_ = false;
+    TimedWindow window_;
     bool have_first_ = false;
     double reference_angle_rad_ = 0.0;
-    double duration_s_ = 0.0;
-    double elapsed_s_ = 0.0;
     double yaw_prev_ = 0.0;       // wrapped fused yaw of the previous sample
     double yaw_unwrapped_ = 0.0;  // relative to the first sample
     double yaw_extreme_ = 0.0;    // unwrapped yaw farthest from the start

@@ -22,6 +22,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "stride/estimation/timed_calibration.hpp"
+
 namespace stride::estimation {
 
 /// A fixed IMU -> trunk rotation applied to every sample (before the attitude estimator, so the
@@ -85,14 +87,12 @@ class ImuOffsetCalibrator {
                                                         const Eigen::Vector3d& acc_m_s2);
     /// Ends now and returns the result (invalid if not running or too short).
     ImuOffsetCalibrationResult finish();
-    void cancel() { active_ = false; }
-    bool active() const { return active_; }
+    void cancel() { window_.cancel(); }
+    bool active() const { return window_.active(); }
 
   private:
     ImuOffsetCalibrationParams params_;
-    bool active_ = false;
-    double duration_s_ = 0.0;
-    double elapsed_s_ = 0.0;
+    TimedWindow window_;
     Eigen::Quaterniond trunk_ = Eigen::Quaterniond::Identity();
     // Sums relative to the first sample, so the variance has no cancellation at |a| = 9.8.
     Eigen::Vector3d acc_ref_ = Eigen::Vector3d::Zero();
