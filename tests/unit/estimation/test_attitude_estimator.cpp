@@ -21,8 +21,7 @@ using Eigen::Vector3d;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kDt = 1.0 / 500.0;
 
 // Scripted tilts up to 0.4 rad (smooth moves and holds, sway on top) with slow turning.

@@ -20,7 +20,6 @@ using Eigen::Vector3d;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kDt = 1.0 / 500.0;
 
 // Upright robot (with some wobble) turned by `turn_rad` between t_start and t_start + t_turn,
@@ -108,7 +107,7 @@ TEST(GyroScaleCalibration, ThereAndBackRecoversScaleDespiteBias) {
     m.gyro_gain = 1.05;
     m.gyro_bias_rad_s = Vector3d(0.02, -0.01, 0.02);
     st::ImuSim imu(m, 11);
-    const double turn = 4 * 2 * kPi;
+    const double turn = 4 * 2 * std::numbers::pi;
     const st::EulerTrajectory tr = turning(turn, 5.0, 10.0, true);
     const CalibRun run =
         runCalibration(tr, imu, 27.0, 4.0, 22.0, 2 * turn, se::GyroScaleModel{}, 30.0);
@@ -135,7 +134,7 @@ TEST(GyroScaleCalibration, OneWayTurnWithAutoCalibratedBias) {
         bias_cal.update(kDt, s.gyro, s.acc);
     }
     ASSERT_GT(bias_cal.state().confidence, 0.3);
-    const double turn = 5 * 2 * kPi;
+    const double turn = 5 * 2 * std::numbers::pi;
     const st::EulerTrajectory tr = turning(turn, 5.0, 12.0, false);
     const CalibRun run = runCalibration(tr, imu, 21.0, 4.0, 15.0, turn, se::GyroScaleModel{}, 40.0,
                                         bias_cal.state().bias_rad_s);
@@ -157,7 +156,7 @@ TEST(GyroScaleCalibration, LowAndHighTemperatureCalibrationsBuildTheModel) {
     // neither check below.
     current.low_scale = current.high_scale = 0.975;
     const se::GyroScaleModel model_old(current);
-    const double turn = 4 * 2 * kPi;
+    const double turn = 4 * 2 * std::numbers::pi;
     const st::EulerTrajectory tr = turning(turn, 5.0, 8.0, true);
     se::GyroScaleModelParams fitted;
     for (auto [temp, gain] : {std::pair{15.0, 1.04}, std::pair{55.0, 1.01}}) {

@@ -24,7 +24,6 @@ namespace {
 
 constexpr double kDt = 1e-3;
 constexpr int64_t kDtUs = 1000;
-constexpr double kPi = std::numbers::pi;
 
 // Feeds `duration_s` of the trajectory (trunk orientation and rate) to the pipeline; returns the
 // calibration events.
@@ -205,9 +204,14 @@ TEST(ImuPipeline, GyroScaleCalibrationTakesTheNewScaleIntoUse) {
     Feeder f{pipe, imu};
     f.temperature_c = 22.0;
     f.run(3.0);
-    ASSERT_EQ(pipe.startCalibration(se::ImuCalibrationKind::kGyroScaleLow, 12.0, -4 * kPi), "");
+    ASSERT_EQ(
+        pipe.startCalibration(se::ImuCalibrationKind::kGyroScaleLow, 12.0, -4 * std::numbers::pi),
+        "");
     st::EulerTrajectory turn;  // two turns about the vertical, then 3/4 of a turn to check
-    turn.yaw.to(4.0, 0.0).to(12.0, 4 * kPi).to(17.0, 4 * kPi).to(21.0, 5.5 * kPi);
+    turn.yaw.to(4.0, 0.0)
+        .to(12.0, 4 * std::numbers::pi)
+        .to(17.0, 4 * std::numbers::pi)
+        .to(21.0, 5.5 * std::numbers::pi);
     f.run(12.5, turn);
     ASSERT_EQ(f.events.size(), 1u);
     ASSERT_TRUE(f.events[0].ok) << f.events[0].message;
@@ -223,7 +227,7 @@ TEST(ImuPipeline, GyroScaleCalibrationTakesTheNewScaleIntoUse) {
     const double yaw0 = pipe.attitude().fusedAngles().fused_yaw;
     f.run(5.5, turn);
     const double yaw1 = pipe.attitude().fusedAngles().fused_yaw;
-    const double err = sm::wrapAngle(yaw1 - yaw0 - 1.5 * kPi);
+    const double err = sm::wrapAngle(yaw1 - yaw0 - 1.5 * std::numbers::pi);
     std::printf("turn of 1.5 pi after the calibration: error %.4f rad\n", err);
     EXPECT_LT(std::abs(err), 0.01);
 }

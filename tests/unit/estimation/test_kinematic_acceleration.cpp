@@ -17,7 +17,6 @@ using Eigen::Vector3d;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kDt = 0.002;  // estimator tick
 
 // A trunk swaying over a fixed support sole: world position of the IMU
@@ -27,16 +26,23 @@ struct Sway {
     Vector3d imu{-0.03, 0.0, 0.05};
     Vector3d sole_world{0.0, 0.055, -0.45};
     Vector3d trunkPos(double t) const {
-        return {0.0, 0.03 * std::sin(2 * kPi * t), 0.008 * std::sin(4 * kPi * t)};
+        return {0.0, 0.03 * std::sin(2 * std::numbers::pi * t),
+                0.008 * std::sin(4 * std::numbers::pi * t)};
     }
     Vector3d trunkAcc(double t) const {
-        return {0.0, -0.03 * std::pow(2 * kPi, 2) * std::sin(2 * kPi * t),
-                -0.008 * std::pow(4 * kPi, 2) * std::sin(4 * kPi * t)};
+        return {0.0, -0.03 * std::pow(2 * std::numbers::pi, 2) * std::sin(2 * std::numbers::pi * t),
+                -0.008 * std::pow(4 * std::numbers::pi, 2) * std::sin(4 * std::numbers::pi * t)};
     }
-    double roll(double t) const { return 3.0 * kPi / 180 * std::sin(2 * kPi * t); }
-    double rollRate(double t) const { return 3.0 * kPi / 180 * 2 * kPi * std::cos(2 * kPi * t); }
+    double roll(double t) const {
+        return 3.0 * std::numbers::pi / 180 * std::sin(2 * std::numbers::pi * t);
+    }
+    double rollRate(double t) const {
+        return 3.0 * std::numbers::pi / 180 * 2 * std::numbers::pi *
+               std::cos(2 * std::numbers::pi * t);
+    }
     double rollAcc(double t) const {
-        return -3.0 * kPi / 180 * std::pow(2 * kPi, 2) * std::sin(2 * kPi * t);
+        return -3.0 * std::numbers::pi / 180 * std::pow(2 * std::numbers::pi, 2) *
+               std::sin(2 * std::numbers::pi * t);
     }
     Matrix3d R(double t) const { return AngleAxisd(roll(t), Vector3d::UnitX()).toRotationMatrix(); }
     // Sole in trunk coordinates (what the leg kinematics give).
@@ -152,7 +158,7 @@ TEST(KinematicAcceleration, EncoderQuantizationIsFiltered) {
         sum_sq[1] += a.y() * a.y();
         ++n;
     }
-    const double wc = 2 * kPi * p.cutoff_hz;
+    const double wc = 2 * std::numbers::pi * p.cutoff_hz;
     const double sigma_m = count_m * std::sqrt(2.0 / 3.0);
     const double design_rms = sigma_m * std::sqrt(kDt * std::pow(wc, 5) * std::sqrt(2.0) / 16.0);
     const double single_stage_rms = sigma_m * wc * wc;

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "rotation_samples.hpp"
 #include "stride/math/fused_angles.hpp"
 #include "stride/math/rotations.hpp"
 
@@ -17,23 +18,13 @@ using Eigen::Vector3d;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr int kSamples = 100000;
+using stride::testing::quatDiff;
+using stride::testing::randomQuat;
 
-double quatDiff(const Quaterniond& a, const Quaterniond& b) {
-    return std::min((a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff(),
-                    (a.coeffs() + b.coeffs()).cwiseAbs().maxCoeff());
-}
+constexpr int kSamples = 100000;
 
 double matDiff(const Matrix3d& a, const Matrix3d& b) {
     return (a - b).cwiseAbs().maxCoeff();
-}
-
-Quaterniond randomQuat(std::mt19937_64& rng) {
-    std::normal_distribution<double> n(0.0, 1.0);
-    Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-    q.normalize();
-    return q;
 }
 
 double angleDiff(double a, double b) {
@@ -69,7 +60,7 @@ TEST(FusedAngles, Identity) {
 }
 
 TEST(FusedAngles, PureYaw) {
-    for (double yaw : {0.2, -0.9, 2.8, kPi, -kPi + 1e-12, 1e-14}) {
+    for (double yaw : {0.2, -0.9, 2.8, std::numbers::pi, -std::numbers::pi + 1e-12, 1e-14}) {
         const Quaterniond q = sm::quatFromYaw(yaw);
         const sm::FusedAngles f = sm::fusedFromQuat(q);
         EXPECT_LT(angleDiff(f.fused_yaw, yaw), 1e-15) << yaw;
@@ -84,7 +75,8 @@ TEST(FusedAngles, PureYaw) {
 }
 
 TEST(FusedAngles, PurePitchAndRollIncludingPlusMinus90) {
-    for (double a : {0.3, -1.2, kPi / 2, -kPi / 2, kPi / 2 - 1e-9, -kPi / 2 + 1e-12, 1e-13}) {
+    for (double a : {0.3, -1.2, std::numbers::pi / 2, -std::numbers::pi / 2,
+                     std::numbers::pi / 2 - 1e-9, -std::numbers::pi / 2 + 1e-12, 1e-13}) {
         const Quaterniond qp(AngleAxisd(a, Vector3d::UnitY()));
         const sm::FusedAngles fp = sm::fusedFromQuat(qp);
         EXPECT_NEAR(fp.fused_pitch, a, 1e-15) << a;
@@ -104,7 +96,7 @@ TEST(FusedAngles, PurePitchAndRollIncludingPlusMinus90) {
     }
     // Beyond 90 degrees the body z axis points down: pitch folds back, hemi flips.
     const sm::FusedAngles f = sm::fusedFromQuat(Quaterniond(AngleAxisd(2.0, Vector3d::UnitY())));
-    EXPECT_NEAR(f.fused_pitch, kPi - 2.0, 1e-15);
+    EXPECT_NEAR(f.fused_pitch, std::numbers::pi - 2.0, 1e-15);
     EXPECT_FALSE(f.hemi);
     EXPECT_LT(quatDiff(sm::quatFromFused(f), Quaterniond(AngleAxisd(2.0, Vector3d::UnitY()))),
               1e-15);
@@ -138,10 +130,10 @@ TEST(FusedAngles, QuatFusedQuatRoundTrip) {
     for (int i = 0; i < kSamples; ++i) {
         const Quaterniond q = randomQuat(rng);
         const sm::FusedAngles f = sm::fusedFromQuat(q);
-        ASSERT_GT(f.fused_yaw, -kPi);
-        ASSERT_LE(f.fused_yaw, kPi);
-        ASSERT_LE(std::fabs(f.fused_pitch), kPi / 2);
-        ASSERT_LE(std::fabs(f.fused_roll), kPi / 2);
+        ASSERT_GT(f.fused_yaw, -std::numbers::pi);
+        ASSERT_LE(f.fused_yaw, std::numbers::pi);
+        ASSERT_LE(std::fabs(f.fused_pitch), std::numbers::pi / 2);
+        ASSERT_LE(std::fabs(f.fused_roll), std::numbers::pi / 2);
         const double d = quatDiff(sm::quatFromFused(f), q);
         worst = std::max(worst, d);
         ASSERT_LT(d, 1e-9) << i;
@@ -181,9 +173,9 @@ TEST(TiltAngles, QuatTiltQuatRoundTrip) {
         const Quaterniond q = randomQuat(rng);
         const sm::TiltAngles t = sm::tiltFromQuat(q);
         ASSERT_GE(t.tilt_angle, 0.0);
-        ASSERT_LE(t.tilt_angle, kPi);
-        ASSERT_GT(t.tilt_axis_angle, -kPi);
-        ASSERT_LE(t.tilt_axis_angle, kPi);
+        ASSERT_LE(t.tilt_angle, std::numbers::pi);
+        ASSERT_GT(t.tilt_axis_angle, -std::numbers::pi);
+        ASSERT_LE(t.tilt_axis_angle, std::numbers::pi);
         ASSERT_LT(quatDiff(sm::quatFromTilt(t), q), 1e-12) << i;
         const Matrix3d R = q.toRotationMatrix();
         ASSERT_LT(matDiff(sm::rotmatFromTilt(sm::tiltFromRotmat(R)), R), 1e-9) << i;
@@ -206,8 +198,8 @@ TEST(TiltAngles, FusedTiltConversionsBothWays) {
         if (std::fabs(std::cos(t.tilt_angle)) > 1e-12) {
             ASSERT_EQ(f2.hemi, f.hemi) << i;
         }
-        if (t.tilt_angle > 1e-6 && t.tilt_angle < kPi - 1e-6 &&
-            std::fabs(t.tilt_angle - kPi / 2) > 1e-6) {
+        if (t.tilt_angle > 1e-6 && t.tilt_angle < std::numbers::pi - 1e-6 &&
+            std::fabs(t.tilt_angle - std::numbers::pi / 2) > 1e-6) {
             ASSERT_NEAR(t2.tilt_angle, t.tilt_angle, 1e-9) << i;
             ASSERT_LT(angleDiff(t2.tilt_axis_angle, t.tilt_axis_angle), 1e-9) << i;
         }
@@ -276,8 +268,9 @@ TEST(FusedAngles, HemisphereBoundary) {
     // half the digits for a generic gamma (see fused_angles.hpp), so the bound is sqrt(eps) there;
     // for gamma on an axis (pure pitch or pure roll to 90 degrees) it stays exact.
     for (double yaw : {0.0, 1.0, -2.7}) {
-        for (double gamma = -kPi; gamma <= kPi; gamma += kPi / 12) {
-            const sm::TiltAngles t{yaw, gamma, kPi / 2};
+        for (double gamma = -std::numbers::pi; gamma <= std::numbers::pi;
+             gamma += std::numbers::pi / 12) {
+            const sm::TiltAngles t{yaw, gamma, std::numbers::pi / 2};
             const Quaterniond q = sm::quatFromTilt(t);
             const double d = quatDiff(sm::quatFromFused(sm::fusedFromQuat(q)), q);
             const bool on_axis = std::fabs(std::sin(2 * gamma)) < 1e-12;
@@ -285,7 +278,7 @@ TEST(FusedAngles, HemisphereBoundary) {
             EXPECT_LT(quatDiff(sm::quatFromTilt(sm::tiltFromQuat(q)), q), 1e-15);
             // Just off the boundary both hemispheres are distinguished and exact to 1e-9.
             for (double da : {-1e-6, 1e-6, -1e-4, 1e-4}) {
-                const Quaterniond qn = sm::quatFromTilt({yaw, gamma, kPi / 2 + da});
+                const Quaterniond qn = sm::quatFromTilt({yaw, gamma, std::numbers::pi / 2 + da});
                 const sm::FusedAngles f = sm::fusedFromQuat(qn);
                 EXPECT_EQ(f.hemi, da < 0.0);
                 EXPECT_LT(quatDiff(sm::quatFromFused(f), qn), 1e-9) << gamma << " " << da;
@@ -295,19 +288,20 @@ TEST(FusedAngles, HemisphereBoundary) {
 }
 
 TEST(FusedAngles, UpsideDownAlphaPi) {
-    for (double gamma : {0.0, 0.7, -2.0, kPi}) {
+    for (double gamma : {0.0, 0.7, -2.0, std::numbers::pi}) {
         // Exactly upside down: w = z = 0, fused yaw is defined as 0.
-        const Quaterniond q = sm::quatFromTilt(gamma, kPi);
+        const Quaterniond q = sm::quatFromTilt(gamma, std::numbers::pi);
         const sm::FusedAngles f = sm::fusedFromQuat(q);
         EXPECT_FALSE(f.hemi);
         EXPECT_NEAR(std::fabs(sm::wrapAngle(f.fused_yaw)), 0.0, 1e-15);
         EXPECT_NEAR(f.fused_pitch, 0.0, 1e-15);
         EXPECT_NEAR(f.fused_roll, 0.0, 1e-15);
         EXPECT_LT(quatDiff(sm::quatFromTilt(sm::tiltFromQuat(q)), q), 1e-15);
-        EXPECT_NEAR(sm::tiltFromQuat(q).tilt_angle, kPi, 1e-15);
+        EXPECT_NEAR(sm::tiltFromQuat(q).tilt_angle, std::numbers::pi, 1e-15);
         // Near upside down (and with a yaw) the rotation still round-trips through both forms.
         for (double eps : {1e-12, 1e-9, 1e-6}) {
-            const Quaterniond qn = sm::quatFromYaw(0.4) * sm::quatFromTilt(gamma, kPi - eps);
+            const Quaterniond qn =
+                sm::quatFromYaw(0.4) * sm::quatFromTilt(gamma, std::numbers::pi - eps);
             EXPECT_LT(quatDiff(sm::quatFromFused(sm::fusedFromQuat(qn)), qn), 1e-9) << eps;
             EXPECT_LT(quatDiff(sm::quatFromTilt(sm::tiltFromQuat(qn)), qn), 1e-12) << eps;
             const Matrix3d R = qn.toRotationMatrix();
@@ -339,7 +333,7 @@ TEST(FusedAngles, ImpossiblePitchRollPairGoesToBoundary) {
     // sin^2(1.2) + sin^2(1.0) > 1: no such orientation; treated as alpha = pi/2.
     const Quaterniond q = sm::quatFromFused({0.5, 1.2, 1.0, true});
     EXPECT_NEAR(q.norm(), 1.0, 1e-15);
-    EXPECT_NEAR(sm::tiltFromQuat(q).tilt_angle, kPi / 2, 1e-15);
+    EXPECT_NEAR(sm::tiltFromQuat(q).tilt_angle, std::numbers::pi / 2, 1e-15);
     EXPECT_LT(angleDiff(sm::fusedYawOfQuat(q), 0.5), 1e-15);
 }
 
@@ -372,8 +366,8 @@ TEST(FusedAngles, RemoveAndReplaceFusedYaw) {
 }
 
 TEST(FusedAngles, TiltQuaternions) {
-    for (double gamma : {0.0, 0.4, -1.9, kPi}) {
-        for (double alpha : {0.0, 0.3, kPi / 2, 2.9, kPi}) {
+    for (double gamma : {0.0, 0.4, -1.9, std::numbers::pi}) {
+        for (double alpha : {0.0, 0.3, std::numbers::pi / 2, 2.9, std::numbers::pi}) {
             const Quaterniond expected(
                 AngleAxisd(alpha, Vector3d(std::cos(gamma), std::sin(gamma), 0.0)));
             EXPECT_LT(quatDiff(sm::quatFromTilt(gamma, alpha), expected), 1e-15);

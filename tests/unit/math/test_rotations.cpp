@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "rotation_samples.hpp"
 #include "stride/math/rotations.hpp"
 
 namespace sm = stride::math;
@@ -14,33 +15,22 @@ using Eigen::Vector3d;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using stride::testing::quatDiff;
+using stride::testing::randomQuat;
+
 constexpr int kSamples = 100000;
-
-// Largest coefficient difference between two quaternions, up to the sign ambiguity q ~ -q.
-double quatDiff(const Quaterniond& a, const Quaterniond& b) {
-    return std::min((a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff(),
-                    (a.coeffs() + b.coeffs()).cwiseAbs().maxCoeff());
-}
-
-Quaterniond randomQuat(std::mt19937_64& rng) {
-    std::normal_distribution<double> n(0.0, 1.0);
-    Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-    q.normalize();
-    return q;
-}
 
 }  // namespace
 
 TEST(WrapAngle, KnownValues) {
     EXPECT_DOUBLE_EQ(sm::wrapAngle(0.0), 0.0);
-    EXPECT_DOUBLE_EQ(sm::wrapAngle(kPi), kPi);
-    EXPECT_DOUBLE_EQ(sm::wrapAngle(-kPi), kPi);  // range is (-pi, pi]
-    EXPECT_NEAR(sm::wrapAngle(3.0 * kPi), kPi, 1e-15);
-    EXPECT_NEAR(sm::wrapAngle(-3.0 * kPi), kPi, 1e-15);
-    EXPECT_NEAR(sm::wrapAngle(2.0 * kPi), 0.0, 1e-15);
-    EXPECT_NEAR(sm::wrapAngle(1.0 + 2.0 * kPi), 1.0, 1e-15);
-    EXPECT_NEAR(sm::wrapAngle(-1.0 - 4.0 * kPi), -1.0, 1e-14);
+    EXPECT_DOUBLE_EQ(sm::wrapAngle(std::numbers::pi), std::numbers::pi);
+    EXPECT_DOUBLE_EQ(sm::wrapAngle(-std::numbers::pi), std::numbers::pi);  // range is (-pi, pi]
+    EXPECT_NEAR(sm::wrapAngle(3.0 * std::numbers::pi), std::numbers::pi, 1e-15);
+    EXPECT_NEAR(sm::wrapAngle(-3.0 * std::numbers::pi), std::numbers::pi, 1e-15);
+    EXPECT_NEAR(sm::wrapAngle(2.0 * std::numbers::pi), 0.0, 1e-15);
+    EXPECT_NEAR(sm::wrapAngle(1.0 + 2.0 * std::numbers::pi), 1.0, 1e-15);
+    EXPECT_NEAR(sm::wrapAngle(-1.0 - 4.0 * std::numbers::pi), -1.0, 1e-14);
     EXPECT_DOUBLE_EQ(sm::wrapAngle(1e-300), 1e-300);
     EXPECT_TRUE(std::isnan(sm::wrapAngle(std::nan(""))));
 }
@@ -51,8 +41,8 @@ TEST(WrapAngle, RangeAndEquivalence) {
     for (int i = 0; i < kSamples; ++i) {
         const double a = u(rng);
         const double w = sm::wrapAngle(a);
-        ASSERT_GT(w, -kPi);
-        ASSERT_LE(w, kPi);
+        ASSERT_GT(w, -std::numbers::pi);
+        ASSERT_LE(w, std::numbers::pi);
         ASSERT_NEAR(std::sin(w), std::sin(a), 1e-12);
         ASSERT_NEAR(std::cos(w), std::cos(a), 1e-12);
     }
@@ -86,12 +76,12 @@ TEST(Rotations, RotationToEulerToRotationIsExact) {
     for (int i = 0; i < kSamples; ++i) {
         const Quaterniond q = randomQuat(rng);
         const sm::EulerZYX e = sm::eulerFromQuat(q);
-        ASSERT_GT(e.yaw, -kPi);
-        ASSERT_LE(e.yaw, kPi);
-        ASSERT_GE(e.pitch, -kPi / 2);
-        ASSERT_LE(e.pitch, kPi / 2);
-        ASSERT_GT(e.roll, -kPi);
-        ASSERT_LE(e.roll, kPi);
+        ASSERT_GT(e.yaw, -std::numbers::pi);
+        ASSERT_LE(e.yaw, std::numbers::pi);
+        ASSERT_GE(e.pitch, -std::numbers::pi / 2);
+        ASSERT_LE(e.pitch, std::numbers::pi / 2);
+        ASSERT_GT(e.roll, -std::numbers::pi);
+        ASSERT_LE(e.roll, std::numbers::pi);
         ASSERT_LT(quatDiff(sm::quatFromEuler(e), q), 1e-12) << i;
         const Matrix3d R = q.toRotationMatrix();
         ASSERT_LT((sm::rotmatFromEuler(sm::eulerFromRotmat(R)) - R).cwiseAbs().maxCoeff(), 1e-12);
@@ -100,7 +90,8 @@ TEST(Rotations, RotationToEulerToRotationIsExact) {
 
 TEST(Rotations, EulerToRotationToEulerAwayFromGimbalLock) {
     std::mt19937_64 rng(4);
-    std::uniform_real_distribution<double> uy(-kPi, kPi), up(-kPi / 2 + 1e-3, kPi / 2 - 1e-3);
+    std::uniform_real_distribution<double> uy(-std::numbers::pi, std::numbers::pi),
+        up(-std::numbers::pi / 2 + 1e-3, std::numbers::pi / 2 - 1e-3);
     for (int i = 0; i < kSamples; ++i) {
         const sm::EulerZYX e{uy(rng), up(rng), uy(rng)};
         const sm::EulerZYX e2 = sm::eulerFromRotmat(sm::rotmatFromEuler(e));
@@ -111,8 +102,9 @@ TEST(Rotations, EulerToRotationToEulerAwayFromGimbalLock) {
 }
 
 TEST(Rotations, EulerGimbalLockAndNearIt) {
-    for (double pitch : {kPi / 2, -kPi / 2, kPi / 2 - 1e-12, -kPi / 2 + 1e-9, kPi / 2 - 1e-6}) {
-        for (double yaw : {0.0, 0.3, -2.5, kPi}) {
+    for (double pitch : {std::numbers::pi / 2, -std::numbers::pi / 2, std::numbers::pi / 2 - 1e-12,
+                         -std::numbers::pi / 2 + 1e-9, std::numbers::pi / 2 - 1e-6}) {
+        for (double yaw : {0.0, 0.3, -2.5, std::numbers::pi}) {
             for (double roll : {0.0, 1.1, -0.4}) {
                 const sm::EulerZYX e{yaw, pitch, roll};
                 const Quaterniond q = sm::quatFromEuler(e);
@@ -123,8 +115,9 @@ TEST(Rotations, EulerGimbalLockAndNearIt) {
         }
     }
     // Exact lock: roll is reported as 0 and yaw carries yaw - roll (pitch +pi/2).
-    const sm::EulerZYX e2 = sm::eulerFromRotmat(sm::rotmatFromEuler({0.5, kPi / 2, 0.2}));
-    const Matrix3d R = sm::rotmatFromEuler({0.5, kPi / 2, 0.2});
+    const sm::EulerZYX e2 =
+        sm::eulerFromRotmat(sm::rotmatFromEuler({0.5, std::numbers::pi / 2, 0.2}));
+    const Matrix3d R = sm::rotmatFromEuler({0.5, std::numbers::pi / 2, 0.2});
     EXPECT_LT((sm::rotmatFromEuler(e2) - R).cwiseAbs().maxCoeff(), 1e-15);
 }
 
@@ -133,7 +126,7 @@ TEST(Rotations, PureYawAndIdentity) {
     EXPECT_EQ(id.yaw, 0.0);
     EXPECT_EQ(id.pitch, 0.0);
     EXPECT_EQ(id.roll, 0.0);
-    for (double yaw : {0.1, -1.0, 3.0, kPi, -kPi + 1e-9}) {
+    for (double yaw : {0.1, -1.0, 3.0, std::numbers::pi, -std::numbers::pi + 1e-9}) {
         const sm::EulerZYX e = sm::eulerFromQuat(sm::quatFromYaw(yaw));
         EXPECT_NEAR(sm::wrapAngle(e.yaw - yaw), 0.0, 1e-15);
         EXPECT_NEAR(e.pitch, 0.0, 1e-15);
@@ -143,7 +136,7 @@ TEST(Rotations, PureYawAndIdentity) {
 
 TEST(Rotations, RotationAngleBetween) {
     const Quaterniond a = sm::quatFromEuler({0.3, 0.2, -0.1});
-    for (double ang : {0.0, 1e-12, 1e-6, 0.5, 3.0, kPi}) {
+    for (double ang : {0.0, 1e-12, 1e-6, 0.5, 3.0, std::numbers::pi}) {
         const Quaterniond b =
             a * Quaterniond(Eigen::AngleAxisd(ang, Vector3d(1, 2, 3).normalized()));
         EXPECT_NEAR(sm::rotationAngleBetween(a, b), ang, 1e-15 + 1e-14 * ang);
