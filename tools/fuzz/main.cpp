@@ -100,17 +100,17 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
             ++sent;
         }
         const double bad = (round % 2) ? kNaN : kInf;
-        const int64_t t = 0;  // stamps of bad messages do not matter: they must be rejected first
-        {
-            stride::imu_t m{};
-            m.utime = t;
+        // Each a well-formed message with bad numbers (stamps do not matter: they must be
+        // rejected first), then truncated.
+        const auto send = [&](const char* channel, auto m, auto fill) {
+            fill(m);
+            publishEncoded(lc, channel, m, rng, sent);
+        };
+        send("IMU", stride::imu_t{}, [&](auto& m) {
             m.gyro_rad_s[round % 3] = bad;
             m.accel_m_s2[2] = bad;
-            publishEncoded(lc, "IMU", m, rng, sent);
-        }
-        {
-            stride::servo_state_t m{};
-            m.utime = t;
+        });
+        send("SERVO_STATE", stride::servo_state_t{}, [&](auto& m) {
             m.num_joints = nj;
             m.name = names;
             m.position_rad.assign(nj, bad);
@@ -118,11 +118,8 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
             m.torque_nm.assign(nj, 0.0);
             m.temperature_c.assign(nj, 30.0);
             m.battery_voltage_v = 15.0;
-            publishEncoded(lc, "SERVO_STATE", m, rng, sent);
-        }
-        {
-            stride::joint_state_t m{};
-            m.utime = t;
+        });
+        send("JOINT_STATE", stride::joint_state_t{}, [&](auto& m) {
             m.num_joints = nj;
             m.name = names;
             m.position_rad.assign(nj, bad);
@@ -130,11 +127,8 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
             m.torque_nm.assign(nj, 0.0);
             m.command_torque_nm.assign(nj, bad);
             m.torque_saturated.assign(nj, false);
-            publishEncoded(lc, "JOINT_STATE", m, rng, sent);
-        }
-        {
-            stride::servo_cmd_t m{};
-            m.utime = t;
+        });
+        send("SERVO_CMD", stride::servo_cmd_t{}, [&](auto& m) {
             m.num_joints = nj;
             m.name = names;
             m.position_rad.assign(nj, bad);
@@ -143,11 +137,8 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
             m.mode.assign(nj, static_cast<int8_t>(round % 4));  // 3: not a mode
             m.torque_nm.assign(nj, bad);
             m.damping_nm_s_rad.assign(nj, round % 2 ? -1.0 : bad);
-            publishEncoded(lc, "SERVO_CMD", m, rng, sent);
-        }
-        {
-            stride::joint_cmd_t m{};
-            m.utime = t;
+        });
+        send("JOINT_CMD", stride::joint_cmd_t{}, [&](auto& m) {
             m.num_joints = nj;
             m.name = names;
             m.position_rad.assign(nj, bad);
@@ -158,59 +149,35 @@ static int runJunk(lcm::LCM& lc, double duration_s, double rate_hz, uint64_t see
             m.mode = static_cast<int8_t>(round % 3);  // 2: not a mode
             m.stiffness_nm_rad.assign(nj, round % 2 ? -1.0 : bad);
             m.damping_nm_s_rad.assign(nj, bad);
-            publishEncoded(lc, "JOINT_CMD", m, rng, sent);
-        }
-        {
-            stride::est_state_t m{};
-            m.utime = t;
+        });
+        send("EST_STATE", stride::est_state_t{}, [&](auto& m) {
             m.quat_wxyz[0] = bad;
             m.com_pos_m[0] = bad;
             m.dcm_m[0] = bad;
-            publishEncoded(lc, "EST_STATE", m, rng, sent);
-        }
-        {
-            stride::walk_cmd_t m{};
-            m.utime = t;
+        });
+        send("WALK_CMD", stride::walk_cmd_t{}, [&](auto& m) {
             m.walk = true;
             m.vx_m_s = bad;
-            publishEncoded(lc, "WALK_CMD", m, rng, sent);
-        }
-        {
-            stride::nav_goal_t m{};
-            m.utime = t;
+        });
+        send("NAV_GOAL", stride::nav_goal_t{}, [&](auto& m) {
             m.mode = stride::nav_goal_t::MODE_DESTINATION;
             m.target_x_m = bad;
-            publishEncoded(lc, "NAV_GOAL", m, rng, sent);
-        }
-        {
-            stride::step_plan_t m{};
-            m.utime = t;
+        });
+        send("STEP_PLAN", stride::step_plan_t{}, [&](auto& m) {
             m.valid = true;
             m.step_duration_s = bad;
-            publishEncoded(lc, "STEP_PLAN", m, rng, sent);
-        }
-        {
-            stride::gait_state_t m{};
-            m.utime = t;
-            m.phase_rad = bad;
-            publishEncoded(lc, "GAIT_STATE", m, rng, sent);
-        }
-        {
-            stride::sim_control_t m{};
-            m.utime = t;
+        });
+        send("GAIT_STATE", stride::gait_state_t{}, [&](auto& m) { m.phase_rad = bad; });
+        send("SIM_CONTROL", stride::sim_control_t{}, [&](auto& m) {
             m.command = stride::sim_control_t::PUSH;
             m.link = "trunk";
             m.force_n[0] = bad;
             m.duration_s = 0.1;
-            publishEncoded(lc, "SIM_CONTROL", m, rng, sent);
-        }
-        {
-            stride::calib_cmd_t m{};
-            m.utime = t;
+        });
+        send("CALIB_CMD", stride::calib_cmd_t{}, [&](auto& m) {
             m.kind = stride::calib_cmd_t::GYRO_SCALE_LOW;
             m.duration_s = bad;
-            publishEncoded(lc, "CALIB_CMD", m, rng, sent);
-        }
+        });
         ++round;
         next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
         std::this_thread::sleep_until(next);
