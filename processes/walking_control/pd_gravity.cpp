@@ -133,25 +133,11 @@ ProcessFactory pdGravityFactory(const node::RobotInfo& robot, const PdGravitySet
         "foot_links", std::vector<std::string>{"left_foot", "right_foot"});
     if (feet.size() != 2) robot_yaml.fail("foot_links", "must list exactly two links");
     hp.support_links = feet;
-    hp.stiffness_nm_rad.assign(nj, -1.0);
-    hp.damping_nm_s_rad.assign(nj, 0.0);
-    for (const auto& g : settings.gains) {
-        for (const auto& j : g.joints) {
-            const int i = node::mapJoints(robot, {j})[0];
-            if (i < 0)
-                throw common::ConfigError("walking_control.pd_gravity.gains: '" + j +
-                                          "' is not a joint of " + robot.dir);
-            if (hp.stiffness_nm_rad[static_cast<std::size_t>(i)] >= 0.0)
-                throw common::ConfigError("walking_control.pd_gravity.gains: '" + j +
-                                          "' is in two entries");
-            hp.stiffness_nm_rad[static_cast<std::size_t>(i)] = g.stiffness_nm_rad;
-            hp.damping_nm_s_rad[static_cast<std::size_t>(i)] = g.damping_nm_s_rad;
-        }
-    }
-    for (std::size_t i = 0; i < nj; ++i) {
-        if (hp.stiffness_nm_rad[i] < 0.0)
-            throw common::ConfigError("walking_control.pd_gravity.gains: joint '" +
-                                      robot.joint_names[i] + "' has no gains");
+    try {
+        control::assignJointGains(robot.joint_names, settings.gains, hp);
+    } catch (const std::invalid_argument& e) {
+        throw common::ConfigError("walking_control.pd_gravity.gains: " + std::string(e.what()) +
+                                  " (" + robot.dir + ")");
     }
     const auto model = std::make_shared<const model::RobotModel>(
         model::RobotModel::fromUrdfFile(robot.urdf_path, robot.joint_names));

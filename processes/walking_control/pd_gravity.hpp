@@ -21,18 +21,8 @@
 
 namespace stride::walking_control {
 
-/// One entry of walking_control.pd_gravity.gains: the PD gains of a set of joints (`joints`, and
-/// both gains, are required in each entry).
-struct PdGravityGains {
-    std::vector<std::string> joints;
-    double stiffness_nm_rad = 0.0;
-    double damping_nm_s_rad = 0.0;
-    template <class V>
-    void describe(V& v) {
-        v.param("stiffness_nm_rad", stiffness_nm_rad, {0.0, 1e4}, "N m/rad", "joint P gain");
-        v.param("damping_nm_s_rad", damping_nm_s_rad, {0.0, 1e3}, "N m s/rad", "joint D gain");
-    }
-};
+/// One entry of walking_control.pd_gravity.gains (`joints`, and both gains, are required).
+using PdGravityGains = control::JointGainSet;
 
 /// walking_control.pd_gravity. `gains` is a list of PdGravityGains; every joint of the robot must
 /// be in exactly one entry (only checked when the controller runs: the kid robot's group never

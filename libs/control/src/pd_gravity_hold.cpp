@@ -116,4 +116,27 @@ const PdGravityHoldOutput& PdGravityHold::step(const PdGravityHoldInput& in,
     return out_;
 }
 
+void assignJointGains(const std::vector<std::string>& joint_names,
+                      const std::vector<JointGainSet>& sets, PdGravityHoldParams& p) {
+    const std::size_t nj = joint_names.size();
+    p.stiffness_nm_rad.assign(nj, -1.0);  // < 0: not assigned yet
+    p.damping_nm_s_rad.assign(nj, 0.0);
+    for (const auto& set : sets) {
+        for (const auto& j : set.joints) {
+            const auto it = std::find(joint_names.begin(), joint_names.end(), j);
+            if (it == joint_names.end())
+                throw std::invalid_argument("'" + j + "' is not a joint of the robot");
+            const auto i = static_cast<std::size_t>(it - joint_names.begin());
+            if (p.stiffness_nm_rad[i] >= 0.0)
+                throw std::invalid_argument("'" + j + "' is in two entries");
+            p.stiffness_nm_rad[i] = set.stiffness_nm_rad;
+            p.damping_nm_s_rad[i] = set.damping_nm_s_rad;
+        }
+    }
+    for (std::size_t i = 0; i < nj; ++i) {
+        if (p.stiffness_nm_rad[i] < 0.0)
+            throw std::invalid_argument("joint '" + joint_names[i] + "' has no gains");
+    }
+}
+
 }  // namespace stride::control

@@ -171,5 +171,29 @@ TEST(PdGravityHold, BadParametersAndInputsAreRefused) {
     EXPECT_EQ(hold.step(in).feedforward_torque_nm.norm(), 0.0);
 }
 
+TEST(JointGains, EveryJointGetsItsSetsGainsAndAJointNamedTwiceUnknownOrMissingIsRefused) {
+    const std::vector<std::string> names = {"a", "b", "c", "d"};
+    PdGravityHoldParams p;
+    assignJointGains(names, {{{"c", "a"}, 100.0, 2.0}, {{"b"}, 50.0, 1.0}, {{"d"}, 0.0, 0.0}}, p);
+    EXPECT_EQ(p.stiffness_nm_rad, (std::vector<double>{100.0, 50.0, 100.0, 0.0}));
+    EXPECT_EQ(p.damping_nm_s_rad, (std::vector<double>{2.0, 1.0, 2.0, 0.0}));
+
+    const auto why = [&](const std::vector<JointGainSet>& sets) {
+        try {
+            PdGravityHoldParams q;
+            assignJointGains(names, sets, q);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(why({{{"a", "b", "c", "d", "e"}, 1.0, 0.0}}).find("'e' is not a joint"),
+              std::string::npos);
+    EXPECT_NE(why({{{"a", "b", "c"}, 1.0, 0.0}, {{"d", "b"}, 1.0, 0.0}}).find("'b' is in two"),
+              std::string::npos);
+    EXPECT_NE(why({{{"a", "c", "d"}, 1.0, 0.0}}).find("'b' has no gains"), std::string::npos);
+    EXPECT_NE(why({}).find("'a' has no gains"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace stride::control

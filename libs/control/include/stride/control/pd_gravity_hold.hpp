@@ -53,6 +53,24 @@ struct PdGravityHoldParams {
 /// Throws std::invalid_argument naming the field (sizes, negative or non-finite gains, gravity).
 void validate(const PdGravityHoldParams& p, int num_joints);
 
+/// The joint PD of a set of joints (walking_control.pd_gravity.gains: one entry).
+struct JointGainSet {
+    std::vector<std::string> joints;
+    double stiffness_nm_rad = 0.0;
+    double damping_nm_s_rad = 0.0;
+    template <class V>
+    void describe(V& v) {
+        v.param("stiffness_nm_rad", stiffness_nm_rad, {0.0, 1e4}, "N m/rad", "joint P gain");
+        v.param("damping_nm_s_rad", damping_nm_s_rad, {0.0, 1e3}, "N m s/rad", "joint D gain");
+    }
+};
+
+/// Sets p.stiffness_nm_rad and p.damping_nm_s_rad (in `joint_names` order) from gain sets that
+/// name every joint exactly once. Throws std::invalid_argument naming the joint that is not one of
+/// `joint_names`, is in two sets, or in none.
+void assignJointGains(const std::vector<std::string>& joint_names,
+                      const std::vector<JointGainSet>& sets, PdGravityHoldParams& p);
+
 struct PdGravityHoldInput {
     Eigen::VectorXd q;  ///< measured joint positions (model order)
     Eigen::Quaterniond world_from_trunk = Eigen::Quaterniond::Identity();
