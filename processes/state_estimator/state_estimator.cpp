@@ -71,9 +71,12 @@ class StateEstimatorProcess : public node::Process {
                     {m.utime, node::mapJoints(s_.robot, m.name), m.position_rad, m.velocity_rad_s});
             },
             node::checkJointState);
-        n.subscribe<gait_state_t>("GAIT_STATE", [this](const gait_state_t& m) {
-            in_.gait_states.push_back({m.utime, m.walking != 0});
-        });
+        n.subscribe<gait_state_t>(
+            "GAIT_STATE",
+            [this](const gait_state_t& m) {
+                in_.gait_states.push_back({m.utime, m.walking != 0});
+            },
+            node::checkGaitState);
         n.subscribe<calib_cmd_t>(
             "CALIB_CMD", [this](const calib_cmd_t& m) { onCalibCmd(m); }, node::checkCalibCmd);
     }
