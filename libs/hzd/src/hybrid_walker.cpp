@@ -1,6 +1,6 @@
 #include "stride/hzd/hybrid_walker.hpp"
 
-#include <Eigen/Cholesky>
+#include "stride/hzd/latency_predictor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,11 +36,7 @@ HybridWalker::HybridWalker(const model::RobotModel& model, const BipedRoles& rol
 
 void HybridWalker::dynamics(int stance_link, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                             const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) const {
-    // M(q) q̈ + b(q, q̇) = Γ with the stance foot fixed (eq. 1).
-    const Eigen::Vector3d g(0.0, 0.0, -model::kStandardGravity_m_s2);
-    const Eigen::VectorXd b =
-        model_.inverseDynamics(stance_link, q, qd, Eigen::VectorXd::Zero(q.size()), g);
-    qdd = model_.massMatrix(stance_link, q).ldlt().solve(tau - b);
+    stanceDynamics(model_, stance_link, q, qd, tau, qdd);  // eq. (1)
 }
 
 double HybridWalker::swingSoleHeight(const StanceRoles& r, const Eigen::VectorXd& q) const {

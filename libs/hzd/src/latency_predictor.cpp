@@ -1,0 +1,68 @@
+#include "stride/hzd/latency_predictor.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace stride::hzd {
+
+void stanceDynamics(const model::RobotModel& model, int stance_link, const Eigen::VectorXd& q,
+                    const Eigen::VectorXd& qd, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) {
+    const Eigen::Vector3d g(0.0, 0.0, -model::kStandardGravity_m_s2);
+    const Eigen::VectorXd b =
+        model.inverseDynamics(stance_link, q, qd, Eigen::VectorXd::Zero(q.size()), g);
+    qdd = model.massMatrix(stance_link, q).ldlt().solve(tau - b);
+}
+
+LatencyPredictor::LatencyPredictor(const model::RobotModel& model, const BipedRoles& roles,
+                                   const LatencyPredictorParams& params)
+    : model_(model), roles_(roles), params_(params) {}
+
+void LatencyPredictor::reset() {
+    sent_.clear();
+    have_stance_ = false;
+}
+
+void LatencyPredictor::sent(const Eigen::VectorXd& tau) {
+    if (params_.latency_ticks <= 0) return;
+    sent_.push_back(tau);
+    while (static_cast<int>(sent_.size()) > params_.latency_ticks) sent_.pop_front();
+}
+
+const LatencyPredictor::Output& LatencyPredictor::step(const Input& in) {
+    if (have_stance_ && in.stance != stance_) sent_.clear();  // an impact inside the horizon
+    have_stance_ = true;
+    stance_ = in.stance;
+    out_.q = in.q;
+    out_.qd = in.qd;
+    out_.predicted = false;
+    // Not yet latency_ticks torques of this stance: nothing known to integrate under.
+    if (!params_.enabled || params_.latency_ticks <= 0 ||
+        static_cast<int>(sent_.size()) < params_.latency_ticks)
+        return out_;
+    const int link = roles_.roles(in.stance).stance_foot_link;
+    const double h = params_.tick_s / params_.substeps;
+    Eigen::VectorXd& q = out_.q;
+    Eigen::VectorXd& v = out_.qd;
+    for (const Eigen::VectorXd& tau : sent_) {
+        for (int s = 0; s < params_.substeps; ++s) {
+            // RK4 under the held torque.
+            stanceDynamics(model_, link, q, v, tau, k1v_);
+            qa_ = q + 0.5 * h * v;
+            va_ = v + 0.5 * h * k1v_;
+            stanceDynamics(model_, link, qa_, va_, tau, k2v_);
+            const Eigen::VectorXd vb = v + 0.5 * h * k2v_;
+            stanceDynamics(model_, link, q + 0.5 * h * va_, vb, tau, k3v_);
+            const Eigen::VectorXd vc = v + h * k3v_;
+            stanceDynamics(model_, link, q + h * vb, vc, tau, k4v_);
+            q += h / 6.0 * (v + 2.0 * va_ + 2.0 * vb + vc);
+            v += h / 6.0 * (k1v_ + 2.0 * k2v_ + 2.0 * k3v_ + k4v_);
+        }
+    }
+    out_.predicted = q.allFinite() && v.allFinite();
+    if (!out_.predicted) {
+        out_.q = in.q;
+        out_.qd = in.qd;
+    }
+    return out_;
+}
+
+}  // namespace stride::hzd
