@@ -117,7 +117,8 @@ HzdControl::HzdControl(node::Node& n, const node::RobotInfo& robot, HzdLaw law,
       roles_(makeRoles(model_)),
       ref_(loadReference(robot, settings.reference_file)),
       sole_(soleFromRobotYaml(robot.dir)),
-      tracker_(model_, roles_, ref_, sole_, settings.stance) {
+      tracker_(model_, roles_, ref_, sole_, settings.stance),
+      predictor_(model_, roles_, settings.latency) {
     const std::size_t nj = robot_.joint_names.size();
     if (law_ == HzdLaw::kZmp)
         zmp_ = std::make_unique<hzd::ZmpController>(model_, roles_, ref_, sole_.height_m,
@@ -171,6 +172,7 @@ void HzdControl::tick(int64_t now_us) {
     const bool fresh = have_est_ && (now_us - est_.utime) * 1e-6 <= settings_.est_timeout_s;
     if (!fresh) {
         node_.setState("waiting for EST_STATE");
+        predictor_.reset();  // no JOINT_CMD this tick: the torque history has a gap
         return publishState(now_us, hzd_state_t::STATUS_NO_ESTIMATE);
     }
     const auto n = static_cast<Eigen::Index>(robot_.joint_names.size());
@@ -181,14 +183,16 @@ void HzdControl::tick(int64_t now_us) {
     track_in_.contact_left = est_.contact_left;
     track_in_.contact_right = est_.contact_right;
     const auto& st = tracker_.step(track_in_);
+    // The laws act on the state their torque will meet, latency_ticks after the sample.
+    const auto& pred = predictor_.step({track_in_.q, qd, st.stance, st.time_in_step_s});
 
     int8_t status = hzd_state_t::STATUS_OK;
     const Eigen::VectorXd* tau = nullptr;
     const Eigen::VectorXd* qdd = nullptr;
     if (law_ == HzdLaw::kZmp) {
         hzd::ZmpController::Input in;
-        in.q = track_in_.q;
-        in.qd = qd;
+        in.q = pred.q;
+        in.qd = pred.qd;
         in.stance = st.stance;
         in.step_started = st.step_started;
         const auto& out = zmp_->step(in);
@@ -204,8 +208,8 @@ void HzdControl::tick(int64_t now_us) {
         qdd = &out.qdd;
     } else {
         hzd::ComputedTorqueController::Input in;
-        in.q = track_in_.q;
-        in.qd = qd;
+        in.q = pred.q;
+        in.qd = pred.qd;
         in.stance = st.stance;
         in.step_started = st.step_started;
         in.time_in_step_s = st.time_in_step_s;
@@ -250,8 +254,12 @@ void HzdControl::tick(int64_t now_us) {
     if (status != hzd_state_t::STATUS_OK) {
         // No torques to send: no JOINT_CMD, servo_driver's timeout damps the drives.
         node_.setState("no torques: A singular or invalid state");
+        predictor_.reset();
         return publishState(now_us, status);
     }
+    // What acts on the robot: the law's Γ within the drives' limits (the friction term added
+    // above cancels the drives' friction, which the predictor's model does not have).
+    predictor_.sent(tau->cwiseMax(-torque_limit_).cwiseMin(torque_limit_));
     const double h = settings_.prediction_s;
     cmd_.position_rad = toStd(track_in_.q + qd * h + 0.5 * h * h * *qdd);
     cmd_.velocity_rad_s = toStd(qd + *qdd * h);

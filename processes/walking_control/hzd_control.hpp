@@ -34,6 +34,7 @@
 #include "stride/hzd/biped_roles.hpp"
 #include "stride/hzd/computed_torque.hpp"
 #include "stride/hzd/gait_evaluator.hpp"
+#include "stride/hzd/latency_predictor.hpp"
 #include "stride/hzd/reference_gait.hpp"
 #include "stride/hzd/stance_tracker.hpp"
 #include "stride/hzd/zmp_controller.hpp"
@@ -61,6 +62,8 @@ struct HzdControlSettings {
     /// The sign of the rate is smoothed as tanh(q̇ / this) (rad/s): no chatter at rest.
     double friction_sign_rate_rad_s = 0.02;
     hzd::StanceTrackerParams stance;
+    /// Both laws see the state predicted over the pipeline latency (hzd/latency_predictor.hpp).
+    hzd::LatencyPredictorParams latency;
     hzd::ZmpControllerParams zmp;
     hzd::ComputedTorqueParams classical;
 
@@ -80,6 +83,7 @@ struct HzdControlSettings {
         v.param("friction_sign_rate_rad_s", friction_sign_rate_rad_s, {1e-4, 1.0}, "rad/s",
                 "rate smoothing of the friction's sign (tanh)");
         v.section("stance", stance);
+        v.section("latency", latency);
         v.section("zmp", zmp);
         v.section("classical", classical);
     }
@@ -115,6 +119,7 @@ class HzdControl : public node::Process {
     hzd::ReferenceGait ref_;
     hzd::SoleGeometry sole_;
     hzd::StanceTracker tracker_;
+    hzd::LatencyPredictor predictor_;
     std::unique_ptr<hzd::ZmpController> zmp_;
     std::unique_ptr<hzd::ComputedTorqueController> classical_;
     Eigen::VectorXd torque_limit_;

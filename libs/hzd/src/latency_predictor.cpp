@@ -19,10 +19,11 @@ LatencyPredictor::LatencyPredictor(const model::RobotModel& model, const BipedRo
 void LatencyPredictor::reset() {
     sent_.clear();
     have_stance_ = false;
+    settling_ = false;
 }
 
 void LatencyPredictor::sent(const Eigen::VectorXd& tau) {
-    if (params_.latency_ticks <= 0) return;
+    if (params_.latency_ticks <= 0 || settling_) return;
     sent_.push_back(tau);
     while (static_cast<int>(sent_.size()) > params_.latency_ticks) sent_.pop_front();
 }
@@ -31,11 +32,15 @@ const LatencyPredictor::Output& LatencyPredictor::step(const Input& in) {
     if (have_stance_ && in.stance != stance_) sent_.clear();  // an impact inside the horizon
     have_stance_ = true;
     stance_ = in.stance;
+    // The impact's torques act on a landing foot, not on the rigid model: none is kept, and the
+    // prediction starts latency_ticks after the impact with the torques of single support.
+    settling_ = in.time_in_step_s < params_.settle_s;
+    if (settling_) sent_.clear();
     out_.q = in.q;
     out_.qd = in.qd;
     out_.predicted = false;
     // Not yet latency_ticks torques of this stance: nothing known to integrate under.
-    if (!params_.enabled || params_.latency_ticks <= 0 ||
+    if (!params_.enabled || settling_ || params_.latency_ticks <= 0 ||
         static_cast<int>(sent_.size()) < params_.latency_ticks)
         return out_;
     const int link = roles_.roles(in.stance).stance_foot_link;

@@ -92,23 +92,22 @@ std::vector<double> delayedWalk(int latency, bool compensate, int steps) {
     TimeSample t0;
     a.ref.atPhase(0.0, t0);
     std::deque<HybridState> seen;  // the samples on their way through the pipeline
-    const auto records = walker.run(t0.q, t0.qd, common::Side::kLeft, steps,
-                                    [&](const HybridState& st, Eigen::VectorXd& tau) {
-                                        seen.push_back(st);
-                                        while (static_cast<int>(seen.size()) > latency + 1)
-                                            seen.pop_front();
-                                        const HybridState& old = seen.front();
-                                        const auto& p = pred.step({old.q, old.qd, old.stance});
-                                        ZmpController::Input in;
-                                        in.q = p.q;
-                                        in.qd = p.qd;
-                                        in.stance = old.stance;
-                                        in.step_started = old.step_started;
-                                        const auto& out = ctl.step(in);
-                                        tau = out.tau;
-                                        pred.sent(tau);
-                                        return out.status == ZmpControlStatus::kOk;
-                                    });
+    const auto records = walker.run(
+        t0.q, t0.qd, common::Side::kLeft, steps, [&](const HybridState& st, Eigen::VectorXd& tau) {
+            seen.push_back(st);
+            while (static_cast<int>(seen.size()) > latency + 1) seen.pop_front();
+            const HybridState& old = seen.front();
+            const auto& p = pred.step({old.q, old.qd, old.stance, old.time_in_step_s});
+            ZmpController::Input in;
+            in.q = p.q;
+            in.qd = p.qd;
+            in.stance = old.stance;
+            in.step_started = old.step_started;
+            const auto& out = ctl.step(in);
+            tau = out.tau;
+            pred.sent(tau);
+            return out.status == ZmpControlStatus::kOk;
+        });
     const double theta_s = a.ref.thetaSection();
     const int q2 = a.roles.roles(common::Side::kLeft).q2;
     ReferenceSample ref_s;

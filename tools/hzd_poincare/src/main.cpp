@@ -4,6 +4,8 @@
 //   build/bin/stride-hzd-poincare --study               # eigenvalues vs the difference step h
 //   build/bin/stride-hzd-poincare --sweep --out-dir /tmp/m1sweep   # Fig. 5: table + plot
 //   build/bin/stride-hzd-poincare --yaw                 # §7.2: A^e, F, K, closed-loop eigenvalues
+//   build/bin/stride-hzd-poincare --impact-csv T.csv    # Bullet's touchdowns vs eq. (7)
+//     (T.csv: stride-logexport LOG --channel SIM_TRUTH --out T.csv)
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -12,7 +14,11 @@
 #include <ctime>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "stride/hzd/impact_map.hpp"
 #include "stride/hzd/poincare_map.hpp"
 #include "stride/hzd/yaw_steering.hpp"
 
@@ -46,6 +52,98 @@ double cpuSeconds(std::clock_t c0) {
     return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 }
 
+// A SIM_TRUTH export (stride-logexport): time, contacts and the joint state per row.
+struct TruthRow {
+    int64_t utime = 0;
+    bool contact[2] = {false, false};
+    Eigen::VectorXd q, qd;
+};
+
+std::vector<TruthRow> readTruthCsv(const std::string& path,
+                                   const std::vector<std::string>& joints) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> head;
+    std::stringstream hs(line);
+    for (std::string c; std::getline(hs, c, ',');) head.push_back(c);
+    const auto col = [&](const std::string& name) {
+        for (std::size_t i = 0; i < head.size(); ++i)
+            if (head[i] == name) return i;
+        throw std::runtime_error(path + ": no column " + name);
+    };
+    const std::size_t n = joints.size(), c_u = col("utime"), c_c0 = col("contact[0]"),
+                      c_c1 = col("contact[1]"), c_name = col("joint_name[0]"),
+                      c_q = col("joint_pos_rad[0]"), c_v = col("joint_vel_rad_s[0]");
+    std::vector<TruthRow> rows;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
+        if (f.size() < c_v + n) continue;
+        for (std::size_t j = 0; j < n; ++j)
+            if (f[c_name + j] != joints[j])
+                throw std::runtime_error(path + ": joint order differs from the reference's");
+        TruthRow r;
+        r.utime = std::stoll(f[c_u]);
+        r.contact[0] = std::stoi(f[c_c0]) != 0;
+        r.contact[1] = std::stoi(f[c_c1]) != 0;
+        r.q.resize(static_cast<Eigen::Index>(n));
+        r.qd.resize(static_cast<Eigen::Index>(n));
+        for (std::size_t j = 0; j < n; ++j) {
+            r.q[static_cast<Eigen::Index>(j)] = std::stod(f[c_q + j]);
+            r.qd[static_cast<Eigen::Index>(j)] = std::stod(f[c_v + j]);
+        }
+        rows.push_back(std::move(r));
+    }
+    return rows;
+}
+
+// Each touchdown in a Bullet run (a foot's contact after >= 0.1 s in the air, the other foot
+// down): the state 1 ms before it through eq. (7) against Bullet's joint rates 1..20 ms after.
+void impactCheck(const model::RobotModel& model, const BipedRoles& roles, const ReferenceGait& ref,
+                 const std::string& path) {
+    const auto rows = readTruthCsv(path, ref.jointNames());
+    const ImpactMap impact(model);
+    int64_t air_since[2] = {-1, -1};
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        for (int f = 0; f < 2; ++f) {
+            if (!rows[i - 1].contact[f] && air_since[f] < 0) air_since[f] = rows[i - 1].utime;
+            if (rows[i - 1].contact[f]) air_since[f] = -1;
+        }
+        for (int f = 0; f < 2; ++f) {
+            if (!rows[i].contact[f] || air_since[f] < 0 || rows[i].utime - air_since[f] < 100'000 ||
+                !rows[i - 1].contact[1 - f])
+                continue;
+            const common::Side new_side = f == 0 ? common::Side::kLeft : common::Side::kRight;
+            const StanceRoles& rn = roles.roles(new_side);
+            const StanceRoles& ro = roles.roles(common::opposite(new_side));
+            const TruthRow& pre = rows[i - 1];
+            ImpactResult imp;
+            impact.compute(pre.q, pre.qd, ro.stance_foot_link, rn.stance_foot_link, imp);
+            const double th_pre = ro.theta_coeff.dot(pre.qd);
+            const double th7 = rn.theta_coeff.dot(imp.qd_plus);
+            std::printf(
+                "touchdown %s at %.3f s: before theta_dot %.3f; eq. (7): theta_dot %.3f, q2_dot "
+                "%+.3f rad/s\n",
+                new_side == common::Side::kLeft ? "left" : "right", rows[i].utime * 1e-6, th_pre,
+                th7, imp.qd_plus[rn.q2]);
+            for (int k : {1, 3, 5, 10, 20}) {
+                if (i + static_cast<std::size_t>(k) >= rows.size()) break;
+                const TruthRow& post = rows[i + static_cast<std::size_t>(k)];
+                std::printf(
+                    "  Bullet +%2d ms: theta_dot %.3f (eq. 7 %+.3f), q2_dot %+.3f (%+.3f), "
+                    "max |qdot - qdot+| %.3f rad/s\n",
+                    k, rn.theta_coeff.dot(post.qd), rn.theta_coeff.dot(post.qd) - th7,
+                    post.qd[rn.q2], post.qd[rn.q2] - imp.qd_plus[rn.q2],
+                    (post.qd - imp.qd_plus).cwiseAbs().maxCoeff());
+            }
+            air_since[f] = -1;
+        }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -70,6 +168,9 @@ int main(int argc, char** argv) {
     app.add_flag("--newton", newton, "refine x* by Newton (default: A^z at the reference's x)");
     app.add_flag("--study", study, "eigenvalues vs h = 1e-2 .. 1e-7");
     app.add_flag("--yaw", yaw, "yaw steering design (sec. 7.2): A^e, F, K (r = 5), eigenvalues");
+    std::string impact_csv;
+    app.add_option("--impact-csv", impact_csv,
+                   "SIM_TRUTH CSV of a Bullet run: its touchdowns against eq. (7)");
     app.add_flag("--sweep", sweep, "Fig. 5: max|lambda| vs each component of M1, others 0");
     app.add_option("--from", from, "sweep start");
     app.add_option("--to", to, "sweep end");
@@ -88,6 +189,10 @@ int main(int argc, char** argv) {
         if (m1_zero) cp.partial_joint.m1.assign(10, 0.0);
         if (!m1.empty()) std::copy(m1.begin(), m1.end(), cp.partial_joint.m1.begin());
 
+        if (!impact_csv.empty()) {
+            impactCheck(model, roles, ref, impact_csv);
+            return 0;
+        }
         if (sweep) {
             if (out_dir.empty()) out_dir = ".";
             const std::string dat = out_dir + "/m1_sweep.dat";

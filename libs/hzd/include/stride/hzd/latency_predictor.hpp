@@ -1,17 +1,21 @@
 // Compensation of the control pipeline's latency (issue 15). In the full group the controller's
-// torque acts on the robot L ticks after the sample it was computed from (lockstep: SERVO_STATE ->
-// JOINT_STATE -> EST_STATE -> JOINT_CMD -> SERVO_CMD -> sim), while the proposed law (eq. 30–31)
-// is an exact linearisation that assumes the torque acts on the state it was computed from. On the
-// rigid model a pure delay of L ticks makes the q2 error at the Poincaré section grow step by step
-// as in Bullet (tests/unit/hzd/test_latency_predictor.cpp), so the law is fed the state predicted
-// over the latency instead: the measured (q, q̇) integrated forward L ticks on the stance-rooted
-// model (eq. 1) under the L torques already sent, which are exactly the torques that act in that
-// interval (each held for one tick). A state predictor, not a change of the law: the law is the
-// same, its input is where the robot will be when its torque acts.
+// torque acts on the robot L = 3 ticks after the joint sample it was computed from (lockstep:
+// EST_STATE(t) carries the joints of t − 1 ms, walking_control at t + 1 ms sees it, servo_driver
+// forwards JOINT_CMD at t + 2 ms, the sim applies it over [t + 3, t + 4) ms; measured on a log),
+// while the proposed law (eq. 30–31) is an exact linearisation that assumes the torque acts on the
+// state it was computed from. The predictor feeds the law the measured (q, q̇) integrated forward
+// L ticks on the stance-rooted model (eq. 1) under the L torques already sent, which are exactly
+// the torques acting in that interval (each held for one tick): the law is the same, its input is
+// where the robot will be when its torque acts. On the rigid model a pure 3-tick delay makes the
+// q2 error at the Poincaré section grow (−3.6e−5, −1.8e−2, +3.0e−2, −2.2e−2 rad, a fall in step 5)
+// and the predictor restores the 10-step walk (test_latency_predictor.cpp).
 //
-// Across an impact the prediction would need the impact map at an unknown instant: for L ticks
-// after a stance change the measured state is passed through unchanged (the step-start polynomials
-// u_c, ξ_xyc are re-fitted during the impact anyway, StanceTrackerParams::impact_duration_s).
+// Across an impact the prediction would need the impact map at an unknown instant, and while a real
+// foot lands (a corner, then the sole, over several ms in Bullet) the rigid stance-rooted model is
+// wrong: for settle_s after a step start no torque is kept and the measured state is passed
+// through, and the prediction resumes L ticks later. In Bullet (libs/hzd/README.md) it makes the
+// first step's tracking 6x closer to the reference but does not make the robot walk: the growth
+// there is Bullet's impact, not the delay. Off by default (`enabled`).
 #pragma once
 
 #include <Eigen/Core>
@@ -31,6 +35,9 @@ struct LatencyPredictorParams {
     int latency_ticks = 3;
     double tick_s = 0.001;  ///< the controller's (and the torque hold's) period
     int substeps = 1;       ///< RK4 steps per tick
+    /// No prediction this long after a step start (s): the impact and the landing foot's settling
+    /// (Bullet: the joint rates jump for ~10 ms) are no motion of the rigid stance-rooted model.
+    double settle_s = 0.05;
 
     template <class V>
     void describe(V& v) {
@@ -40,6 +47,8 @@ struct LatencyPredictorParams {
                 "ticks from the state sample to the tick its torque acts in");
         v.param("tick_s", tick_s, {1e-4, 0.01}, "s", "controller tick = torque hold");
         v.param("substeps", substeps, {1, 20}, "", "RK4 steps per tick of the prediction");
+        v.param("settle_s", settle_s, {0.0, 0.5}, "s",
+                "no prediction this long after a step start (impact, landing)");
     }
 };
 
@@ -53,6 +62,9 @@ class LatencyPredictor {
     struct Input {
         Eigen::VectorXd q, qd;  ///< the measured state (model order), latency_ticks old
         common::Side stance = common::Side::kLeft;
+        /// Time since the step start (the impact; StanceTracker): before settle_s the landing
+        /// foot does not obey the stance-rooted model and the measured state is passed through.
+        double time_in_step_s = 1e9;
     };
     struct Output {
         Eigen::VectorXd q, qd;   ///< the state when this tick's torque acts
@@ -74,6 +86,7 @@ class LatencyPredictor {
     LatencyPredictorParams params_;
     std::deque<Eigen::VectorXd> sent_;  // the last latency_ticks torques, oldest first
     bool have_stance_ = false;
+    bool settling_ = false;
     common::Side stance_ = common::Side::kLeft;
     Output out_;
     Eigen::VectorXd k1v_, k2v_, k3v_, k4v_, qa_, va_;
