@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "stride/hzd/computed_torque.hpp"
+#include "stride/hzd/latency_predictor.hpp"
 #include "stride/hzd/zmp_controller.hpp"
 
 namespace {
@@ -46,5 +47,21 @@ void BM_ComputedTorqueTick(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(ctl.step(in).tau.data());
 }
 BENCHMARK(BM_ComputedTorqueTick);
+
+// The latency predictor's tick (3 ticks of RK4 on the stance-rooted model: 12 mass matrices and
+// Newton–Euler passes), added to the law's when walking_control.hzd.latency.enabled.
+void BM_LatencyPredictorTick(benchmark::State& state) {
+    static const Setup s;
+    LatencyPredictorParams p;
+    p.enabled = true;
+    LatencyPredictor pred(s.model, s.roles, p);
+    TimeSample t;
+    s.ref.atPhase(0.3, t);
+    const Eigen::VectorXd tau = Eigen::VectorXd::Zero(t.q.size());
+    for (int k = 0; k < p.latency_ticks; ++k) pred.sent(tau);
+    const LatencyPredictor::Input in{t.q, t.qd, common::Side::kLeft, 0.1};
+    for (auto _ : state) benchmark::DoNotOptimize(pred.step(in).q.data());
+}
+BENCHMARK(BM_LatencyPredictorTick);
 
 }  // namespace
