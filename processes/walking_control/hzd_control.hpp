@@ -62,7 +62,8 @@ struct HzdControlSettings {
     /// The sign of the rate is smoothed as tanh(q̇ / this) (rad/s): no chatter at rest.
     double friction_sign_rate_rad_s = 0.02;
     hzd::StanceTrackerParams stance;
-    /// Both laws see the state predicted over the pipeline latency (hzd/latency_predictor.hpp).
+    /// Both laws see the state predicted over the pipeline latency (hzd/latency_predictor.hpp;
+    /// off by default: in Bullet it does not make the adult robot walk, libs/hzd/README.md).
     hzd::LatencyPredictorParams latency;
     hzd::ZmpControllerParams zmp;
     hzd::ComputedTorqueParams classical;
