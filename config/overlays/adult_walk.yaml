@@ -9,5 +9,11 @@ walking_control:
   # Torque control of an exact linearisation: 1 kHz, the servo bus's rate (hzd_control.hpp).
   rate_hz: 1000
   controller: zmp
+  hzd:
+    # The state predicted over the 3-tick pipeline latency (hzd/latency_predictor.hpp): with the
+    # friction compensation's direction from the commanded motion (hzd/friction_compensation.hpp)
+    # the swing sole lands 5-10x flatter and the q2 error at the section grows half as fast
+    # (libs/hzd/README.md, "The swing foot lands rotating").
+    latency: {enabled: true}
 state_estimator:
   rate_hz: 1000                  # a fresh EST_STATE for every controller tick

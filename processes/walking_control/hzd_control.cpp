@@ -81,14 +81,13 @@ hzd::ReferenceGait loadReference(const node::RobotInfo& robot, const std::string
 
 // The drives' friction per joint (robot.yaml servo.groups; the simulator's servo model reads the
 // same keys).
-template <class F>
-std::vector<F> frictionFromRobotYaml(const node::RobotInfo& robot) {
-    std::vector<F> out(robot.joint_names.size());
+std::vector<hzd::DriveFriction> frictionFromRobotYaml(const node::RobotInfo& robot) {
+    std::vector<hzd::DriveFriction> out(robot.joint_names.size());
     const auto groups =
         common::Config::loadFile(robot.dir + "/robot.yaml").section("servo").section("groups");
     for (const auto& kv : groups.node()) {
         const auto g = groups.section(kv.first.as<std::string>());
-        F f;
+        hzd::DriveFriction f;
         f.viscous_nm_s_rad = g.getInRange("viscous_friction_nm_s_rad", 0.0, 0.0, 100.0);
         f.coulomb_nm = g.getInRange("coulomb_friction_nm", 0.0, 0.0, 100.0);
         f.static_nm = g.getInRange("static_friction_nm", 0.0, 0.0, 100.0);
@@ -118,7 +117,8 @@ HzdControl::HzdControl(node::Node& n, const node::RobotInfo& robot, HzdLaw law,
       ref_(loadReference(robot, settings.reference_file)),
       sole_(soleFromRobotYaml(robot.dir)),
       tracker_(model_, roles_, ref_, sole_, settings.stance),
-      predictor_(model_, roles_, settings.latency) {
+      predictor_(model_, roles_, settings.latency),
+      friction_(frictionFromRobotYaml(robot), settings.friction) {
     const std::size_t nj = robot_.joint_names.size();
     if (law_ == HzdLaw::kZmp)
         zmp_ = std::make_unique<hzd::ZmpController>(model_, roles_, ref_, sole_.height_m,
@@ -126,7 +126,6 @@ HzdControl::HzdControl(node::Node& n, const node::RobotInfo& robot, HzdLaw law,
     else
         classical_ = std::make_unique<hzd::ComputedTorqueController>(model_, roles_, ref_,
                                                                      settings_.classical);
-    if (settings_.friction_compensation) friction_ = frictionFromRobotYaml<Friction>(robot_);
     torque_limit_.resize(static_cast<Eigen::Index>(nj));
     for (std::size_t i = 0; i < nj; ++i)
         torque_limit_[static_cast<Eigen::Index>(i)] = robot_.limits[i].max_torque_nm;
@@ -240,15 +239,7 @@ void HzdControl::tick(int64_t now_us) {
     hs_.q2_rate_error_rad_s = qd[r.q2] - sample_.dh[r.q2] * theta_rate;
     for (int c = 0; c < 4; ++c) hs_.swing_corner_height_m[c] = st.swing_corner_heights_m[c];
     tau_cmd_ = *tau;
-    for (std::size_t j = 0; j < friction_.size(); ++j) {
-        // The servo model's friction at the measured rate: viscous + Coulomb + static (Stribeck).
-        const Friction& f = friction_[j];
-        const double w = qd[static_cast<Eigen::Index>(j)];
-        const double beta = std::exp(-std::abs(w) / f.stribeck_rad_s);
-        tau_cmd_[static_cast<Eigen::Index>(j)] +=
-            std::tanh(w / settings_.friction_sign_rate_rad_s) *
-            (f.viscous_nm_s_rad * std::abs(w) + f.coulomb_nm * (1.0 - beta) + f.static_nm * beta);
-    }
+    tau_cmd_ += friction_.step({&qd, qdd});  // the drives' friction, in the commanded direction
     hs_.max_torque_ratio = (tau_cmd_.cwiseAbs().array() / torque_limit_.array()).maxCoeff();
 
     if (status != hzd_state_t::STATUS_OK) {

@@ -33,6 +33,7 @@
 #include "stride/common/config.hpp"
 #include "stride/hzd/biped_roles.hpp"
 #include "stride/hzd/computed_torque.hpp"
+#include "stride/hzd/friction_compensation.hpp"
 #include "stride/hzd/gait_evaluator.hpp"
 #include "stride/hzd/latency_predictor.hpp"
 #include "stride/hzd/reference_gait.hpp"
@@ -54,13 +55,11 @@ struct HzdControlSettings {
     double prediction_s = 0.0;
     double stiffness_nm_rad = 0.0;  ///< servo_driver joint PD about that reference
     double damping_nm_s_rad = 0.0;
-    /// Add the drives' gearbox friction of robot.yaml (servo.groups: viscous, Coulomb, static with
-    /// the Stribeck velocity) to Γ at the measured joint rate: the laws' model has none, and on the
-    /// 0.68 kg swing foot 0.3 N m of ankle friction against the PD of eq. (16) (400 1/s²) leaves
-    /// ~0.25 rad of pitch error (measured: the foot lands on its heel).
-    bool friction_compensation = true;
-    /// The sign of the rate is smoothed as tanh(q̇ / this) (rad/s): no chatter at rest.
-    double friction_sign_rate_rad_s = 0.02;
+    /// The drives' gearbox friction of robot.yaml added to Γ (hzd/friction_compensation.hpp): the
+    /// laws' model has none, and on the 0.68 kg swing foot 0.3 N m of ankle friction against the
+    /// PD of eq. (16) (400 1/s²) leaves ~0.25 rad of pitch error (measured: the foot lands on its
+    /// heel); with the measured rate's sign alone the swing ankle roll and yaw stick at rest.
+    hzd::FrictionCompensationParams friction;
     hzd::StanceTrackerParams stance;
     /// Both laws see the state predicted over the pipeline latency (hzd/latency_predictor.hpp;
     /// off by default: in Bullet it does not make the adult robot walk, libs/hzd/README.md).
@@ -79,10 +78,7 @@ struct HzdControlSettings {
                 "servo_driver joint PD stiffness about the predicted state (0: torque only)");
         v.param("damping_nm_s_rad", damping_nm_s_rad, {0.0, 1e3}, "N m s/rad",
                 "servo_driver joint PD damping about the predicted state");
-        v.flag("friction_compensation", friction_compensation,
-               "add robot.yaml's drive friction at the measured rate to the torques");
-        v.param("friction_sign_rate_rad_s", friction_sign_rate_rad_s, {1e-4, 1.0}, "rad/s",
-                "rate smoothing of the friction's sign (tanh)");
+        v.section("friction", friction);
         v.section("stance", stance);
         v.section("latency", latency);
         v.section("zmp", zmp);
@@ -124,10 +120,7 @@ class HzdControl : public node::Process {
     std::unique_ptr<hzd::ZmpController> zmp_;
     std::unique_ptr<hzd::ComputedTorqueController> classical_;
     Eigen::VectorXd torque_limit_;
-    struct Friction {
-        double viscous_nm_s_rad = 0.0, coulomb_nm = 0.0, static_nm = 0.0, stribeck_rad_s = 0.1;
-    };
-    std::vector<Friction> friction_;  // robot.yaml servo.groups, joint order
+    hzd::FrictionCompensation friction_;
     Eigen::VectorXd tau_cmd_;
     est_state_t est_{};
     bool have_est_ = false;

@@ -333,6 +333,8 @@ struct WalkStep {
     double max_corner_m = 0.0;      // stance foot corners above the ground
     double max_tilt_rad = 0.0;      // stance foot tilt
     double max_torque_ratio = 0.0;  // max |Γ_j| / limit_j the law asked for (HZD_STATE)
+    // The swing sole's tilt from the ground at its first contact (truth; -1: no touchdown).
+    double touchdown_tilt_rad = -1.0;
 };
 
 struct Walk {
@@ -351,15 +353,17 @@ struct Walk {
     }
     std::string describe() const {
         std::string out;
-        char b[260];
+        char b[320];
         for (std::size_t i = 0; i < steps.size(); ++i) {
             const auto& s = steps[i];
-            std::snprintf(b, sizeof b,
-                          "  step %2zu %s T %.3f s: q2 err %+.2e rad, q2dot err %+.2e, thetadot "
-                          "err %+.2e rad/s; CoP margin %.1f mm, corner %.2f mm, tilt %.2e rad%s\n",
-                          i, s.stance == 0 ? "L" : "R", s.duration_s, s.q2_error, s.q2_rate_error,
-                          s.theta_rate_error, s.min_cop_margin_m * 1e3, s.max_corner_m * 1e3,
-                          s.max_tilt_rad, s.crossed ? "" : " (no section)");
+            std::snprintf(
+                b, sizeof b,
+                "  step %2zu %s T %.3f s: q2 err %+.2e rad, q2dot err %+.2e, thetadot "
+                "err %+.2e rad/s; CoP margin %.1f mm, corner %.2f mm, tilt %.2e rad, swing "
+                "sole at touchdown %.4f rad%s\n",
+                i, s.stance == 0 ? "L" : "R", s.duration_s, s.q2_error, s.q2_rate_error,
+                s.theta_rate_error, s.min_cop_margin_m * 1e3, s.max_corner_m * 1e3, s.max_tilt_rad,
+                s.touchdown_tilt_rad, s.crossed ? "" : " (no section)");
             out += b;
         }
         std::snprintf(b, sizeof b,
@@ -371,6 +375,11 @@ struct Walk {
         return out + b;
     }
 };
+
+// Angle of a foot's z axis from the vertical (rad).
+double tiltRad(const double (&quat_wxyz)[4]) {
+    return std::acos(std::clamp((quat(quat_wxyz) * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+}
 
 Walk analyseWalk(const LogReader& log) {
     Walk w;
@@ -429,12 +438,13 @@ Walk analyseWalk(const LogReader& log) {
             if (c.start_s <= t.utime * 1e-6 + 1e-9) s = &c;
         if (s == nullptr) continue;
         const int f = h.stance, o = 1 - f;
+        if (t.contact[o] && h.time_in_step_s > 0.2 && s->touchdown_tilt_rad < 0.0)
+            s->touchdown_tilt_rad = tiltRad(t.foot_quat_wxyz[o]);
         if (t.contact[o]) continue;  // double support: the swing foot has touched down
         for (int c = 0; c < 4; ++c)
             s->max_corner_m = std::max(s->max_corner_m, t.foot_corner_height_m[f][c]);
         const Eigen::Quaterniond r = quat(t.foot_quat_wxyz[f]);
-        s->max_tilt_rad = std::max(
-            s->max_tilt_rad, std::acos(std::clamp((r * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)));
+        s->max_tilt_rad = std::max(s->max_tilt_rad, tiltRad(t.foot_quat_wxyz[f]));
         if (!t.contact[f]) {
             s->min_cop_margin_m = -1.0;  // no stance contact at all
             continue;
@@ -478,9 +488,10 @@ Walk runWalk(const std::string& name, const std::string& scenario,
 // Issue 15, what the full group does today (libs/hzd/README.md, "In Bullet"): started exactly on
 // the reference gait (its post-impact state at θ_i, left stance) the proposed law walks four steps
 // in Bullet, each tracked through its single support — the ZMP at ZMP^d, the stance foot flat on
-// its four corners, the centre of pressure 21 mm inside the sole — with the touchdowns near T; but
-// the q2 error at the Poincaré section doubles every step (−3.9e−4, −6.1e−3, −1.3e−2, −2.8e−2 rad)
-// and the robot falls in the fifth (AdultWalk.DISABLED_ProposedLawRepeatsTheReferenceGaitInBullet).
+// its four corners, the centre of pressure 21 mm inside the sole — with the touchdowns near T and
+// the swing sole landing flat; but the q2 error at the Poincaré section still grows every step
+// (−2.0e−4, −2.7e−3, −5.4e−3, −1.5e−2 rad) and the robot falls in the fifth
+// (AdultWalk.DISABLED_ProposedLawRepeatsTheReferenceGaitInBullet).
 TEST(AdultWalk, ProposedLawWalksFourTrackedStepsFromTheReferenceInBullet) {
     const Walk w = runWalk("adult_walk_4steps", "adult_walk_4steps",
                            {"adult_walk.yaml", "adult_walk_start.yaml"});
@@ -498,9 +509,13 @@ TEST(AdultWalk, ProposedLawWalksFourTrackedStepsFromTheReferenceInBullet) {
         EXPECT_GT(s.min_cop_margin_m, 0.005) << i;
         if (i + 1 < w.steps.size()) {
             EXPECT_NEAR(s.duration_s, 0.40, 0.04) << i;  // T = 0.400 s
+            // The swing ankle law (eq. 12-17) lands the sole flat: 3.8e-3, 4.9e-3, 8.1e-3 rad
+            // measured (0.014, 0.048, 0.046 with the ankles stuck in their static friction).
+            EXPECT_GE(s.touchdown_tilt_rad, 0.0) << i;
+            EXPECT_LT(s.touchdown_tilt_rad, 0.012) << i;
         }
     }
-    EXPECT_LT(std::abs(w.steps[0].q2_error), 1e-3);  // 3.9e-4 rad measured
+    EXPECT_LT(std::abs(w.steps[0].q2_error), 1e-3);  // 2.0e-4 rad measured
     EXPECT_LT(w.steps[0].max_torque_ratio, 1.0);     // no saturation in the first step
     // What is still wrong: the q2 error grows step by step (no periodic orbit yet).
     EXPECT_GT(std::abs(w.steps[3].q2_error), std::abs(w.steps[1].q2_error));
@@ -541,7 +556,7 @@ TEST(AdultS9, SoftFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
 // Periodicity (issue 15): started exactly on the reference gait (its post-impact state at θ_i),
 // the full group in Bullet with the proposed law repeats it: 12 steps forward, the per-step errors
 // at the Poincaré section small, the stance foot flat on its four corners, no fall.
-// Fails today (falls in the second step): kept for the fix, run by hand with
+// Fails today (falls in the fifth step): kept for the fix, run by hand with
 // --gtest_also_run_disabled_tests.
 TEST(AdultWalk, DISABLED_ProposedLawRepeatsTheReferenceGaitInBullet) {
     const Walk w =
