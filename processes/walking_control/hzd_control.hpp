@@ -62,7 +62,8 @@ struct HzdControlSettings {
     hzd::FrictionCompensationParams friction;
     hzd::StanceTrackerParams stance;
     /// Both laws see the state predicted over the pipeline latency (hzd/latency_predictor.hpp;
-    /// off by default: in Bullet it does not make the adult robot walk, libs/hzd/README.md).
+    /// off by default, on in config/overlays/adult_walk.yaml: with the friction's commanded
+    /// direction it halves the q2 error growth in Bullet, libs/hzd/README.md).
     hzd::LatencyPredictorParams latency;
     hzd::ZmpControllerParams zmp;
     hzd::ComputedTorqueParams classical;
