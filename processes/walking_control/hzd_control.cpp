@@ -239,7 +239,9 @@ void HzdControl::tick(int64_t now_us) {
     hs_.q2_rate_error_rad_s = qd[r.q2] - sample_.dh[r.q2] * theta_rate;
     for (int c = 0; c < 4; ++c) hs_.swing_corner_height_m[c] = st.swing_corner_heights_m[c];
     tau_cmd_ = *tau;
-    tau_cmd_ += friction_.step({&qd, qdd});  // the drives' friction, in the commanded direction
+    // The drives' friction in the commanded direction (a failed law may leave no q̈: none then).
+    if (qdd->size() == qd.size() && tau_cmd_.size() == qd.size())
+        tau_cmd_ += friction_.step({&qd, qdd});
     hs_.max_torque_ratio = (tau_cmd_.cwiseAbs().array() / torque_limit_.array()).maxCoeff();
 
     if (status != hzd_state_t::STATUS_OK) {
