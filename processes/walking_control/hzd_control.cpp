@@ -81,14 +81,13 @@ hzd::ReferenceGait loadReference(const node::RobotInfo& robot, const std::string
 
 // The drives' friction per joint (robot.yaml servo.groups; the simulator's servo model reads the
 // same keys).
-template <class F>
-std::vector<F> frictionFromRobotYaml(const node::RobotInfo& robot) {
-    std::vector<F> out(robot.joint_names.size());
+std::vector<hzd::DriveFriction> frictionFromRobotYaml(const node::RobotInfo& robot) {
+    std::vector<hzd::DriveFriction> out(robot.joint_names.size());
     const auto groups =
         common::Config::loadFile(robot.dir + "/robot.yaml").section("servo").section("groups");
     for (const auto& kv : groups.node()) {
         const auto g = groups.section(kv.first.as<std::string>());
-        F f;
+        hzd::DriveFriction f;
         f.viscous_nm_s_rad = g.getInRange("viscous_friction_nm_s_rad", 0.0, 0.0, 100.0);
         f.coulomb_nm = g.getInRange("coulomb_friction_nm", 0.0, 0.0, 100.0);
         f.static_nm = g.getInRange("static_friction_nm", 0.0, 0.0, 100.0);
@@ -117,7 +116,9 @@ HzdControl::HzdControl(node::Node& n, const node::RobotInfo& robot, HzdLaw law,
       roles_(makeRoles(model_)),
       ref_(loadReference(robot, settings.reference_file)),
       sole_(soleFromRobotYaml(robot.dir)),
-      tracker_(model_, roles_, ref_, sole_, settings.stance) {
+      tracker_(model_, roles_, ref_, sole_, settings.stance),
+      predictor_(model_, roles_, settings.latency),
+      friction_(frictionFromRobotYaml(robot), settings.friction) {
     const std::size_t nj = robot_.joint_names.size();
     if (law_ == HzdLaw::kZmp)
         zmp_ = std::make_unique<hzd::ZmpController>(model_, roles_, ref_, sole_.height_m,
@@ -125,7 +126,6 @@ HzdControl::HzdControl(node::Node& n, const node::RobotInfo& robot, HzdLaw law,
     else
         classical_ = std::make_unique<hzd::ComputedTorqueController>(model_, roles_, ref_,
                                                                      settings_.classical);
-    if (settings_.friction_compensation) friction_ = frictionFromRobotYaml<Friction>(robot_);
     torque_limit_.resize(static_cast<Eigen::Index>(nj));
     for (std::size_t i = 0; i < nj; ++i)
         torque_limit_[static_cast<Eigen::Index>(i)] = robot_.limits[i].max_torque_nm;
@@ -171,6 +171,7 @@ void HzdControl::tick(int64_t now_us) {
     const bool fresh = have_est_ && (now_us - est_.utime) * 1e-6 <= settings_.est_timeout_s;
     if (!fresh) {
         node_.setState("waiting for EST_STATE");
+        predictor_.reset();  // no JOINT_CMD this tick: the torque history has a gap
         return publishState(now_us, hzd_state_t::STATUS_NO_ESTIMATE);
     }
     const auto n = static_cast<Eigen::Index>(robot_.joint_names.size());
@@ -181,14 +182,16 @@ void HzdControl::tick(int64_t now_us) {
     track_in_.contact_left = est_.contact_left;
     track_in_.contact_right = est_.contact_right;
     const auto& st = tracker_.step(track_in_);
+    // The laws act on the state their torque will meet, latency_ticks after the sample.
+    const auto& pred = predictor_.step({track_in_.q, qd, st.stance, st.time_in_step_s});
 
     int8_t status = hzd_state_t::STATUS_OK;
     const Eigen::VectorXd* tau = nullptr;
     const Eigen::VectorXd* qdd = nullptr;
     if (law_ == HzdLaw::kZmp) {
         hzd::ZmpController::Input in;
-        in.q = track_in_.q;
-        in.qd = qd;
+        in.q = pred.q;
+        in.qd = pred.qd;
         in.stance = st.stance;
         in.step_started = st.step_started;
         const auto& out = zmp_->step(in);
@@ -204,8 +207,8 @@ void HzdControl::tick(int64_t now_us) {
         qdd = &out.qdd;
     } else {
         hzd::ComputedTorqueController::Input in;
-        in.q = track_in_.q;
-        in.qd = qd;
+        in.q = pred.q;
+        in.qd = pred.qd;
         in.stance = st.stance;
         in.step_started = st.step_started;
         in.time_in_step_s = st.time_in_step_s;
@@ -236,22 +239,20 @@ void HzdControl::tick(int64_t now_us) {
     hs_.q2_rate_error_rad_s = qd[r.q2] - sample_.dh[r.q2] * theta_rate;
     for (int c = 0; c < 4; ++c) hs_.swing_corner_height_m[c] = st.swing_corner_heights_m[c];
     tau_cmd_ = *tau;
-    for (std::size_t j = 0; j < friction_.size(); ++j) {
-        // The servo model's friction at the measured rate: viscous + Coulomb + static (Stribeck).
-        const Friction& f = friction_[j];
-        const double w = qd[static_cast<Eigen::Index>(j)];
-        const double beta = std::exp(-std::abs(w) / f.stribeck_rad_s);
-        tau_cmd_[static_cast<Eigen::Index>(j)] +=
-            std::tanh(w / settings_.friction_sign_rate_rad_s) *
-            (f.viscous_nm_s_rad * std::abs(w) + f.coulomb_nm * (1.0 - beta) + f.static_nm * beta);
-    }
+    // The drives' friction in the commanded direction (a failed law may leave no q̈: none then).
+    if (qdd->size() == qd.size() && tau_cmd_.size() == qd.size())
+        tau_cmd_ += friction_.step({&qd, qdd});
     hs_.max_torque_ratio = (tau_cmd_.cwiseAbs().array() / torque_limit_.array()).maxCoeff();
 
     if (status != hzd_state_t::STATUS_OK) {
         // No torques to send: no JOINT_CMD, servo_driver's timeout damps the drives.
         node_.setState("no torques: A singular or invalid state");
+        predictor_.reset();
         return publishState(now_us, status);
     }
+    // What acts on the robot: the law's Γ within the drives' limits (the friction term added
+    // above cancels the drives' friction, which the predictor's model does not have).
+    predictor_.sent(tau->cwiseMax(-torque_limit_).cwiseMin(torque_limit_));
     const double h = settings_.prediction_s;
     cmd_.position_rad = toStd(track_in_.q + qd * h + 0.5 * h * h * *qdd);
     cmd_.velocity_rad_s = toStd(qd + *qdd * h);
