@@ -11,19 +11,11 @@
 #include <functional>
 #include <mutex>
 #include <sstream>
+#include "stride/model/urdf_pose.hpp"
 
 namespace stride::sim {
 
 namespace {
-
-Eigen::Isometry3d toIso(const urdf::Pose& p) {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-    Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
-    if (q.norm() > 0) q.normalize();
-    t.linear() = q.toRotationMatrix();
-    return t;
-}
 
 // Collects what urdfdom reports through console_bridge so that the exception carries the reason
 // instead of it only going to stderr.
@@ -63,7 +55,8 @@ struct Builder {
             }
             Eigen::Matrix3d i_link;
             i_link << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-            const Eigen::Isometry3d inertial_in_body = body_to_link * toIso(in.origin);
+            const Eigen::Isometry3d inertial_in_body =
+                body_to_link * model::isometryFromUrdf(in.origin);
             const Eigen::Matrix3d r = inertial_in_body.linear();
             const Eigen::Matrix3d i_body = r * i_link * r.transpose();
             const Eigen::Vector3d c = inertial_in_body.translation();
@@ -81,7 +74,7 @@ struct Builder {
         for (const auto& col : link->collision_array) {
             if (!col || !col->geometry) continue;
             CollisionShape s;
-            s.pose = body_to_link * toIso(col->origin);
+            s.pose = body_to_link * model::isometryFromUrdf(col->origin);
             s.link = link->name;
             switch (col->geometry->type) {
                 case urdf::Geometry::BOX: {
@@ -118,7 +111,7 @@ struct Builder {
             }
             if (!child_link) fail("joint '" + j->name + "' has no child link", "fix the URDF");
             const Eigen::Isometry3d to_joint =
-                body_to_link * toIso(j->parent_to_joint_origin_transform);
+                body_to_link * model::isometryFromUrdf(j->parent_to_joint_origin_transform);
             switch (j->type) {
                 case urdf::Joint::FIXED:
                     addLink(b, child_link, to_joint);

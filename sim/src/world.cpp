@@ -1070,16 +1070,21 @@ double World::groundHeight(double x_m, double y_m) const {
 void World::holdTrunk(bool enable, const Eigen::Vector3d& pos_m, const Eigen::Vector3d& rpy_rad,
                       const Eigen::Vector3d& lin_vel_m_s, const Eigen::Vector3d& ang_vel_rad_s) {
     Impl& s = *impl_;
-    if (!enable) {
-        if (!s.hold.active) return;
-        s.setTrunkKinematic(false);
-        s.hold.active = false;
+    // Puts the trunk at the hold pose with the hold's velocities. A new hold pose is a teleport:
+    // the IMU sees only the motion given by the velocities.
+    const auto applyHold = [&s] {
         Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
         t.linear() = s.hold.rot;
         t.translation() = s.hold.pos;
         s.setTrunkPose(t, s.hold.lin_vel, s.hold.ang_vel);
         s.readState();
         s.imu_point_vel = s.imuPointVelocity();
+    };
+    if (!enable) {
+        if (!s.hold.active) return;
+        s.setTrunkKinematic(false);
+        s.hold.active = false;
+        applyHold();  // released where it was held, with the hold's velocities
         return;
     }
     if (!pos_m.allFinite() || !rpy_rad.allFinite() || !lin_vel_m_s.allFinite() ||
@@ -1092,13 +1097,7 @@ void World::holdTrunk(bool enable, const Eigen::Vector3d& pos_m, const Eigen::Ve
     s.hold.rot = math::rotmatFromEuler({rpy_rad.z(), rpy_rad.y(), rpy_rad.x()});
     s.hold.lin_vel = lin_vel_m_s;
     s.hold.ang_vel = ang_vel_rad_s;
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = s.hold.rot;
-    t.translation() = s.hold.pos;
-    s.setTrunkPose(t, s.hold.lin_vel, s.hold.ang_vel);
-    s.readState();
-    // A new hold pose is a teleport: the IMU sees only the motion given by the velocities.
-    s.imu_point_vel = s.imuPointVelocity();
+    applyHold();
 }
 
 bool World::trunkHeld() const {

@@ -8,17 +8,10 @@
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+#include "stride/model/urdf_pose.hpp"
 
 namespace stride::model {
 namespace {
-
-Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-    Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
-    t.linear() = quat.normalized().toRotationMatrix();
-    return t;
-}
 
 const char* jointTypeName(int type) {
     switch (type) {
@@ -98,7 +91,7 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml,
                                              ulink->name + "' has invalid mass " +
                                              std::to_string(in.mass) + " (must be >= 0)");
                 }
-                const Eigen::Isometry3d frame = toIsometry(in.origin);
+                const Eigen::Isometry3d frame = isometryFromUrdf(in.origin);
                 Eigen::Matrix3d inertia;
                 inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
                 li.mass_kg = in.mass;
@@ -116,7 +109,7 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml,
                 JointInfo ji;
                 ji.name = uj->name;
                 ji.parent_link = link_index;
-                ji.origin = toIsometry(uj->parent_to_joint_origin_transform);
+                ji.origin = isometryFromUrdf(uj->parent_to_joint_origin_transform);
                 switch (uj->type) {
                     case urdf::Joint::REVOLUTE:
                     case urdf::Joint::CONTINUOUS: {
