@@ -62,11 +62,16 @@ Node::Node(NodeOptions options, lcm::LCM* shared)
     : opts_(std::move(options)),
       period_us_(static_cast<int64_t>(std::llround(1e6 / opts_.rate_hz))),
       stats_(period_us_),
+      trigger_(period_us_, !opts_.tick_on.empty() && opts_.clock == ClockMode::Wall),
       clock_gap_us_(std::max<int64_t>(period_us_, kReplayClockGapUs)),
       clock_filter_(common::SimClockFilterParams{5, clock_gap_us_}) {
     if (!(opts_.rate_hz > 0.0) || opts_.rate_hz > 20000.0) {
         throw std::runtime_error(opts_.name + ": rate_hz " + std::to_string(opts_.rate_hz) +
                                  " is out of range (0, 20000]");
+    }
+    if (!opts_.tick_on.empty() && opts_.clock == ClockMode::Sim) {
+        std::fprintf(stderr, "%s: tick_on %s applies to the wall clock; lockstep ticks at %g Hz\n",
+                     opts_.name.c_str(), opts_.tick_on.c_str(), opts_.rate_hz);
     }
     if (shared != nullptr) {
         lcm_ = shared;
@@ -247,16 +252,24 @@ void Node::publishStatus(int64_t now_us) {
     lcm_->publish("PROC_STATUS", &m);
 }
 
+void Node::onTrigger() {
+    trigger_.onTrigger(monoUs());
+}
+
 void Node::runWall(const std::function<void(int64_t)>& tick) {
+    if (trigger_.eventDriven() && !trigger_subscribed_) {
+        throw std::runtime_error(opts_.name + ": tick_on '" + opts_.tick_on +
+                                 "' is not a channel this process subscribes to");
+    }
     const int fd = lcm_->getFileno();
-    int64_t deadline = common::nextGridTime(monoUs(), period_us_);
+    trigger_.start(monoUs());
     const int64_t real_minus_mono = realUs() - monoUs();
     while (!shouldStop(stop_requested_)) {
-        // Wait for the deadline, handling messages as they arrive.
+        // Wait for the deadline or a trigger, handling messages as they arrive.
         for (;;) {
             const int64_t now = monoUs();
-            const int64_t left = deadline - now;
-            if (left <= 0) break;
+            if (trigger_.due(now)) break;
+            const int64_t left = trigger_.deadlineUs() - now;
             pollfd pfd{fd, POLLIN, 0};
             timespec ts{static_cast<time_t>(left / 1000000),
                         static_cast<long>(left % 1000000) * 1000};
@@ -265,11 +278,10 @@ void Node::runWall(const std::function<void(int64_t)>& tick) {
             if (shouldStop(stop_requested_)) return;
         }
         const int64_t start = monoUs();
-        if (start - deadline >= period_us_) stats_.recordOverrun();
-        doTick(tick, start + real_minus_mono, deadline + real_minus_mono);
-        deadline += period_us_;
-        const int64_t now = monoUs();
-        if (deadline <= now) deadline = common::nextGridTime(now, period_us_);  // skip, don't burst
+        const auto t = trigger_.take(start);
+        if (t.overrun) stats_.recordOverrun();
+        doTick(tick, start + real_minus_mono, t.reference_us + real_minus_mono);
+        trigger_.finished(monoUs());
     }
 }
 

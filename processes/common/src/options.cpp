@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "stride/common/params.hpp"
+
 namespace stride::node {
 
 void addProcessOptions(CLI::App& app, ProcessArgs& args) {
@@ -50,6 +52,7 @@ NodeOptions nodeOptions(const std::string& name, const ProcessArgs& args,
     NodeOptions o;
     o.name = name;
     o.rate_hz = section.getInRange("rate_hz", 1.0, 20000.0);
+    o.tick_on = common::readParams<TickParams>(section).tick_on;
     o.clock = args.clock == "sim" ? ClockMode::Sim : ClockMode::Wall;
     o.lcm_url = args.lcm_url;
     o.realtime = args.realtime;

@@ -5,6 +5,8 @@
 //  - wall: ticks at absolute deadlines on CLOCK_MONOTONIC (clock_nanosleep semantics through
 //    ppoll on the LCM socket, so messages are handled while waiting); messages are stamped with
 //    CLOCK_REALTIME microseconds.
+//    With NodeOptions::tick_on a channel, the loop is event-driven instead (tick_trigger.hpp):
+//    an accepted message of that channel ticks it at once, the rate being the fallback.
 //  - sim (lockstep): ticks when SIM_CLOCK reaches the next multiple of the period, then answers
 //    SIM_SYNC so the simulator may advance. Messages are handled strictly in arrival order and a
 //    tick runs as soon as its SIM_CLOCK message is handled, so a tick sees exactly the messages
@@ -45,6 +47,7 @@
 #include "stride/common/loop_stats.hpp"
 #include "stride/common/sim_clock_filter.hpp"
 #include "stride/lcmtypes/checked.hpp"
+#include "stride/node/tick_trigger.hpp"
 
 namespace stride::node {
 
@@ -58,6 +61,9 @@ struct NodeOptions {
     bool realtime = false;  // SCHED_FIFO + mlockall (needs privileges; warns if refused)
     int realtime_priority = 40;
     double status_period_s = 1.0;  // PROC_STATUS period, in the loop's clock
+    // Wall clock: tick on each accepted message of this channel, rate_hz the fallback ("": fixed
+    // rate). Lockstep keeps the grid (the simulator's barrier waits on it).
+    std::string tick_on;
 };
 
 // Returns "" when the message is acceptable, else a short reason ("nan", "size", "range", ...).
@@ -110,6 +116,8 @@ class Node {
     void runTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us) {
         doTick(tick, now_us, deadline_us);
     }
+    // The wall-clock loop's schedule (its tick counts by kind).
+    const TickTrigger& trigger() const { return trigger_; }
     // True once SIGINT/SIGTERM arrived or stop() was called.
     bool stopRequested() const;
     // Counts a rejected input and prints the first few occurrences of each kind (with `detail`,
@@ -133,6 +141,7 @@ class Node {
     void init();
     void doTick(const std::function<void(int64_t)>& tick, int64_t now_us, int64_t deadline_us);
     void publishStatus(int64_t now_us);
+    void onTrigger();
     void onSimClock(const common::SimClockFilter::Input& clock);
     // False (counted as <channel>/future) if, in lockstep, utime is later than the simulator's
     // next step (the simulator publishes step k's sensors just before SIM_CLOCK k) plus the
@@ -152,6 +161,8 @@ class Node {
     std::string failure_;
     common::Counters counters_;
     common::LoopStats stats_;
+    TickTrigger trigger_;
+    bool trigger_subscribed_ = false;
     std::string state_ = "ok";
     volatile bool stop_requested_ = false;
     int64_t last_status_us_ = -1;
@@ -179,6 +190,7 @@ struct Node::Subscription : Node::SubscriptionBase {
     std::function<void(const Msg&)> handler;
     Validator<Msg> validate;
     lcm::Subscription* sub = nullptr;
+    bool triggers = false;  // the loop's tick_on channel
 
     // Called from LCM's C code: nothing may leave it.
     void onMessage(const lcm::ReceiveBuffer* rbuf, const std::string&) noexcept {
@@ -207,6 +219,7 @@ struct Node::Subscription : Node::SubscriptionBase {
                 if (!node->checkOrder(stream, channel, msg.utime)) return;
             }
             handler(msg);
+            if (triggers) node->onTrigger();
         } catch (const std::exception& e) {
             node->reject(channel, "exception", e.what());
         } catch (...) {
@@ -224,6 +237,8 @@ void Node::subscribe(const std::string& channel, std::function<void(const Msg&)>
     s->channel = channel;
     s->handler = std::move(handler);
     s->validate = std::move(validate);
+    s->triggers = trigger_.eventDriven() && channel == opts_.tick_on;
+    trigger_subscribed_ = trigger_subscribed_ || s->triggers;
     s->sub = lcm_->subscribe(channel, &Subscription<Msg>::onMessage, s.get());
     // Latest-state loops: keep every queued message so none is lost between ticks.
     s->sub->setQueueCapacity(0);
