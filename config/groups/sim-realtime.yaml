@@ -1,6 +1,7 @@
 # The full process group in simulation, real time: every process (the simulator too) runs its loop
 # on the wall clock (absolute deadlines), as on the robot. For jitter and latency figures
-# (tools/bench/run-bench.sh); runs are not deterministic.
+# (tools/bench/run-bench.sh); runs are not deterministic. The event-driven chain:
+# --set CONFIG_OVERLAY=${ROOT}/config/overlays/event-driven.yaml.
 # Built-in variables: ${BIN} (build/bin), ${ROOT} (source tree), ${RUNDIR} (run folder), ${SCENARIO}.
 group: sim-realtime
 env:
@@ -11,7 +12,8 @@ vars:
   CLOCK: wall
   SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
   CONFIG_OVERLAY: ""   # FILE[:FILE...] merged over CONFIG, e.g. ${ROOT}/config/overlays/closed-loop.yaml
-  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
+  REALTIME: ""         # --realtime: every process SCHED_FIFO + mlockall (tools/bench/run-bench.sh)
+  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR} ${REALTIME}"
 logger: {enabled: true, channels: ".*"}
 processes:
   - name: sim

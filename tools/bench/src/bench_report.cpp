@@ -41,7 +41,9 @@ struct Proc {
 };
 
 struct Latency {
-    std::vector<double> us;
+    std::vector<double> us;        // every message
+    std::vector<double> first_us;  // the first message carrying a newer source sample
+    int64_t last_source = -1;
     int64_t missing = 0;  // source_utime unset (<= 0)
 };
 
@@ -56,17 +58,23 @@ void addLatency(Latency& l, int64_t utime, int64_t source_utime) {
         return;
     }
     l.us.push_back(static_cast<double>(utime - source_utime));
+    // First appearance (issue 17): how long a new IMU sample takes to reach this channel at
+    // all, without the repeats of the same sample that a faster loop downstream sends.
+    if (source_utime > l.last_source) {
+        l.first_us.push_back(static_cast<double>(utime - source_utime));
+        l.last_source = source_utime;
+    }
 }
 
-void printLatency(const char* what, const Latency& l) {
-    if (l.us.empty()) {
+void printLatency(const char* what, const Latency& l, bool first) {
+    const auto& us = first ? l.first_us : l.us;
+    if (us.empty()) {
         std::printf("  %-34s no samples with source_utime (%lld without)\n", what,
                     static_cast<long long>(l.missing));
         return;
     }
-    std::printf("  %-34s %9.0f %9.0f %9.0f %9.0f %8zu\n", what, quantile(l.us, 0.5),
-                quantile(l.us, 0.99), maxOf(l.us), *std::min_element(l.us.begin(), l.us.end()),
-                l.us.size());
+    std::printf("  %-34s %9.0f %9.0f %9.0f %9.0f %8zu\n", what, quantile(us, 0.5),
+                quantile(us, 0.99), maxOf(us), *std::min_element(us.begin(), us.end()), us.size());
 }
 
 }  // namespace
@@ -88,6 +96,9 @@ int main(int argc, char** argv) {
 
     std::map<std::string, Proc> procs;
     Latency lat_servo, lat_joint, lat_est;
+    // The servo driver's share: first SERVO_CMD minus first JOINT_CMD of the same IMU sample.
+    Latency forward;
+    std::map<int64_t, int64_t> joint_first_utime;
     std::vector<double> rtf_msg;
     int64_t clk_first_utime = -1, clk_last_utime = -1, clk_first_log = 0, clk_last_log = 0;
     int64_t log_first = -1, log_last = 0, clk_count = 0, paused = 0;
@@ -142,14 +153,22 @@ int main(int argc, char** argv) {
                 stride::servo_cmd_t m{};
                 if (!decode(ev, m))
                     ++bad;
-                else
+                else {
+                    const bool first = m.source_utime > lat_servo.last_source;
                     addLatency(lat_servo, m.utime, m.source_utime);
+                    const auto j = joint_first_utime.find(m.source_utime);
+                    if (first && j != joint_first_utime.end())
+                        forward.first_us.push_back(static_cast<double>(m.utime - j->second));
+                }
             } else if (ev.channel == "JOINT_CMD" && warm) {
                 stride::joint_cmd_t m{};
                 if (!decode(ev, m))
                     ++bad;
-                else
+                else {
+                    if (m.source_utime > lat_joint.last_source)
+                        joint_first_utime[m.source_utime] = m.utime;
                     addLatency(lat_joint, m.utime, m.source_utime);
+                }
             } else if (ev.channel == "EST_STATE" && warm) {
                 stride::est_state_t m{};
                 if (!decode(ev, m))
@@ -234,8 +253,13 @@ int main(int argc, char** argv) {
         lockstep ? " — lockstep: simulated microseconds" : "");
     std::printf("  %-34s %9s %9s %9s %9s %8s\n", "", "p50 us", "p99 us", "max us", "min us",
                 "samples");
-    printLatency("IMU -> EST_STATE", lat_est);
-    printLatency("IMU -> JOINT_CMD", lat_joint);
-    printLatency("IMU -> SERVO_CMD (sensor-to-servo)", lat_servo);
+    printLatency("IMU -> EST_STATE", lat_est, false);
+    printLatency("IMU -> JOINT_CMD", lat_joint, false);
+    printLatency("IMU -> SERVO_CMD (sensor-to-servo)", lat_servo, false);
+    std::printf("  first appearance (the first message carrying a new IMU sample):\n");
+    printLatency("IMU -> EST_STATE, first", lat_est, true);
+    printLatency("IMU -> JOINT_CMD, first", lat_joint, true);
+    printLatency("IMU -> SERVO_CMD, first", lat_servo, true);
+    printLatency("JOINT_CMD -> SERVO_CMD, first", forward, true);
     return 0;
 }
