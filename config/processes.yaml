@@ -21,13 +21,11 @@ sim:
       damping_n_s_m: 800.0
 
 servo_driver:
+  # Every parameter, its default, range, unit and doc: processes::ServoDriverParams
+  # (processes/servo_driver/servo_driver.hpp) over actuation::CommandGuardParams (its `torque:`
+  # limits) and actuation::ActuatorParams (`actuator:`); listed here only what differs.
   rate_hz: 1000
-  command_timeout_s: 0.1
   safe_compliance: 0.8
-  max_step_rad: 0.35
-  torque:                        # torque robots (robot.yaml servo.control_mode: torque): JOINT_CMD
-    max_stiffness_nm_rad: 1.0e4  # joint PD gains beyond these are rejected ("range")
-    max_damping_nm_s_rad: 1.0e3
   actuator:                      # the driver's estimate of the servo model, eq. (3); the simulator
                                  # has its own truth (config/robots/kid/robot.yaml servo:). Leg servos
                                  # (MX-106 class), the joints that carry the robot:
@@ -35,9 +33,6 @@ servo_driver:
     a1_rad_s_per_rad_v: 8.2      # (viscous 0.15 + back-EMF 8.0 / 5.5 N m s/rad) / K
     a2_rad_v: 0.31               # Coulomb 0.06 N m / K
     a3_rad_v: 0.51               # static 0.10 N m / K
-    stribeck_velocity_rad_s: 0.1
-    full_p_gain: 32.0
-    min_p_gain: 2.0
   actuator_groups:               # joints whose servos differ from the above (keys not given: as above)
     - name: arm                  # MX-64 / MX-28 class
       joints: [left_shoulder_pitch, left_shoulder_roll, left_elbow_pitch, right_shoulder_pitch,

@@ -22,6 +22,7 @@
 #include "stride/actuation/actuator_groups.hpp"
 #include "stride/actuation/command_guard.hpp"
 #include "stride/actuation/torque_command.hpp"
+#include "stride/common/params.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/robot_info.hpp"
 
@@ -29,33 +30,17 @@ namespace stride::processes {
 
 namespace {
 
-// eq. (3) parameters of a config section; keys not given keep `base`'s values.
-actuation::ActuatorParams actuatorParams(const common::Config& c,
-                                         const actuation::ActuatorParams& base = {}) {
-    actuation::ActuatorParams p = base;
-    p.a0_rad_per_nm_v = c.get("a0_rad_per_nm_v", p.a0_rad_per_nm_v);
-    p.a1_rad_s_per_rad_v = c.get("a1_rad_s_per_rad_v", p.a1_rad_s_per_rad_v);
-    p.a2_rad_v = c.get("a2_rad_v", p.a2_rad_v);
-    p.a3_rad_v = c.get("a3_rad_v", p.a3_rad_v);
-    p.stribeck_velocity_rad_s =
-        c.getInRange("stribeck_velocity_rad_s", p.stribeck_velocity_rad_s, 1e-4, 10.0);
-    p.full_p_gain = c.getInRange("full_p_gain", p.full_p_gain, 0.0, 1e4);
-    p.min_p_gain = c.getInRange("min_p_gain", p.min_p_gain, 0.0, 1e4);
-    p.max_offset_rad = c.getInRange("max_offset_rad", p.max_offset_rad, 0.0, 3.0);
-    return p;
-}
-
 // servo_driver.actuator (every joint) and servo_driver.actuator_groups (a list of {name, joints,
 // parameters that differ}) -> parameters per joint of the robot.
-std::vector<actuation::ActuatorParams> actuatorParamsPerJoint(const common::Config& cfg,
-                                                              const node::RobotInfo& robot) {
-    const auto defaults = actuatorParams(cfg.optionalSection("actuator"));
+std::vector<actuation::ActuatorParams> actuatorParamsPerJoint(
+    const common::Config& cfg, const actuation::ActuatorParams& defaults,
+    const node::RobotInfo& robot) {
     std::vector<actuation::ActuatorGroup> groups;
     for (const auto& g : cfg.sectionList("actuator_groups")) {
         actuation::ActuatorGroup group;
         group.name = g.get<std::string>("name");
         group.joints = g.get<std::vector<std::string>>("joints");
-        group.params = actuatorParams(g, defaults);
+        group.params = common::readParams(g, defaults);  // keys not given: as `defaults`
         groups.push_back(std::move(group));
     }
     try {
@@ -228,18 +213,11 @@ node::ProcessSpec servoDriverSpec(const node::ProcessArgs& args) {
     const std::string name = "servo_driver";
     auto cfg = node::loadProcessSection(args, name);
     auto opts = node::nodeOptions(name, args, cfg);
-    actuation::CommandGuardParams gp;
-    gp.command_timeout_s = cfg.getInRange("command_timeout_s", gp.command_timeout_s, 0.005, 10.0);
-    gp.safe_compliance = cfg.getInRange("safe_compliance", gp.safe_compliance, 0.0, 1.0);
-    gp.max_step_rad = cfg.getInRange("max_step_rad", gp.max_step_rad, 0.0, 6.3);
+    const auto p = common::readParams<ServoDriverParams>(cfg);
     auto robot = node::loadRobotInfo(args.robot_dir);
+    actuation::CommandGuardParams gp = p.guard;
     gp.control = robot.control_mode;
-    auto ts = cfg.optionalSection("torque");
-    gp.max_stiffness_nm_rad =
-        ts.getInRange("max_stiffness_nm_rad", gp.max_stiffness_nm_rad, 0.0, 1e6);
-    gp.max_damping_nm_s_rad =
-        ts.getInRange("max_damping_nm_s_rad", gp.max_damping_nm_s_rad, 0.0, 1e5);
-    auto actuator = actuatorParamsPerJoint(cfg, robot);
+    auto actuator = actuatorParamsPerJoint(cfg, p.actuator, robot);
     cfg.finish();
     node::saveResolvedConfig(args, name, cfg);
     return {opts, [robot, gp, actuator](node::Node& n) -> std::unique_ptr<node::Process> {

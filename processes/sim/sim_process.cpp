@@ -25,6 +25,7 @@
 
 #include "sim_process.hpp"
 #include "stride/common/lockstep_barrier.hpp"
+#include "stride/common/params.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/wire_vectors.hpp"
 #include "stride/sim/initial_motion.hpp"
@@ -453,19 +454,19 @@ void addSimOptions(CLI::App& app, SimCommandLine& cl) {
 node::ProcessSpec simSpec(const node::ProcessArgs& args, const SimCommandLine& cl) {
     const std::string name = "sim";
     auto cfg = node::loadProcessSection(args, name);
-    const double physics_hz = cfg.getInRange("physics_rate_hz", 1000.0, 100.0, 10000.0);
-    const double sensor_hz = cfg.getInRange("sensor_rate_hz", 1000.0, 1.0, 10000.0);
-    const double truth_hz = cfg.getInRange("truth_rate_hz", 1000.0, 1.0, 10000.0);
+    const auto p = common::readParams<SimProcessParams>(cfg);
+    const double physics_hz = p.physics_rate_hz;
     SimSettings s;
     s.max_time_s = cl.max_time_s;
-    s.sensor_every_steps = std::max(1, static_cast<int>(std::lround(physics_hz / sensor_hz)));
-    s.truth_every_steps = std::max(1, static_cast<int>(std::lround(physics_hz / truth_hz)));
-    auto ls = cfg.optionalSection("lockstep");
-    s.participants = ls.get<std::vector<std::string>>("participants", {});
-    s.startup_timeout_s = ls.getInRange("startup_timeout_s", 30.0, 0.0, 600.0);
-    s.lockstep.resend_after_s = ls.getInRange("resend_after_s", 0.1, 0.001, 10.0);
-    s.lockstep.drop_after_s = ls.getInRange("drop_after_s", 2.0, 0.01, 600.0);
-    s.max_real_time_factor = ls.getInRange("max_real_time_factor", 0.0, 0.0, 100.0);
+    s.sensor_every_steps =
+        std::max(1, static_cast<int>(std::lround(physics_hz / p.sensor_rate_hz)));
+    s.truth_every_steps = std::max(1, static_cast<int>(std::lround(physics_hz / p.truth_rate_hz)));
+    s.participants =
+        cfg.optionalSection("lockstep").get<std::vector<std::string>>("participants", {});
+    s.startup_timeout_s = p.lockstep.startup_timeout_s;
+    s.lockstep.resend_after_s = p.lockstep.resend_after_s;
+    s.lockstep.drop_after_s = p.lockstep.drop_after_s;
+    s.max_real_time_factor = p.lockstep.max_real_time_factor;
     common::Config node_cfg = common::Config::fromString("rate_hz: " + std::to_string(physics_hz));
     auto opts = node::nodeOptions(name, args, node_cfg);
     auto robot = sim::loadRobotConfig(args.robot_dir + "/robot.yaml");
@@ -473,21 +474,16 @@ node::ProcessSpec simSpec(const node::ProcessArgs& args, const SimCommandLine& c
     wp.solver.time_step_s = 1.0 / physics_hz;
     wp.seed = cl.seed;
     // Ground contact: Bullet multiplies the ground's and the link's coefficients.
-    auto contact = cfg.optionalSection("contact");
-    wp.contact.ground_friction =
-        contact.getInRange("ground_friction", wp.contact.ground_friction, 0.0, 10.0);
-    wp.contact.restitution = contact.getInRange("restitution", wp.contact.restitution, 0.0, 1.0);
+    wp.contact.ground_friction = p.contact.ground_friction;
+    wp.contact.restitution = p.contact.restitution;
     // Ground model at start-up (a scenario's ground event switches it) and the soft ground's
     // spring-damper per contact point (steering paper §6.3).
-    const auto ground = contact.get<std::string>("ground_model", "rigid");
+    const auto& ground = p.contact.ground_model;
     if (ground != "rigid" && ground != "soft")
-        contact.fail("ground_model", "must be 'rigid' or 'soft'");
+        cfg.optionalSection("contact").fail("ground_model", "must be 'rigid' or 'soft'");
     wp.contact.ground_model = ground == "soft" ? sim::GroundModel::kSoft : sim::GroundModel::kRigid;
-    auto soft = contact.optionalSection("soft");
-    wp.contact.soft_stiffness_n_m =
-        soft.getInRange("stiffness_n_m", wp.contact.soft_stiffness_n_m, 1e2, 1e8);
-    wp.contact.soft_damping_n_s_m =
-        soft.getInRange("damping_n_s_m", wp.contact.soft_damping_n_s_m, 0.0, 1e6);
+    wp.contact.soft_stiffness_n_m = p.contact.soft.stiffness_n_m;
+    wp.contact.soft_damping_n_s_m = p.contact.soft.damping_n_s_m;
     sim::readInitialMotion(cfg.optionalSection("initial_state"), wp);  // a start in motion
     cfg.finish();
     node::saveResolvedConfig(args, name, cfg);

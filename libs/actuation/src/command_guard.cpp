@@ -57,8 +57,8 @@ std::string CommandGuard::accept(const GuardedCommand& cmd, int64_t now_us) {
         }
         if (j.compliance < 0.0 || j.compliance > 1.0) return "range";
         if (torque &&
-            (j.stiffness_nm_rad < 0.0 || j.stiffness_nm_rad > params_.max_stiffness_nm_rad ||
-             j.damping_nm_s_rad < 0.0 || j.damping_nm_s_rad > params_.max_damping_nm_s_rad))
+            (j.stiffness_nm_rad < 0.0 || j.stiffness_nm_rad > params_.torque.max_stiffness_nm_rad ||
+             j.damping_nm_s_rad < 0.0 || j.damping_nm_s_rad > params_.torque.max_damping_nm_s_rad))
             return "range";
     }
     const GuardedCommand& ref = have_command_ ? last_ : hold_;

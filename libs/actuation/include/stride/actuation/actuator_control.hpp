@@ -20,6 +20,22 @@ struct ActuatorParams {
     double full_p_gain = 32.0;    // K_p at compliance 1 (servo firmware units)
     double min_p_gain = 2.0;      // never command a gain below this (servo goes limp)
     double max_offset_rad = 0.5;  // bound on the feed-forward offset |q_d - q|
+    template <class V>
+    void describe(V& v) {
+        v.param("a0_rad_per_nm_v", a0_rad_per_nm_v, {0.0, 1e3}, "rad/(N m V)",
+                "eq. (3) torque term, 1 / K_c");
+        v.param("a1_rad_s_per_rad_v", a1_rad_s_per_rad_v, {0.0, 1e3}, "rad s/(rad V)",
+                "eq. (3) viscous friction term");
+        v.param("a2_rad_v", a2_rad_v, {0.0, 1e3}, "rad/V", "eq. (3) Coulomb friction term");
+        v.param("a3_rad_v", a3_rad_v, {0.0, 1e3}, "rad/V", "eq. (3) static (Stribeck) term");
+        v.param("stribeck_velocity_rad_s", stribeck_velocity_rad_s, {1e-4, 10.0}, "rad/s",
+                "Stribeck velocity of the static friction weight beta");
+        v.param("full_p_gain", full_p_gain, {0.0, 1e4}, "", "servo P gain at compliance 1");
+        v.param("min_p_gain", min_p_gain, {0.0, 1e4}, "",
+                "never command a gain below this (the servo goes limp)");
+        v.param("max_offset_rad", max_offset_rad, {0.0, 3.0}, "rad",
+                "bound on the feed-forward offset |q_d - q|");
+    }
 };
 
 struct JointSetpoint {

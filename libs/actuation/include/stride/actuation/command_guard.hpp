@@ -28,15 +28,37 @@ enum class ControlMode { kPosition, kTorque };
 // controller cannot command it.
 enum class CommandMode { kPosition, kTorque, kDamping };
 
+// Torque commands (ControlMode::kTorque) with a larger joint PD are rejected ("range").
+struct TorqueCommandLimits {
+    double max_stiffness_nm_rad = 1.0e4;
+    double max_damping_nm_s_rad = 1.0e3;
+    template <class V>
+    void describe(V& v) {
+        v.param("max_stiffness_nm_rad", max_stiffness_nm_rad, {0.0, 1e6}, "N m/rad",
+                "torque commands with a larger joint stiffness are rejected (range)");
+        v.param("max_damping_nm_s_rad", max_damping_nm_s_rad, {0.0, 1e5}, "N m s/rad",
+                "torque commands with a larger joint damping are rejected (range)");
+    }
+};
+
 struct CommandGuardParams {
     double command_timeout_s = 0.1;  // no valid JOINT_CMD for this long: hold the safe pose
     double safe_compliance = 0.6;    // compliance while holding the safe pose
     double max_step_rad = 0.35;      // a command jumping further than this from the last accepted
                                      // one is rejected (a controller glitch, not a motion); torque
                                      // commands: only where the stiffness is not 0
-    ControlMode control = ControlMode::kPosition;  // the robot's (set by the driver)
-    double max_stiffness_nm_rad = 1.0e4;  // torque commands with a larger joint PD: "range"
-    double max_damping_nm_s_rad = 1.0e3;
+    ControlMode control = ControlMode::kPosition;  // the robot's (set by the driver, not a key)
+    TorqueCommandLimits torque;
+    template <class V>
+    void describe(V& v) {
+        v.param("command_timeout_s", command_timeout_s, {0.005, 10.0}, "s",
+                "no valid JOINT_CMD for this long: hold the safe pose (torque robots: damp)");
+        v.param("safe_compliance", safe_compliance, {0.0, 1.0}, "",
+                "compliance while holding the safe pose");
+        v.param("max_step_rad", max_step_rad, {0.0, 6.3}, "rad",
+                "a command jumping further from the last accepted one is rejected (jump)");
+        v.section("torque", torque);
+    }
 };
 
 enum class GuardMode { WaitingForCommand, Commanded, TimedOutHolding, EStopHolding };
