@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
     // The servo driver's share: first SERVO_CMD minus first JOINT_CMD of the same IMU sample.
     Latency forward;
     std::map<int64_t, int64_t> joint_first_utime;
+    std::map<std::string, int64_t> per_channel;  // messages in the log (each one datagram)
     std::vector<double> rtf_msg;
     int64_t clk_first_utime = -1, clk_last_utime = -1, clk_first_log = 0, clk_last_log = 0;
     int64_t log_first = -1, log_last = 0, clk_count = 0, paused = 0;
@@ -110,6 +111,7 @@ int main(int argc, char** argv) {
         while (reader.next(ev)) {
             if (log_first < 0) log_first = ev.timestamp_us;
             log_last = ev.timestamp_us;
+            ++per_channel[ev.channel];
             const bool warm = static_cast<double>(ev.timestamp_us - log_first) >= skip_s * 1e6;
             if (ev.channel == "SIM_CLOCK") {
                 stride::sim_clock_t m{};
@@ -211,6 +213,26 @@ int main(int argc, char** argv) {
             std::printf("  SIM_CLOCK real_time_factor          p50 %.3f  min %.3f  max %.3f\n",
                         quantile(rtf_msg, 0.5), *std::min_element(rtf_msg.begin(), rtf_msg.end()),
                         maxOf(rtf_msg));
+        // What lockstep moves (issue 17, item 2): datagrams per simulated ms, each delivered to
+        // every socket of the group; SIM_SYNC are the barrier's answers.
+        if (sim_s > 0) {
+            int64_t total = 0;
+            std::string top;
+            std::vector<std::pair<int64_t, std::string>> by_count;
+            for (const auto& [ch, n] : per_channel) {
+                total += n;
+                by_count.emplace_back(n, ch);
+            }
+            std::sort(by_count.rbegin(), by_count.rend());
+            for (std::size_t i = 0; i < by_count.size() && i < 8; ++i) {
+                char item[96];
+                std::snprintf(item, sizeof item, "%s%s %.2f", i ? ", " : "",
+                              by_count[i].second.c_str(), by_count[i].first / (sim_s * 1e3));
+                top += item;
+            }
+            std::printf("  datagrams per simulated ms          %.2f (%s)\n", total / (sim_s * 1e3),
+                        top.c_str());
+        }
     }
 
     std::printf(
