@@ -231,7 +231,7 @@ if [[ $system -eq 1 ]]; then
     }
     jit() {  # jit REPORT: the worst process's median jitter p50 / p99 (us)
         [[ -s "$out/$1.report.txt" ]] || { echo "-"; return; }
-        awk '$2 == "wall" && NF == 13 { if ($11 > p50) p50 = $11; if ($12 > p99) p99 = $12 }
+        awk '$2 == "wall" && NF == 13 { if ($10 > p50) p50 = $10; if ($11 > p99) p99 = $11 }
              END { printf "%.0f / %.0f", p50, p99 }' "$out/$1.report.txt"
     }
     echo "=================== real-time summary (standing $rt_s s, $(cut -d' ' -f1-3 /proc/loadavg) load) ==================="
