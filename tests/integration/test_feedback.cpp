@@ -120,12 +120,13 @@ std::string pushEvent(double t_s, double fx_n, double fy_n) {
 // At 2 steps/s the gait is at the same phase at the same time in every run (lockstep): 5.25 s
 // is the middle of a right support phase (mu = pi / 2).
 Trial pushOnTheSpot(const std::string& name, double dir_x, double dir_y, double impulse_ns,
-                    const ConfigOverrides& config, double push_t_s = 5.25) {
+                    const ConfigOverrides& config, double push_t_s = 5.25,
+                    Runner runner = Runner::kMultiProcess) {
     const double f = impulse_ns / kPushDuration_s;
     return runTrial(name, 10.0,
                     {"{t: 2.0, walk: {vx_m_s: 0.0, vy_m_s: 0.0, wz_rad_s: 0.0}}",
                      pushEvent(push_t_s, dir_x * f, dir_y * f), "{t: 8.5, stop: {}}"},
-                    config);
+                    config, runner);
 }
 
 }  // namespace
@@ -133,8 +134,11 @@ Trial pushOnTheSpot(const std::string& name, double dir_x, double dir_y, double 
 TEST(Feedback, S4LateralPushTimingOnOff) {
     // Only the timing feedback acts (no corrective actions, no virtual slope), so the pair
     // differs in that mechanism alone.
-    const auto on = pushOnTheSpot("s4_timing_on", 0, -1, 3.0, feedbackWith(false, true, false));
-    const auto off = pushOnTheSpot("s4_timing_off", 0, -1, 3.0, feedbackWith(false, false, false));
+    // On the fast runner (the gait, not the transport, is tested here).
+    const auto on = pushOnTheSpot("s4_timing_on", 0, -1, 3.0, feedbackWith(false, true, false),
+                                  5.25, Runner::kFast);
+    const auto off = pushOnTheSpot("s4_timing_off", 0, -1, 3.0, feedbackWith(false, false, false),
+                                   5.25, Runner::kFast);
     std::printf(
         "S4: 3 N s push to the right in mid right support, walking on the spot: timing "
         "feedback on %s, off %s\n",
@@ -166,9 +170,9 @@ TEST(Feedback, S3FloorStepDownPdOnOff) {
     // seconds, the step down over one step) the robot walks on; open loop it falls.
     auto pd = s3ClosedLoop();
     pd.push_back({"walking_control.feedback.actions.gains.hip_angle_sag.i_sag", "0.0"});
-    const auto on = runTrial("s3_pd_on", kS3Duration_s, kS3Events, pd);
+    const auto on = runTrial("s3_pd_on", kS3Duration_s, kS3Events, pd, Runner::kFast);
     const auto off = runTrial("s3_pd_off", kS3Duration_s, kS3Events,
-                              {{"walking_control.feedback.enabled", "false"}});
+                              {{"walking_control.feedback.enabled", "false"}}, Runner::kFast);
     std::printf(
         "S3: 1.5 cm step down while walking forward at 0.15 m/s: P+D feedback on %s, off "
         "%s\n",
@@ -182,7 +186,7 @@ TEST(Feedback, S3FloorStepDownPdiWalksOn) {
     // The same step down with the shipped P + D + I gains (i_sag 0.2): the integral term must not
     // spoil what P + D do. Its off arm is S3FloorStepDownPdOnOff's open-loop run (the same
     // scenario and configuration, asserted to fall there); not run twice.
-    const auto pdi = runTrial("s3_pdi_on", kS3Duration_s, kS3Events, s3ClosedLoop());
+    const auto pdi = runTrial("s3_pdi_on", kS3Duration_s, kS3Events, s3ClosedLoop(), Runner::kFast);
     std::printf("S3: 1.5 cm step down, P+D+I feedback: %s\n", pdi.fell ? "fell" : "walked on");
     EXPECT_FALSE(pdi.fell);
 }
@@ -256,7 +260,7 @@ Trial continuousPushForward(const std::string& name, double force_n, double push
                       slope == Slope::BothLegs ? "false" : "true"});
     return runTrial(name, push_t_s + duration_s + 3.0,
                     {"{t: 2.0, walk: {vx_m_s: 0.15, vy_m_s: 0.0, wz_rad_s: 0.0}}", push, stop},
-                    config);
+                    config, Runner::kFast);
 }
 }  // namespace
 
@@ -402,9 +406,10 @@ TEST(Feedback, IntegralRejectsASteadyPitchError) {
     const auto pd = runTrial(
         "integral_off", 26.0, events,
         {{"walking_control.feedback.enabled", "true"},
-         {"walking_control.feedback.actions.gains", "{hip_angle_sag: {p_sag: 0.2, d_sag: 1.4}}"}});
-    const auto pdi =
-        runTrial("integral_on", 26.0, events, {{"walking_control.feedback.enabled", "true"}});
+         {"walking_control.feedback.actions.gains", "{hip_angle_sag: {p_sag: 0.2, d_sag: 1.4}}"}},
+        Runner::kFast);
+    const auto pdi = runTrial("integral_on", 26.0, events,
+                              {{"walking_control.feedback.enabled", "true"}}, Runner::kFast);
     ASSERT_FALSE(pd.fell);
     ASSERT_FALSE(pdi.fell);
     std::printf(
@@ -452,7 +457,8 @@ TEST(Feedback, TuningIdentifiesTheSagittalModel) {
          {"walking_control.feedback.virtual_slope.enabled", "false"},
          {"walking_control.feedback.excitation.enabled", "true"},
          {"walking_control.feedback.excitation.action", "hip_angle_sag"},
-         {"walking_control.feedback.excitation.peak_amplitude", "0.03"}});
+         {"walking_control.feedback.excitation.peak_amplitude", "0.03"}},
+        Runner::kFast);
     ASSERT_FALSE(run.fell);
     const std::string csv = run.dir + "/gait_state.csv", fit = run.dir + "/tune_fit.txt";
     ASSERT_EQ(shell(binDir() + "/stride-logexport " + run.dir + "/log.lcmlog --channel GAIT_STATE" +
