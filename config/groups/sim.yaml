@@ -9,7 +9,8 @@ vars:
   CLOCK: sim
   SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
   CONFIG_OVERLAY: ""   # FILE[:FILE...] merged over CONFIG, e.g. ${ROOT}/config/overlays/closed-loop.yaml
-  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR}"
+  REALTIME: ""         # --realtime: every process SCHED_FIFO + mlockall (tools/bench/run-bench.sh)
+  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR} ${REALTIME}"
 # Lockstep waits for every process but not for lcm-logger, which drops datagrams when it falls 30
 # messages behind: as root it runs SCHED_FIFO (it blocks on its socket, so it only preempts the
 # busy processes when a message is there), else at niceness -10, so that they do not starve it.

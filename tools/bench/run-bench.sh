@@ -165,6 +165,9 @@ if [[ $system -eq 1 ]]; then
     }
     lockstep_run lockstep-stand stride-launch "$stand" ""
     lockstep_run fast-stand stride-fast "$stand" ""
+    # The same with every process SCHED_FIFO (--realtime): on a loaded machine each hop of the
+    # barrier's chain waits for a time slice; payloads stay byte-identical (stride-logdiff).
+    lockstep_run lockstep-stand-rt stride-launch "$stand" "" --set "REALTIME=--realtime"
     lockstep_run lockstep-demo stride-launch "$demo" "$closed"
     lockstep_run fast-demo stride-fast "$demo" "$closed"
     if [[ $mpudpm -eq 1 ]]; then
@@ -186,6 +189,7 @@ if [[ $system -eq 1 ]]; then
     if [[ $mpudpm -eq 1 ]]; then
         printf '%-44s %14s %14s\n' "  multi-process (stride-launch, mpudpm)" "$(figure mpudpm-stand 'RTF, SIM_CLOCK span' 7)" "$(figure mpudpm-demo 'RTF, SIM_CLOCK span' 7)"
     fi
+    printf '%-44s %14s %14s\n' "  multi-process, --realtime (SCHED_FIFO)" "$(figure lockstep-stand-rt 'RTF, SIM_CLOCK span' 7)" "-"
     printf '%-44s %14s %14s\n' "  fast runner (stride-fast, memq)" "$(figure fast-stand 'RTF, SIM_CLOCK span' 7)" "$(figure fast-demo 'RTF, SIM_CLOCK span' 7)"
     printf '%-44s %14s %14s\n' "  compute-only bound, multi-process compute" "$(figure lockstep-stand 'compute-only bound' 3)" "$(figure lockstep-demo 'compute-only bound' 3)"
     printf '%-44s %14s %14s\n' "  compute-only bound, fast-runner compute" "$(figure fast-stand 'compute-only bound' 3)" "$(figure fast-demo 'compute-only bound' 3)"
