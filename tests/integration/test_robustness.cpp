@@ -68,8 +68,8 @@ TEST(Robustness, BadConfigurationStopsStartUpWithAClearMessage) {
     std::filesystem::create_directories(dir + "/bad-urdf");
     const std::string robot = sourceDir() + "/config/robots/kid";
     const std::string config = sourceDir() + "/config/processes.yaml";
-    // A misspelt key.
-    shell("sed 's/command_timeout_s:/command_timout_s:/' " + config + " > " + dir + "/typo.yaml");
+    // A misspelt key (one processes.yaml lists: it holds only what differs from the defaults).
+    shell("sed 's/safe_compliance:/safe_complance:/' " + config + " > " + dir + "/typo.yaml");
     // A robot folder without URDF, and one with a malformed URDF.
     shell("cp " + robot + "/robot.yaml " + dir + "/no-urdf/");
     shell("cp " + robot + "/robot.yaml " + dir + "/bad-urdf/ && head -c 3000 " + robot +
@@ -81,7 +81,7 @@ TEST(Robustness, BadConfigurationStopsStartUpWithAClearMessage) {
                 capture(bin + " --config " + dir + "/typo.yaml --robot " + robot, dir + "/out.txt");
             EXPECT_EQ(rc, 2) << out;
             EXPECT_NE(out.find("typo.yaml"), std::string::npos) << out;
-            EXPECT_NE(out.find("servo_driver.command_timout_s"), std::string::npos) << out;
+            EXPECT_NE(out.find("servo_driver.safe_complance"), std::string::npos) << out;
         }
         {
             auto [rc, out] = capture(bin + " --config " + config + " --robot " + dir + "/no-urdf",
