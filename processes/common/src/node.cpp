@@ -18,6 +18,8 @@
 #include <stride/sim_clock_t.hpp>
 #include <stride/sim_sync_t.hpp>
 
+#include "stride/common/config.hpp"
+
 namespace stride::node {
 namespace {
 
@@ -258,8 +260,9 @@ void Node::onTrigger() {
 
 void Node::runWall(const std::function<void(int64_t)>& tick) {
     if (trigger_.eventDriven() && !trigger_subscribed_) {
-        throw std::runtime_error(opts_.name + ": tick_on '" + opts_.tick_on +
-                                 "' is not a channel this process subscribes to");
+        // A configuration error (exit 2 in guardedMain), not a crash to respawn.
+        throw common::ConfigError(opts_.name + ".tick_on: '" + opts_.tick_on +
+                                  "' is not a channel this process subscribes to");
     }
     const int fd = lcm_->getFileno();
     trigger_.start(monoUs());

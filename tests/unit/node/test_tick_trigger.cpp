@@ -132,7 +132,7 @@ TEST(Node, TickOnAChannelTicksOnEachAcceptedMessage) {
 TEST(Node, TickOnAChannelNotSubscribedIsRefused) {
     node::Node n(wallOptions(100, "JOINT_CMD"));
     n.subscribe<imu_t>("IMU", [](const imu_t&) {});
-    EXPECT_THROW(n.run([](int64_t) {}), std::runtime_error);
+    EXPECT_THROW(n.run([](int64_t) {}), common::ConfigError);  // exit 2, not respawned
 }
 
 TEST(Node, FixedRateIgnoresMessagesForItsSchedule) {
