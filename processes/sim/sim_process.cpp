@@ -26,6 +26,7 @@
 #include "sim_process.hpp"
 #include "stride/common/lockstep_barrier.hpp"
 #include "stride/common/params.hpp"
+#include "stride/math/rotations.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/wire_vectors.hpp"
 #include "stride/sim/initial_motion.hpp"
@@ -411,17 +412,12 @@ class Sim : public node::Process, public node::ClockMaster {
     void holdMove(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& rpy_rad, double duration_s) {
         const auto t = world_.truth();
         const Eigen::Matrix3d r0 = t.base_quat.toRotationMatrix();
-        const Eigen::Matrix3d r1 = (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
+        const Eigen::Matrix3d r1 = math::rotmatFromEuler({rpy_rad.z(), rpy_rad.y(), rpy_rad.x()});
         const Eigen::AngleAxisd d(r1 * r0.transpose());  // world frame
         const Eigen::Vector3d w = d.axis() * (d.angle() / duration_s);
         const Eigen::Vector3d v = (pos_m - t.base_pos_m) / duration_s;
-        // rpy of r0 (R = Rz * Ry * Rx)
-        const Eigen::Vector3d rpy0(std::atan2(r0(2, 1), r0(2, 2)),
-                                   std::asin(std::clamp(-r0(2, 0), -1.0, 1.0)),
-                                   std::atan2(r0(1, 0), r0(0, 0)));
+        const math::EulerZYX e0 = math::eulerFromRotmat(r0);
+        const Eigen::Vector3d rpy0(e0.roll, e0.pitch, e0.yaw);
         world_.holdTrunk(true, t.base_pos_m, rpy0, v, w);
     }
 
@@ -478,10 +474,7 @@ node::ProcessSpec simSpec(const node::ProcessArgs& args, const SimCommandLine& c
     wp.contact.restitution = p.contact.restitution;
     // Ground model at start-up (a scenario's ground event switches it) and the soft ground's
     // spring-damper per contact point (steering paper §6.3).
-    const auto& ground = p.contact.ground_model;
-    if (ground != "rigid" && ground != "soft")
-        cfg.optionalSection("contact").fail("ground_model", "must be 'rigid' or 'soft'");
-    wp.contact.ground_model = ground == "soft" ? sim::GroundModel::kSoft : sim::GroundModel::kRigid;
+    wp.contact.ground_model = p.contact.ground_model;
     wp.contact.soft_stiffness_n_m = p.contact.soft.stiffness_n_m;
     wp.contact.soft_damping_n_s_m = p.contact.soft.damping_n_s_m;
     sim::readInitialMotion(cfg.optionalSection("initial_state"), wp);  // a start in motion

@@ -53,15 +53,16 @@ struct SimSoftGroundParams {
 struct SimContactParams {
     double ground_friction = sim::ContactParams{}.ground_friction;
     double restitution = sim::ContactParams{}.restitution;
-    std::string ground_model = sim::toString(sim::ContactParams{}.ground_model);
+    sim::GroundModel ground_model = sim::ContactParams{}.ground_model;
     SimSoftGroundParams soft;
     template <class V>
     void describe(V& v) {
         v.param("ground_friction", ground_friction, {0.0, 10.0}, "",
                 "ground friction (Bullet multiplies the ground's and the link's)");
         v.param("restitution", restitution, {0.0, 1.0}, "", "ground restitution");
-        v.text("ground_model", ground_model,
-               "rigid | soft at start-up (a scenario's ground event switches it)");
+        v.choice("ground_model", ground_model,
+                 {{"rigid", sim::GroundModel::kRigid}, {"soft", sim::GroundModel::kSoft}},
+                 "at start-up (a scenario's ground event switches it)");
         v.section("soft", soft);  // steering paper §6.3
     }
 };
