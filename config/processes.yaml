@@ -67,6 +67,7 @@ step_planner:
   # paper_eq7). heading_from_estimator and steering.enabled: on in config/overlays/steering.yaml.
   # The sections, empty: where to override (the tests' writeConfig and STRIDE_TEST_SET need them).
   limit_cycle: {}
+  step_model: {}
   lipm: {}
   nominal: {}
   adaptation: {}

@@ -74,6 +74,8 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
     const double z_max = cfg["swing.max_height_m"];
     ASSERT_TRUE(cfg.count("limit_cycle.max_deviation_m")) << "resolved config lacks limit_cycle";
     const double max_dev = cfg["limit_cycle.max_deviation_m"];
+    ASSERT_TRUE(cfg.count("step_model.max_gain_ratio")) << "resolved config lacks step_model";
+    const double max_ratio = cfg["step_model.max_gain_ratio"];
     const int samples = static_cast<int>(cfg["swing_samples"]);
     ASSERT_EQ(cfg["rate_hz"], 200.0);
 
@@ -143,11 +145,19 @@ TEST(StepPlanner, PlansWhileWalkingAt200HzWithinBoundsAndNominalAsStage1) {
         EXPECT_GE(side * p.landing_pos_m[1], w_min - 1e-9);
         EXPECT_LE(side * p.landing_pos_m[1], w_max + 1e-9);
         // Eq. (13) holds: u + b = (ξ − u0) e^{−ω0 t} τ, ξ the DCM planned on: the measured one
-        // minus the gait's learned limit-cycle deviation, which is bounded by max_deviation_m.
+        // minus the gait's learned limit-cycle deviation (bounded by max_deviation_m), the rest
+        // of its deviation from the LIPM's ξ_nom(t) scaled by the step model's ratio in
+        // [0, max_gain_ratio]: |ξ − ξ_nom − e| = r |ξ_mea − ξ_nom − e|.
         const double growth = std::exp(omega * (p.step_duration_s - p.time_in_step_s));
+        const double to_nominal_end =
+            std::exp(omega * (p.time_in_step_s - p.nominal_step_duration_s));
         for (int k = 0; k < 2; ++k) {
             EXPECT_NEAR(p.landing_pos_m[k] + p.dcm_offset_m[k], p.planned_dcm_m[k] * growth, 1e-6);
-            EXPECT_LE(std::abs(p.planned_dcm_m[k] - p.measured_dcm_m[k]), max_dev + 1e-9);
+            const double xi_nom =
+                (p.nominal_landing_pos_m[k] + p.nominal_dcm_offset_m[k]) * to_nominal_end;
+            EXPECT_LE(
+                std::abs(p.planned_dcm_m[k] - xi_nom),
+                max_dev + max_ratio * (std::abs(p.measured_dcm_m[k] - xi_nom) + max_dev) + 1e-6);
         }
 
         // Swing samples: from now to touchdown, ending at the landing point, 0 ≤ z ≤ Z_max.

@@ -1,5 +1,8 @@
 #include "stride/planning/gait_step_planner.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "stride/math/rotations.hpp"
@@ -33,7 +36,10 @@ const char* toString(GaitStepPlannerStatus s) {
 }
 
 GaitStepPlanner::GaitStepPlanner(const GaitStepPlannerParams& params)
-    : params_(params), planner_(params.planner), limit_cycle_(params.limit_cycle) {
+    : params_(params),
+      planner_(params.planner),
+      limit_cycle_(params.limit_cycle),
+      step_model_(params.step_model) {
     validate(params_);
     // Capacity once, so that the per-cycle resizes do not allocate.
     out_.swing_time_s.reserve(static_cast<std::size_t>(params_.swing_samples));
@@ -61,6 +67,8 @@ const GaitStepPlannerOutput& GaitStepPlanner::step(const GaitStepPlannerInput& i
         odometry_.step({in.yaw_rad, in.estimate_support, in.com_m});
     if (!in.walking || !in.have_estimate) {
         active_ = false;
+        have_last_residual_ = false;
+        step_model_.endStep(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
         out_.valid = false;
         out_.status =
             in.walking ? GaitStepPlannerStatus::kNoEstimate : GaitStepPlannerStatus::kStanding;
@@ -92,6 +100,8 @@ const GaitStepPlannerOutput& GaitStepPlanner::step(const GaitStepPlannerInput& i
         if (params_.heading_from_estimator) planner_.setHeading(heading_now);
         steerStep(in, heading_now, planner_.plan().nominal.duration_s);
         planner_.setYawRate(yawRate(in));
+        // The step ends: its last deviation is d(T) of the step model's fit.
+        if (have_last_residual_) step_model_.endStep(last_residual_m_);
         planner_.switchSupport(t, planner_.plan().landing_world_m);
     }
     out_.status = params_.switch_on_gait_phase && !in.gait_walking
@@ -116,13 +126,23 @@ const GaitStepPlannerOutput& GaitStepPlanner::step(const GaitStepPlannerInput& i
         before.stance.toLocal(dcm_world) - nominalDcm(before.nominal, planner_.omega(), t_in_step);
     const Eigen::Vector2d expected = limit_cycle_.expected(before.stance_foot, phase01);
     limit_cycle_.learn(before.stance_foot, phase01, deviation);
-    const Eigen::Vector2d planned_world = dcm_world - before.stance.vectorToWorld(expected);
+    // The rest is a disturbance: scaled from the LIPM's gain to the touchdown to the gait's.
+    const Eigen::Vector2d residual = deviation - expected;
+    step_model_.record(phase01, residual);
+    last_residual_m_ = residual;
+    have_last_residual_ = true;
+    const double lipm_gain =
+        std::exp(planner_.omega() * std::max(0.0, before.nominal.duration_s - t_in_step));
+    const Eigen::Vector2d ratio = step_model_.ratio(phase01, lipm_gain);
+    const Eigen::Vector2d removed =
+        expected + (Eigen::Vector2d::Ones() - ratio).cwiseProduct(residual);
+    const Eigen::Vector2d planned_world = dcm_world - before.stance.vectorToWorld(removed);
     const StepPlan& p = planner_.update(t, planned_world, in.velocity_m_s, yawRate(in));
 
     out_.valid = true;
     out_.plan = p;
     out_.measured_dcm_m = p.stance.toLocal(dcm_world);
-    out_.planned_dcm_m = out_.measured_dcm_m - expected;
+    out_.planned_dcm_m = out_.measured_dcm_m - removed;
     sampleSwing();
     return out_;
 }

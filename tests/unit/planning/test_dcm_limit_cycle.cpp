@@ -1,7 +1,10 @@
-// DcmLimitCycle: learned per-phase DCM deviation, per stance foot; the LIPM nominal DCM.
+// DcmLimitCycle: learned per-phase DCM deviation, per stance foot; the LIPM nominal DCM;
+// DcmStepModel: the gait's step-to-step DCM gain fitted per phase.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "stride/planning/dcm_limit_cycle.hpp"
@@ -63,4 +66,97 @@ TEST(DcmLimitCycle, NominalDcmFollowsTheLipm) {
     const double h = 1e-6;
     const auto d = (sp::nominalDcm(n, w, 0.2 + h) - sp::nominalDcm(n, w, 0.2 - h)) / (2 * h);
     EXPECT_NEAR((d - w * sp::nominalDcm(n, w, 0.2)).norm(), 0.0, 1e-7);
+}
+
+namespace {
+// Synthetic walking: a gait whose deviation d from its limit cycle grows as e^{w s T} over the
+// step (w per axis, not the LIPM's), plus independent process noise, sampled at the centres of
+// `bins` phase bins; d(T) at s = 1. The least-squares gain of bin k is then e^{w T (1 - s_k)}.
+void walkSynthetic(sp::DcmStepModel& m, const Eigen::Vector2d& w, double T, int steps,
+                   unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> start(0.0, 0.02), noise(0.0, 0.003);
+    const int bins = m.params().bins;
+    const double ds = 1.0 / bins;
+    for (int k = 0; k < steps; ++k) {
+        Eigen::Vector2d d(start(rng), start(rng));
+        double s = 0.5 * ds;
+        d = d.cwiseProduct((w * T * s).array().exp().matrix());
+        for (int b = 0; b < bins; ++b) {
+            m.record(s, d);
+            const double next = std::min(1.0, s + ds);
+            d = d.cwiseProduct((w * T * (next - s)).array().exp().matrix()) +
+                Eigen::Vector2d(noise(rng), noise(rng));
+            s = next;
+        }
+        m.endStep(d);
+    }
+}
+}  // namespace
+
+TEST(DcmStepModel, FitRecoversAKnownStepToStepGainPerPhase) {
+    sp::DcmStepModelParams p;
+    p.bins = 10;
+    p.forgetting = 1e-4;      // ~ a plain least-squares fit over the 4000 steps
+    p.max_deviation_m = 1.0;  // the synthetic deviations grow to ~0.2 m now and then
+    p.warmup_steps = 10;
+    sp::DcmStepModel m(p);
+    const Eigen::Vector2d w(2.0, 3.0);  // the gait's effective omega per axis (LIPM: 4.67)
+    const double T = 0.5, omega0 = 4.67;
+    EXPECT_EQ(m.ratio(0.3, std::exp(omega0 * T * 0.7)), Eigen::Vector2d::Ones());  // no data
+    walkSynthetic(m, w, T, 4000, 7);
+    EXPECT_EQ(m.steps(), 4000);
+    for (int b = 0; b < p.bins; ++b) {
+        const double s = (b + 0.5) / p.bins;
+        const Eigen::Vector2d g = m.gain(s);
+        for (int k = 0; k < 2; ++k) {
+            const double truth = std::exp(w[k] * T * (1.0 - s));
+            EXPECT_NEAR(g[k] / truth, 1.0, 0.05) << "bin " << b << " axis " << k;
+            // The planner's factor: the gait's gain over the LIPM's.
+            const double lipm = std::exp(omega0 * T * (1.0 - s));
+            EXPECT_NEAR(m.ratio(s, lipm)[k], std::clamp(g[k] / lipm, 0.0, 1.5), 1e-12);
+        }
+    }
+    // A LIPM-like gait (w = omega0) is fitted as such: ratio 1 within the fit's accuracy.
+    sp::DcmStepModel lipm_like(p);
+    walkSynthetic(lipm_like, Eigen::Vector2d::Constant(omega0), T, 4000, 11);
+    EXPECT_NEAR(lipm_like.ratio(0.25, std::exp(omega0 * T * 0.75)).x(), 1.0, 0.08);
+}
+
+TEST(DcmStepModel, WarmsUpIgnoresFallsAndUnexcitedBinsAndCanBeDisabled) {
+    sp::DcmStepModelParams p;
+    p.bins = 4;
+    p.warmup_steps = 8;
+    sp::DcmStepModel m(p);
+    // A gait that damps every deviation to half by the touchdown: fitted gain 0.5.
+    for (int k = 0; k < 4; ++k) {
+        const double d = k % 2 ? 0.02 : -0.03;
+        for (double s : {0.1, 0.35, 0.6, 0.85}) m.record(s, Eigen::Vector2d(d, -d));
+        m.endStep(Eigen::Vector2d(0.5 * d, -0.5 * d));
+    }
+    EXPECT_NEAR(m.gain(0.1).x(), 0.5, 1e-12);
+    EXPECT_NEAR(m.gain(0.9).y(), 0.5, 1e-12);
+    // 4 of 8 warm-up steps: half-way from the LIPM (1) to 0.5 / 2.
+    EXPECT_NEAR(m.ratio(0.1, 2.0).x(), 1.0 + 0.5 * (0.25 - 1.0), 1e-12);
+    // A step with a fall-sized sample is not fitted.
+    m.record(0.1, Eigen::Vector2d(0.5, 0.0));
+    m.endStep(Eigen::Vector2d(0.01, 0.0));
+    EXPECT_EQ(m.steps(), 4);
+    EXPECT_NEAR(m.gain(0.1).x(), 0.5, 1e-12);
+    // Standing still (deviations below min_excitation_m): not identified, the LIPM's gain.
+    sp::DcmStepModel quiet(p);
+    for (int k = 0; k < 20; ++k) {
+        quiet.record(0.5, Eigen::Vector2d(0.001, 0.001));
+        quiet.endStep(Eigen::Vector2d(0.0005, 0.0005));
+    }
+    EXPECT_TRUE(std::isnan(quiet.gain(0.5).x()));
+    EXPECT_EQ(quiet.ratio(0.5, 3.0), Eigen::Vector2d::Ones());
+    p.enabled = false;
+    sp::DcmStepModel off(p);
+    off.record(0.1, Eigen::Vector2d(0.02, 0.02));
+    off.endStep(Eigen::Vector2d(0.01, 0.01));
+    EXPECT_EQ(off.ratio(0.1, 2.0), Eigen::Vector2d::Ones());
+    p.enabled = true;
+    p.max_gain_ratio = -1.0;
+    EXPECT_THROW(sp::DcmStepModel{p}, std::invalid_argument);
 }

@@ -132,6 +132,7 @@ TEST(GaitStepPlanner, LimitCycleMakesABiasedButUndisturbedWalkPlanNominalSteps) 
     with.switch_on_gait_phase = false;
     sp::GaitStepPlannerParams without = with;
     without.limit_cycle.enabled = false;
+    without.step_model.enabled = false;  // the measured DCM as it is
     sp::GaitStepPlanner a(with), b(without);
     const double adapted_with = walkOnTimer(a, 20.0, bias);
     const double adapted_without = walkOnTimer(b, 20.0, bias);

@@ -59,6 +59,74 @@ class DcmLimitCycle {
     std::vector<int> visits_;
 };
 
+/// The gait's step-to-step DCM model (issue 19 item 1): the linear gain from the DCM's deviation
+/// from its limit cycle at the phase s of a step to that deviation at the touchdown,
+///   d(T) = a(s) d(s)   per axis, per phase bin,
+/// identified from the walk itself by least squares over the steps (exponentially forgetting
+/// sums, like the feedback identification of the fused-angle paper §VI but online). The
+/// point-foot LIPM's gain is e^{omega0 (T - t)} (eq. 1-5 of the step-timing paper); on the kid's
+/// flat feet the ZMP moves within the foot and absorbs part of a deviation, so the gait's gain
+/// is smaller and the LIPM over-corrects an undisturbed walk. The planner plans on the deviation
+/// scaled by a(s) / e^{omega0 (T_nom - t)}: the LIPM's prediction of the touchdown DCM becomes
+/// the gait's own.
+struct DcmStepModelParams {
+    bool enabled = true;
+    int bins = 10;                    ///< phase bins over the nominal step (per axis, both feet)
+    double forgetting = 0.02;         ///< EW weight of a new step in the sums (~50 steps of memory)
+    int warmup_steps = 20;            ///< steps before the fitted gain is applied (fades in)
+    double min_excitation_m = 0.005;  ///< RMS deviation per bin below which the gain stays LIPM
+    double min_gain_ratio = 0.0;      ///< a(s) / LIPM gain is clamped to [min, max]
+    double max_gain_ratio = 1.5;
+    double max_deviation_m = 0.2;  ///< larger deviations (a fall) are not used in the fit
+
+    template <class V>
+    void describe(V& v) {
+        v.flag("enabled", enabled,
+               "plan on the gait's fitted step-to-step DCM gain, not the LIPM's");
+        v.param("bins", bins, {1, 1000}, "", "phase bins over the nominal step");
+        v.param("forgetting", forgetting, {1e-4, 1.0}, "", "EW weight of a new step in the fit");
+        v.param("warmup_steps", warmup_steps, {0, 1e6}, "", "steps before the gain is applied");
+        v.param("min_excitation_m", min_excitation_m, {0.0, 1.0}, "m",
+                "RMS deviation of a bin needed to trust its fit");
+        v.param("min_gain_ratio", min_gain_ratio, {0.0, 10.0}, "", "a(s) / LIPM gain, lower clamp");
+        v.param("max_gain_ratio", max_gain_ratio, {0.0, 10.0}, "", "a(s) / LIPM gain, upper clamp");
+        v.param("max_deviation_m", max_deviation_m, {1e-3, 2.0}, "m",
+                "deviations beyond this are not fitted");
+    }
+};
+
+void validate(const DcmStepModelParams& p);
+
+class DcmStepModel {
+  public:
+    explicit DcmStepModel(const DcmStepModelParams& params = {});
+    /// A deviation d(s) from the limit cycle during the current step (stance frame).
+    void record(double phase_fraction, const Eigen::Vector2d& deviation_m);
+    /// The step ended (touchdown) with the deviation d(T): one least-squares update per bin
+    /// visited in the step, with the bin's mean d(s).
+    void endStep(const Eigen::Vector2d& touchdown_deviation_m);
+    /// Fitted gain a(s) per axis at the phase fraction s (NaN where not yet identified).
+    Eigen::Vector2d gain(double phase_fraction) const;
+    /// The factor on the deviation the planner plans on, a(s) / lipm_gain clamped, faded in
+    /// over the warm-up; 1 (the LIPM) when disabled or not identified.
+    Eigen::Vector2d ratio(double phase_fraction, double lipm_gain) const;
+    int steps() const { return steps_; }
+    void reset();
+    const DcmStepModelParams& params() const { return params_; }
+
+  private:
+    std::size_t bin(double phase_fraction) const;
+    DcmStepModelParams params_;
+    // Per bin and axis: the sums of d(s) d(T), d(s)^2 and the weight (EW over steps).
+    std::vector<Eigen::Vector2d> sxy_, sxx_;
+    std::vector<double> w_;
+    // This step's samples per bin.
+    std::vector<Eigen::Vector2d> step_sum_;
+    std::vector<int> step_n_;
+    bool step_valid_ = true;
+    int steps_ = 0;
+};
+
 /// The LIPM's nominal DCM at time t of a step on a stance foot at the origin (stance frame):
 /// xi_nom(t) = (u_T + b) e^{omega0 (t - T)}, from stage 1 (landing u_T, offset b, duration T).
 Eigen::Vector2d nominalDcm(const NominalStep& nominal, double omega0_rad_s, double time_in_step_s);

@@ -14,6 +14,9 @@
 //   - limit cycle: the planner plans on the measured DCM minus the gait's learned deviation from
 //     the LIPM's nominal DCM at this phase of the step (DcmLimitCycle), so the undisturbed plan is
 //     nominal and only disturbances are answered;
+//   - step model: the deviation left after the limit cycle is scaled from the LIPM's step-to-step
+//     gain to the gait's own, fitted online (DcmStepModel), so the plan answers a deviation as
+//     much as this gait's DCM will carry it to the touchdown;
 //   - steering (steering paper §7): at each step start the saturated direction error from the
 //     feet's midpoint (SupportOdometry) and the trunk yaw as q0 is that step's yaw change,
 //     replacing the commanded yaw rate;
@@ -79,6 +82,7 @@ struct GaitStepPlannerParams {
     bool switch_on_gait_phase = true;  ///< false: at the planned touchdown (timer)
     int swing_samples = 10;            ///< swing foot samples from now to touchdown
     DcmLimitCycleParams limit_cycle;
+    DcmStepModelParams step_model;
     bool heading_from_estimator = false;  ///< step frames and DCM from the measured trunk yaw
     bool steering_enabled = false;        ///< needs heading_from_estimator (q0 is measured)
     SteeringParams steering;
@@ -92,6 +96,7 @@ struct GaitStepPlannerParams {
                "each step's frame from the trunk yaw at touchdown, the DCM turned by the yaw; "
                "false: the planned heading (straight walking)");
         v.section("limit_cycle", limit_cycle);
+        v.section("step_model", step_model);
         v.section("lipm", planner.lipm);
         v.section("nominal", planner.nominal);
         StepAdaptationDescription adaptation{planner.adaptation};
@@ -148,7 +153,8 @@ struct GaitStepPlannerOutput {
     GaitStepPlannerStatus status = GaitStepPlannerStatus::kStanding;
     bool steered_step = false;  ///< a new step was steered this cycle
     StepPlan plan;              ///< valid only
-    /// The measured DCM and the one planned on (minus the limit cycle), stance frame.
+    /// The measured DCM and the one planned on (minus the limit cycle, the rest scaled to the
+    /// gait's step model), stance frame.
     Eigen::Vector2d measured_dcm_m = Eigen::Vector2d::Zero();
     Eigen::Vector2d planned_dcm_m = Eigen::Vector2d::Zero();
     std::vector<double> swing_time_s;          ///< from now
@@ -171,6 +177,10 @@ class GaitStepPlanner {
     GaitStepPlannerParams params_;
     DcmStepPlanner planner_;
     DcmLimitCycle limit_cycle_;
+    DcmStepModel step_model_;
+    // The last cycle's deviation from the limit cycle: d(T) of the step model at the touchdown.
+    Eigen::Vector2d last_residual_m_ = Eigen::Vector2d::Zero();
+    bool have_last_residual_ = false;
     SupportOdometry odometry_;
     bool active_ = false;
     bool steer_on_ = false;
