@@ -71,9 +71,12 @@ class DcmLimitCycle {
 /// the gait's own.
 struct DcmStepModelParams {
     bool enabled = true;
-    int bins = 10;                    ///< phase bins over the nominal step (per axis, both feet)
-    double forgetting = 0.02;         ///< EW weight of a new step in the sums (~50 steps of memory)
-    int warmup_steps = 20;            ///< steps before the fitted gain is applied (fades in)
+    int bins = 10;             ///< phase bins over the nominal step (per axis, both feet)
+    double forgetting = 0.02;  ///< EW weight of a new step in the sums (~50 steps of memory)
+    // 4 steps (2 s): with 20 the planner answered the gait's own sagittal scatter on the LIPM's
+    // gain for the first 10 s of the demo, and the unequal steps turned the robot by 35 deg
+    // (landing - nominal x 43 mm RMS over 5-13 s; with 4: 15 mm, 3 deg).
+    int warmup_steps = 4;             ///< steps before the fitted gain is applied (fades in)
     double min_excitation_m = 0.005;  ///< RMS deviation per bin below which the gain stays LIPM
     double min_gain_ratio = 0.0;      ///< a(s) / LIPM gain is clamped to [min, max]
     double max_gain_ratio = 1.5;
