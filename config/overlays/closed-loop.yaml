@@ -1,10 +1,16 @@
-# Overlay over config/processes.yaml: the closed-loop gait, the direct fused angle feedback of
-# the fused-angle paper §V (P, D, I, timing, virtual slope; tuned in
-# tests/integration/test_feedback.cpp) on the open-loop CPG that processes.yaml calibrates.
+# Overlay over config/processes.yaml: the shipped gait (issue 19 item 3), the closed loop on the
+# step plan. The direct fused angle feedback of the fused-angle paper §V (P, D, I, virtual slope;
+# tuned in tests/integration/test_feedback.cpp) on the open-loop CPG that processes.yaml
+# calibrates, walking on step_planner's adapted steps (step-timing paper, STEP_PLAN: the plan's
+# timing replaces the feedback's timing term, walking_control.step_plan.supersedes_timing_feedback).
 # Used by `tools/stride demo`; on any group:
 #   tools/stride launch sim --set CONFIG_OVERLAY=$PWD/config/overlays/closed-loop.yaml
+# The closed loop without the plan: add a file setting walking_control.step_plan.enabled: false
+# (Walking.DemoCourseOnThePlan compares the two).
 walking_control:
   feedback:
     enabled: true
     virtual_slope:             # §V-E on the swing leg (S5: with it the kid walks on under more
       enabled: true            # of the long forward pushes, 6/12 vs 4/12 in S5PushTable)
+  step_plan:
+    enabled: true

@@ -4,7 +4,7 @@
 # steering paper's proposed law (config/scenarios/adult_walk.yaml, overlays adult_walk.yaml +
 # adult_walk_start.yaml; see libs/hzd/README.md for what it does today). Otherwise: runs the
 # full simulated group (config/groups/sim.yaml, lockstep, isolated network), the closed-loop gait
-# (config/overlays/closed-loop.yaml over config/processes.yaml), with the demo scenario
+# on the step plan (config/overlays/closed-loop.yaml over config/processes.yaml), with the demo scenario
 # (config/scenarios/demo.yaml; config/scenarios/stand.yaml while that does not exist) into
 # runs/<YYYYmmdd-HHMMSS>/ (or DIR), then draws the plots into its plots/ folder and lists what the
 # run folder holds. Exit 0 only if the run and the plots succeeded.
@@ -25,8 +25,8 @@ usage: run-demo.sh [--robot kid|adult] [--out DIR] [--scenario FILE] [--duration
   --scenario FILE  scenario (default config/scenarios/demo.yaml, else stand.yaml)
   --duration S     stop the group after S wall seconds even if the scenario has not ended
   --overlay LIST   FILE[:FILE...] merged over config/processes.yaml (default
-                   config/overlays/closed-loop.yaml, the fused angle feedback on; '' for the
-                   open-loop gait; add config/overlays/step-plan.yaml to walk on the step plan)
+                   config/overlays/closed-loop.yaml, the fused angle feedback on the step plan;
+                   '' for the open-loop gait on the CPG's fixed steps)
 Tools are taken from $STRIDE_BUILD_DIR/bin (default <root>/build/bin); $STRIDE_BIN is searched
 first for stride-logexport and stride-truth-csv.
 USAGE
