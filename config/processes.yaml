@@ -81,7 +81,7 @@ walking_control:
   # gait::CpgParams (libs/gait/include/stride/gait/cpg.hpp), startup_blend_s and
   # acceleration_filter_s in gait::JointCommandParams, command_map (WALK_CMD m/s, rad/s = v_g *
   # these, calibrated in test_walking) in gait::MetricCommandMapParams, step_plan (walk on
-  # STEP_PLAN; enabled in config/overlays/step-plan.yaml) in planning::StepPlanFollowerParams;
+  # STEP_PLAN; enabled in config/overlays/closed-loop.yaml and step-plan.yaml) in planning::StepPlanFollowerParams;
   # read in processes/walking_control/cpg_config.cpp. The sections, empty: where to override
   # (the tests' writeConfig and STRIDE_TEST_SET need them).
   cpg: {}
