@@ -264,6 +264,18 @@ TEST(StepPlanner, DemoCourseOnThePlanEndsNearTheClosedLoopWithoutIt) {
                      max_offset - 1e-6;
     }
     ASSERT_GT(following, 4000) << "the gait hardly followed the plan";
+    // The planner's view of the undisturbed walk: landing - nominal RMS over the course (5-35 s).
+    double sq[2] = {0, 0};
+    int n_plan = 0;
+    for (const auto& p : log_on.decode<stride::step_plan_t>("STEP_PLAN")) {
+        if (!p.valid || p.utime < 5'000'000 || p.utime >= 35'000'000) continue;
+        for (int k = 0; k < 2; ++k)
+            sq[k] += std::pow(p.landing_pos_m[k] - p.nominal_landing_pos_m[k], 2);
+        ++n_plan;
+    }
+    ASSERT_GT(n_plan, 5000);
+    std::printf("demo course on the plan: landing - nominal RMS (5-35 s) x %.1f mm, y %.1f mm\n",
+                1e3 * std::sqrt(sq[0] / n_plan), 1e3 * std::sqrt(sq[1] / n_plan));
     const double off_fraction = static_cast<double>(off_limit) / following;
     std::printf(
         "demo course: ends on the plan at (%.3f, %.3f) m, without it at (%.3f, %.3f) m: %.3f m "
