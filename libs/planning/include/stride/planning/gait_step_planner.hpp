@@ -14,6 +14,9 @@
 //   - limit cycle: the planner plans on the measured DCM minus the gait's learned deviation from
 //     the LIPM's nominal DCM at this phase of the step (DcmLimitCycle), so the undisturbed plan is
 //     nominal and only disturbances are answered;
+//   - step model: the deviation left after the limit cycle is scaled from the LIPM's step-to-step
+//     gain to the gait's own, fitted online (DcmStepModel), so the plan answers a deviation as
+//     much as this gait's DCM will carry it to the touchdown;
 //   - walking direction: q0 of eq. (39), the mean yaw of the two feet (SupportOdometry, from the
 //     estimator's stance foot orientation) or, `steering.q0_from_feet` off, the trunk yaw (they
 //     differ by the hip yaws: 0.56° RMS at the touchdowns of the kid's S11 door run). With
@@ -83,6 +86,7 @@ struct GaitStepPlannerParams {
     bool switch_on_gait_phase = true;  ///< false: at the planned touchdown (timer)
     int swing_samples = 10;            ///< swing foot samples from now to touchdown
     DcmLimitCycleParams limit_cycle;
+    DcmStepModelParams step_model;
     bool heading_from_estimator = false;  ///< step frames from q0, the DCM by the trunk yaw
     bool steering_enabled = false;        ///< needs heading_from_estimator (q0 is measured)
     /// q0 of eq. (39) from the feet's yaws; false: the trunk yaw.
@@ -105,6 +109,7 @@ struct GaitStepPlannerParams {
                "(steering.q0_from_feet), the DCM turned by the trunk yaw; false: the planned "
                "heading");
         v.section("limit_cycle", limit_cycle);
+        v.section("step_model", step_model);
         v.section("lipm", planner.lipm);
         v.section("nominal", planner.nominal);
         StepAdaptationDescription adaptation{planner.adaptation};
@@ -171,7 +176,8 @@ struct GaitStepPlannerOutput {
     bool steered_step = false;           ///< a new step was steered this cycle
     double walking_direction_rad = 0.0;  ///< q0 (eq. 39, or the trunk yaw), world
     StepPlan plan;                       ///< valid only
-    /// The measured DCM and the one planned on (minus the limit cycle), stance frame.
+    /// The measured DCM and the one planned on (minus the limit cycle, the rest scaled to the
+    /// gait's step model), stance frame.
     Eigen::Vector2d measured_dcm_m = Eigen::Vector2d::Zero();
     Eigen::Vector2d planned_dcm_m = Eigen::Vector2d::Zero();
     std::vector<double> swing_time_s;          ///< from now
@@ -194,6 +200,10 @@ class GaitStepPlanner {
     GaitStepPlannerParams params_;
     DcmStepPlanner planner_;
     DcmLimitCycle limit_cycle_;
+    DcmStepModel step_model_;
+    // The last cycle's deviation from the limit cycle: d(T) of the step model at the touchdown.
+    Eigen::Vector2d last_residual_m_ = Eigen::Vector2d::Zero();
+    bool have_last_residual_ = false;
     SupportOdometry odometry_;
     bool active_ = false;
     bool steer_on_ = false;
