@@ -3,23 +3,33 @@
 // combined commands.
 //
 // Model of the achieved velocity at a gait command v_g (the map is its inverse):
-//   vx = K_x v_g.x                                        (K_x forward or backward)
-//   vy = K_y v_g.y (1 - c_yx |v_g.x|) + d_yx v_g.x           (side step lost to forward walking,
-//                                                            and the lateral drift of walking)
-//   wz = K_z v_g.z (1 - c_zx |v_g.x|) + d_zx v_g.x           (turn lost to forward walking, and
-//                                                            the yaw drift of walking)
+//   vx = K_x v_g.x                                          (K_x forward or backward)
+//   vy = K_y v_g.y G_y + d_yx v_g.x + e_yxz v_g.x v_g.z        (side step lost to forward walking,
+//                                                            the lateral drift of walking, and
+//                                                            the outward drift of a walking turn)
+//   wz = K_z v_g.z G_z + d_zx v_g.x + e_zxy v_g.x v_g.y        (turn gained or lost with forward
+//                                                            walking, the yaw drift of walking,
+//                                                            and the yaw of a forward side step)
+//   G = clamp(1 - c |v_g.x|, min_axis_gain, max_axis_gain)   (G_z = 1 walking backward)
 // with the drifts d separate for forward and backward walking. The per-axis gains K are the
 // single-axis calibration (the speed at |v_g| = 1 on that axis). The map solves for v_g.x first,
-// then v_g.y and v_g.z with the drift removed and the loss compensated; the loss factor is floored
-// at min_axis_gain so that a fast forward command cannot ask for an unbounded side step or turn
-// (the limiter's norm bound applies after the map).
+// then (v_g.y, v_g.z) from the 2x2 linear system the couplings e make of the two equations; the
+// clamp keeps a fast forward command from asking for an unbounded side step or turn (the
+// limiter's norm bound applies after the map), and the couplings are scaled down where they
+// would make that system near singular (|e_yxz e_zxy| v_g.x^2 <= K_y G_y K_z G_z / 2).
 //
 // Calibration (Walking.MixProbe, tests/integration/test_walking.cpp, issue 19): the losses that
 // issue 18 measured in 5 s segments (forward + left 30 %, forward + right turn 6 %) are
 // transients that depend on the previous command, not a static loss: the same (0.12, 0, -0.1)
-// turned at -0.115 rad/s from standing and at -0.006 after (0, 0.04, -0.15), and forward + left
-// held for 10 s walked 0.082 / 0.039 m/s. So c_yx = c_zx = 0 and the forward drifts are 0 (within
-// the tracking tolerance); the one static effect is the backward yaw drift, trimmed below.
+// turned at -0.115 rad/s from standing and at -0.006 after (0, 0.04, -0.15). Held 10 s (last
+// 2 s, per-axis map; C3, session 9): a turn while walking forward is 10..24 % faster than the
+// same turn alone ((0.05, 0, +-0.15): 0.186 / -0.165; (0.12, 0, +-0.1): 0.115 / -0.123; alone
+// (0, 0, 0.15): 0.156), about the same at v_g.x = 0.25 and 0.6, hence the gain rising with
+// |v_g.x| and capped at max_axis_gain (c_zx < 0); forward walking alone does not turn ((0.1, 0,
+// 0): 0.002..0.004 rad/s) but forward + side step does, with the side step's sign ((0.08, +-0.04,
+// 0): +0.018 / -0.023 rad/s; (0, 0.04, 0) alone: 0.000), e_zxy; and a forward turn drifts
+// outward-left with the turn's sign ((0.05, 0, +-0.15): +0.009 / -0.004 m/s, (0.12, 0, +-0.1):
+// +0.009 / -0.004), e_yxz. The one static single-axis effect is the backward yaw drift, below.
 #pragma once
 
 namespace stride::gait {
@@ -33,8 +43,12 @@ struct MetricCommandMapParams {
     double max_turn_rad_s = 0.28;    ///< K_z: achieved |wz| at |v_g.z| = 1
     /// The combined-command terms below (false: the per-axis map only).
     bool combined = true;
-    double side_loss_per_forward = 0.0;    ///< c_yx, per |v_g.x|
-    double turn_loss_per_forward = 0.0;    ///< c_zx, per |v_g.x|
+    double side_loss_per_forward = 0.0;  ///< c_yx, per |v_g.x|
+    /// c_zx, per |v_g.x|; negative: the turn gains with forward walking (see the calibration
+    /// above: +17 % on average at v_g.x = 0.25 and 0.6, so a gain of 1 - c |v_g.x| capped at
+    /// max_axis_gain = 1.17 from v_g.x = 0.17 on). Forward walking only (v_g.x > 0): backward
+    /// turns keep K_z (not measured).
+    double turn_loss_per_forward = -1.0;
     double side_drift_forward_m_s = 0.0;   ///< d_yx for v_g.x > 0, m/s per unit v_g.x
     double side_drift_backward_m_s = 0.0;  ///< d_yx for v_g.x < 0, m/s per unit v_g.x
     double yaw_drift_forward_rad_s = 0.0;  ///< d_zx for v_g.x > 0, rad/s per unit v_g.x
@@ -44,7 +58,14 @@ struct MetricCommandMapParams {
     /// (CpgParams::start_leg_deadband: with the right leg first the drift was -0.0105 rad/s).
     /// Not smooth in the trim: -0.0095 gave -0.0027 rad/s.
     double yaw_drift_backward_rad_s = -0.0119;
-    double min_axis_gain = 0.3;  ///< floor of (1 - c |v_g.x|)
+    double min_axis_gain = 0.3;   ///< floor of (1 - c |v_g.x|)
+    double max_axis_gain = 1.17;  ///< ceiling of (1 - c |v_g.x|)
+    /// e_yxz, m/s per unit v_g.x v_g.z: (0.05, 0, 0.15) and (0.12, 0, 0.1) drift +0.009 m/s left
+    /// (v_g.x v_g.z = 0.13, 0.21), their mirrors -0.004.
+    double side_drift_per_forward_turn_m_s = 0.035;
+    /// e_zxy, rad/s per unit v_g.x v_g.y: (0.08, +-0.04, 0) turn +0.018 / -0.023 rad/s
+    /// (v_g.x v_g.y = +-0.18).
+    double yaw_drift_per_forward_side_rad_s = 0.11;
 
     template <class V>
     void describe(V& v) {
@@ -55,8 +76,8 @@ struct MetricCommandMapParams {
         v.flag("combined", combined, "combined-command terms (cross-axis loss and drift)");
         v.param("side_loss_per_forward", side_loss_per_forward, {0.0, 5.0}, "1",
                 "fraction of the side step lost per unit |v_g.x|");
-        v.param("turn_loss_per_forward", turn_loss_per_forward, {0.0, 5.0}, "1",
-                "fraction of the turn lost per unit |v_g.x|");
+        v.param("turn_loss_per_forward", turn_loss_per_forward, {-5.0, 5.0}, "1",
+                "fraction of the turn lost per unit |v_g.x| (negative: gained)");
         v.param("side_drift_forward_m_s", side_drift_forward_m_s, {-0.2, 0.2}, "m/s",
                 "lateral drift per unit forward v_g.x");
         v.param("side_drift_backward_m_s", side_drift_backward_m_s, {-0.2, 0.2}, "m/s",
@@ -66,6 +87,11 @@ struct MetricCommandMapParams {
         v.param("yaw_drift_backward_rad_s", yaw_drift_backward_rad_s, {-0.5, 0.5}, "rad/s",
                 "yaw drift per unit backward v_g.x (v_g.x < 0)");
         v.param("min_axis_gain", min_axis_gain, {0.05, 1.0}, "1", "floor of the loss factor");
+        v.param("max_axis_gain", max_axis_gain, {1.0, 3.0}, "1", "ceiling of the loss factor");
+        v.param("side_drift_per_forward_turn_m_s", side_drift_per_forward_turn_m_s, {-0.2, 0.2},
+                "m/s", "lateral drift per unit v_g.x v_g.z (a turn while walking)");
+        v.param("yaw_drift_per_forward_side_rad_s", yaw_drift_per_forward_side_rad_s, {-0.5, 0.5},
+                "rad/s", "yaw drift per unit v_g.x v_g.y (a side step while walking)");
     }
 };
 
