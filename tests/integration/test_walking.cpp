@@ -163,7 +163,7 @@ double computeFraction(const LogReader& log, const std::string& process, double*
 // at most kDriftFraction of the largest translational command (m/s) of the run, or of the map's
 // full scale on that axis when the run commands none (and always for the turn rate). The
 // omnidirectional mix's segments (2 s windows, each after a change of command in every axis) get
-// kMixTolerance on both (the held forward mixes kHeldMixTolerance, see OmnidirectionalMix).
+// kMixTolerance on both (three mixes 10 %, issue 19: see OmnidirectionalMix).
 constexpr double kAxisTolerance = 0.25, kDriftFraction = 0.3, kMixTolerance = 0.5;
 constexpr double kFullScale[3] = {0.20, 0.09, 0.28};  // command_map max_forward / sideways / turn
 
@@ -315,13 +315,17 @@ TEST_F(Walking, TurnRight) {
 TEST_F(Walking, OmnidirectionalMix) {
     // Six commands, 5 s each; the three forward mixes (forward + left, forward + left turn,
     // forward + right turn) are held for two segments (10 s).
+    // tolerance: of each axis (expectFollows), see the finding below.
     struct Mix {
         Segment cmd;
         bool checked;
+        double tolerance;
     };
-    const std::vector<Mix> mixes = {{{0.10, 0, 0}, false},     {{0.08, 0.04, 0}, true},
-                                    {{0.05, 0, 0.15}, true},   {{-0.06, -0.04, 0}, false},
-                                    {{0, 0.04, -0.15}, false}, {{0.12, 0, -0.1}, true}};
+    constexpr double kHeld = 0.1;  // issue 19's target for combined commands
+    const std::vector<Mix> mixes = {
+        {{0.10, 0, 0}, false, kMixTolerance}, {{0.08, 0.04, 0}, true, kHeld},
+        {{0.05, 0, 0.15}, true, kHeld},       {{-0.06, -0.04, 0}, false, kMixTolerance},
+        {{0, 0.04, -0.15}, false, kHeld},     {{0.12, 0, -0.1}, true, kMixTolerance}};
     std::vector<Segment> segs;
     for (const Mix& m : mixes)
         for (int k = 0; k < (m.checked ? 2 : 1); ++k) segs.push_back(m.cmd);
@@ -335,17 +339,18 @@ TEST_F(Walking, OmnidirectionalMix) {
     // Each command's velocity over the end of its segment(s): 2 s (two gait cycles, so the sway
     // cancels), 4 s for the held mixes. Finding (issue 19, Walking.MixProbe): issue 18's
     // "forward-dominated mixes lose the side step (30 %) and the turn (6 %)" were transients
-    // that depend on the previous command, not a static loss: the same (0.12, 0, -0.1) turned at
-    // -0.115 rad/s from standing but -0.006 after (0, 0.04, -0.15). Held for 10 s (last 4 s):
-    // (0.08, 0.04, 0) walks 0.081 / 0.039 / 0.018, (0.12, 0, -0.1) 0.127 / -0.003 / -0.117
-    // (0.108 / -0.002 / -0.093 when segment 4 ran a backward yaw trim of -0.0095 instead of
-    // -0.0119: the open-loop gait is that sensitive to its history), and (0.05, 0, 0.15) turns
-    // 19 % fast (0.054 / 0.009 / 0.179): the gait turns ~11 % faster than the calibrated K_z
-    // (0.223 at 0.2 rad/s alone) plus a forward walking yaw drift. Every axis of every command
-    // is checked: within kHeldMixTolerance for the held mixes (zero axes: drift <= that of the
-    // largest translational command, of the full turn scale for wz), within 50 % for the others.
-    // Issue 19 asks for 10 % on the held mixes; measured, two of the three miss it (above).
-    constexpr double kHeldMixTolerance = kMixTolerance;
+    // that depend on the previous command, not a static loss. With the per-axis map the held
+    // mixes walked (0.08, 0.04, 0): 0.081 / 0.039 / 0.018, (0.05, 0, 0.15): 0.054 / 0.009 / 0.179
+    // (19 % fast), (0.12, 0, -0.1): 0.127 / -0.003 / -0.117 (17 % fast). The command map's
+    // combined terms (command_map.hpp: the turn gain with forward walking, the yaw of a forward
+    // side step, the lateral drift of a forward turn) bring the first two and (0, 0.04, -0.15)
+    // within 10 % on every axis: 0.084 / 0.041 / -0.015, 0.051 / 0.003 / 0.151 and -0.001 /
+    // 0.042 / -0.143 (zero axes: drift <= 10 % of the largest translational command, of the
+    // full turn scale for wz). (0.12, 0, -0.1) does not settle: held 10 s its yaw rate in 1 s
+    // bins ran -0.137 -0.159 +0.029 -0.065 -0.067 -0.172 -0.073 -0.099 -0.020 -0.027 rad/s
+    // (last 4 s: 0.103 / -0.001 / -0.055), and -0.08 .. -0.14 when the backward segment before it
+    // had the combined terms too (-0.114 over 4 s): the open-loop gait's state, not the map (its
+    // command is held and limited long before), so it keeps kMixTolerance, as the unheld mixes.
     const auto truth = log->decode<stride::sim_truth_t>("SIM_TRUTH");
     const double seg_s = D / segs.size();
     std::printf(
@@ -359,7 +364,7 @@ TEST_F(Walking, OmnidirectionalMix) {
         const Segment& c = mixes[i].cmd;
         std::printf("  %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f%s\n", c.vx, c.vy, c.wz, got.vx, got.vy,
                     got.wz, mixes[i].checked ? " (held)" : "");
-        const double tol = mixes[i].checked ? kHeldMixTolerance : kMixTolerance;
+        const double tol = mixes[i].tolerance;
         expectFollows("walk_omni command " + std::to_string(i + 1), c, got, tol, tol);
     }
     checkComWhileWalking(*log, "walk_omni", kStand, kStand + D + 1.0);

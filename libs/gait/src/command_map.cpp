@@ -23,11 +23,14 @@ LateralModel lateralModel(double gx, const MetricCommandMapParams& p) {
     LateralModel m;
     const bool fwd = gx >= 0.0;
     m.a_yy = p.max_sideways_m_s * axisGain(p.side_loss_per_forward, gx, p);
-    // The turn's gain was measured walking forward only; backward walking keeps K_z (its yaw
-    // trim, yaw_drift_backward_rad_s, was tuned on it).
-    m.a_zz = p.max_turn_rad_s * (fwd ? axisGain(p.turn_loss_per_forward, gx, p) : 1.0);
-    m.a_yz = p.side_drift_per_forward_turn_m_s * gx;
-    m.a_zy = p.yaw_drift_per_forward_side_rad_s * gx;
+    m.a_zz = p.max_turn_rad_s;
+    // The turn's gain and the couplings were measured walking forward only; backward walking
+    // keeps the per-axis map (its yaw trim, yaw_drift_backward_rad_s, was tuned on it).
+    if (fwd) {
+        m.a_zz *= axisGain(p.turn_loss_per_forward, gx, p);
+        m.a_yz = p.side_drift_per_forward_turn_m_s * gx;
+        m.a_zy = p.yaw_drift_per_forward_side_rad_s * gx;
+    }
     // Keep the system well conditioned: the couplings at most half the diagonal's product.
     const double cross = std::fabs(m.a_yz * m.a_zy), bound = 0.5 * m.a_yy * m.a_zz;
     if (cross > bound) {

@@ -6,12 +6,13 @@
 //   vx = K_x v_g.x                                          (K_x forward or backward)
 //   vy = K_y v_g.y G_y + d_yx v_g.x + e_yxz v_g.x v_g.z        (side step lost to forward walking,
 //                                                            the lateral drift of walking, and
-//                                                            the outward drift of a walking turn)
+//                                                            the sideways drift of a walking turn)
 //   wz = K_z v_g.z G_z + d_zx v_g.x + e_zxy v_g.x v_g.y        (turn gained or lost with forward
 //                                                            walking, the yaw drift of walking,
 //                                                            and the yaw of a forward side step)
-//   G = clamp(1 - c |v_g.x|, min_axis_gain, max_axis_gain)   (G_z = 1 walking backward)
-// with the drifts d separate for forward and backward walking. The per-axis gains K are the
+//   G = clamp(1 - c |v_g.x|, min_axis_gain, max_axis_gain)
+// with G_z = 1 and e = 0 walking backward (measured forward only),
+// and the drifts d separate for forward and backward walking. The per-axis gains K are the
 // single-axis calibration (the speed at |v_g| = 1 on that axis). The map solves for v_g.x first,
 // then (v_g.y, v_g.z) from the 2x2 linear system the couplings e make of the two equations; the
 // clamp keeps a fast forward command from asking for an unbounded side step or turn (the
@@ -28,7 +29,7 @@
 // |v_g.x| and capped at max_axis_gain (c_zx < 0); forward walking alone does not turn ((0.1, 0,
 // 0): 0.002..0.004 rad/s) but forward + side step does, with the side step's sign ((0.08, +-0.04,
 // 0): +0.018 / -0.023 rad/s; (0, 0.04, 0) alone: 0.000), e_zxy; and a forward turn drifts
-// outward-left with the turn's sign ((0.05, 0, +-0.15): +0.009 / -0.004 m/s, (0.12, 0, +-0.1):
+// to the side of the turn ((0.05, 0, +-0.15): +0.009 / -0.004 m/s, (0.12, 0, +-0.1):
 // +0.009 / -0.004), e_yxz. The one static single-axis effect is the backward yaw drift, below.
 #pragma once
 
@@ -46,8 +47,7 @@ struct MetricCommandMapParams {
     double side_loss_per_forward = 0.0;  ///< c_yx, per |v_g.x|
     /// c_zx, per |v_g.x|; negative: the turn gains with forward walking (see the calibration
     /// above: +17 % on average at v_g.x = 0.25 and 0.6, so a gain of 1 - c |v_g.x| capped at
-    /// max_axis_gain = 1.17 from v_g.x = 0.17 on). Forward walking only (v_g.x > 0): backward
-    /// turns keep K_z (not measured).
+    /// max_axis_gain = 1.17 from v_g.x = 0.17 on). Forward walking only (v_g.x > 0).
     double turn_loss_per_forward = -1.0;
     double side_drift_forward_m_s = 0.0;   ///< d_yx for v_g.x > 0, m/s per unit v_g.x
     double side_drift_backward_m_s = 0.0;  ///< d_yx for v_g.x < 0, m/s per unit v_g.x
