@@ -343,14 +343,16 @@ TEST_F(Walking, OmnidirectionalMix) {
     // mixes walked (0.08, 0.04, 0): 0.081 / 0.039 / 0.018, (0.05, 0, 0.15): 0.054 / 0.009 / 0.179
     // (19 % fast), (0.12, 0, -0.1): 0.127 / -0.003 / -0.117 (17 % fast). The command map's
     // combined terms (command_map.hpp: the turn gain with forward walking, the yaw of a forward
-    // side step, the lateral drift of a forward turn) bring the first two and (0, 0.04, -0.15)
-    // within 10 % on every axis: 0.084 / 0.041 / -0.015, 0.051 / 0.003 / 0.151 and -0.001 /
-    // 0.042 / -0.143 (zero axes: drift <= 10 % of the largest translational command, of the
-    // full turn scale for wz). (0.12, 0, -0.1) does not settle: held 10 s its yaw rate in 1 s
-    // bins ran -0.137 -0.159 +0.029 -0.065 -0.067 -0.172 -0.073 -0.099 -0.020 -0.027 rad/s
-    // (last 4 s: 0.103 / -0.001 / -0.055), and -0.08 .. -0.14 when the backward segment before it
-    // had the combined terms too (-0.114 over 4 s): the open-loop gait's state, not the map (its
-    // command is held and limited long before), so it keeps kMixTolerance, as the unheld mixes.
+    // side step, the lateral drift of a forward turn) bring the first two within 10 % on every
+    // axis: 0.084 / 0.041 / -0.015 and 0.051 / 0.003 / 0.151 (zero axes: drift <= 10 % of the
+    // largest translational command, of the full turn scale for wz). (0, 0.04, -0.15), on the
+    // per-axis map (v_g.x = 0), walks -0.001 / 0.042 / -0.143 after them, within 10 % too
+    // (0.006 / 0.054 / -0.145 after the per-axis map's mixes: the history again, checked as is).
+    // (0.12, 0, -0.1) does not settle: held 10 s its yaw rate in 1 s bins ran -0.137 -0.159
+    // +0.029 -0.065 -0.067 -0.172 -0.073 -0.099 -0.020 -0.027 rad/s (last 4 s: 0.103 / -0.001 /
+    // -0.055), and -0.08 .. -0.14 when the backward segment before it had the combined terms too
+    // (-0.114 over 4 s): the open-loop gait's state, not the map (its command is held and limited
+    // long before), so it keeps kMixTolerance, as the unheld mixes.
     const auto truth = log->decode<stride::sim_truth_t>("SIM_TRUTH");
     const double seg_s = D / segs.size();
     std::printf(
