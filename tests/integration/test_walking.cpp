@@ -352,7 +352,9 @@ TEST_F(Walking, OmnidirectionalMix) {
     // +0.029 -0.065 -0.067 -0.172 -0.073 -0.099 -0.020 -0.027 rad/s (last 4 s: 0.103 / -0.001 /
     // -0.055), and -0.08 .. -0.14 when the backward segment before it had the combined terms too
     // (-0.114 over 4 s): the open-loop gait's state, not the map (its command is held and limited
-    // long before), so it keeps kMixTolerance, as the unheld mixes.
+    // long before), so it keeps kMixTolerance, as the unheld mixes. Held 30 s from standing it
+    // averages -0.1045 rad/s over t = 6..32 s (within 5 %), but its 4 s windows range -0.081 ..
+    // -0.122 (1 s bins -0.06 .. -0.13).
     const auto truth = log->decode<stride::sim_truth_t>("SIM_TRUTH");
     const double seg_s = D / segs.size();
     std::printf(
