@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "stride/gait/feedback_virtual_slope.hpp"
@@ -9,31 +10,30 @@
 namespace stride::gait {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 /// Phase since touchdown in [0, 2 pi).
 double sinceTouchdown(double phi) {
     phi = wrapPhase(phi);
-    return phi >= 0.0 ? phi : phi + 2.0 * kPi;
+    return phi >= 0.0 ? phi : phi + 2.0 * std::numbers::pi;
 }
 }  // namespace
 
 double wrapPhase(double mu) {
-    mu = std::remainder(mu, 2.0 * kPi);  // [-pi, pi]
-    return mu <= -kPi ? mu + 2.0 * kPi : mu;
+    mu = std::remainder(mu, 2.0 * std::numbers::pi);  // [-pi, pi]
+    return mu <= -std::numbers::pi ? mu + 2.0 * std::numbers::pi : mu;
 }
 
 double advancePhase(double mu, double frequency_steps_s, double dt_s) {
-    return wrapPhase(mu + kPi * frequency_steps_s * dt_s);  // eq. (7)
+    return wrapPhase(mu + std::numbers::pi * frequency_steps_s * dt_s);  // eq. (7)
 }
 
 double legSwing(double phi, double ds) {
     const double t = sinceTouchdown(phi);
-    const double support_len = kPi + ds;
+    const double support_len = std::numbers::pi + ds;
     const double m = -2.0 / support_len;  // slope of the support ramp, per rad
     if (t <= support_len) return 1.0 - 2.0 * t / support_len;
     // Cubic Hermite from -1 to +1 with the ramp's slope at both ends (C1 joins).
-    const double len = kPi - ds;
+    const double len = std::numbers::pi - ds;
     const double s = (t - support_len) / len;
     const double ms = m * len;
     const double s2 = s * s, s3 = s2 * s;
@@ -42,24 +42,24 @@ double legSwing(double phi, double ds) {
 
 double legLift(double phi, double ds) {
     const double t = sinceTouchdown(phi);
-    const double support_len = kPi + ds;
+    const double support_len = std::numbers::pi + ds;
     if (t <= support_len) return 0.0;
-    const double s = (t - support_len) / (kPi - ds);
-    return 0.5 * (1.0 - std::cos(2.0 * kPi * s));
+    const double s = (t - support_len) / (std::numbers::pi - ds);
+    return 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * s));
 }
 
 double supportWeight(double phi, double ds) {
     const double t = sinceTouchdown(phi);
-    if (ds <= 0.0) return t <= kPi ? 1.0 : 0.0;
+    if (ds <= 0.0) return t <= std::numbers::pi ? 1.0 : 0.0;
     if (t <= ds) return smoothstep(t / ds);
-    if (t <= kPi) return 1.0;
-    if (t <= kPi + ds) return 1.0 - smoothstep((t - kPi) / ds);
+    if (t <= std::numbers::pi) return 1.0;
+    if (t <= std::numbers::pi + ds) return 1.0 - smoothstep((t - std::numbers::pi) / ds);
     return 0.0;
 }
 
 Cpg::Cpg(const CpgParams& p, const model::LegKinematics& left, const model::LegKinematics& right)
     : p_(p), left_(&left), right_(&right), halt_(haltPose(p.halt)), limiter_(p.command) {
-    if (!(p.double_support_rad >= 0.0 && p.double_support_rad < kPi))
+    if (!(p.double_support_rad >= 0.0 && p.double_support_rad < std::numbers::pi))
         throw std::invalid_argument("CpgParams.double_support_rad must be in [0, pi), got " +
                                     std::to_string(p.double_support_rad));
     if (!(p.start_blend_phase_rad > 0.0) || !(p.stop_blend_phase_rad > 0.0))
@@ -90,7 +90,7 @@ AbstractPose Cpg::abstractPose(double mu, const GaitCommand& g, double b, double
                                double lean_y, const CpgFeedbackInput& fb) const {
     AbstractPose a = halt_;
     const double ds = p_.double_support_rad;
-    const double phi_r = mu, phi_l = mu + kPi;
+    const double phi_r = mu, phi_l = mu + std::numbers::pi;
     const double s_l = legSwing(phi_l - p_.sag_swing_phase_offset_rad, ds);
     const double s_r = legSwing(phi_r - p_.sag_swing_phase_offset_rad, ds);
 
@@ -179,16 +179,17 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
                 const double e = p_.start_leg_deadband;
                 const bool right_first =
                     target.y < -e || (std::fabs(target.y) <= e && target.z < -e);
-                mu_ = right_first ? kPi : 0.0;
+                mu_ = right_first ? std::numbers::pi : 0.0;
             }
             break;
         default:
             break;
     }
     if (state_ != CpgState::Standing) {
-        const double dmu = kPi * f * dt_s;  // eq. (7)
+        const double dmu = std::numbers::pi * f * dt_s;  // eq. (7)
         const double mu_prev = mu_;
-        const bool crossed = std::floor((mu_prev + dmu) / kPi) != std::floor(mu_prev / kPi);
+        const bool crossed = std::floor((mu_prev + dmu) / std::numbers::pi) !=
+                             std::floor(mu_prev / std::numbers::pi);
         mu_ = wrapPhase(mu_prev + dmu);
         blend_progress_ += dmu;
         if (state_ == CpgState::Starting) {
@@ -198,8 +199,8 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
             b = 1.0;
             if (!want && crossed && gcv.norm() <= p_.stopping_gcv_norm) {
                 state_ = CpgState::Stopping;  // at a step boundary: blend out over the next step
-                blend_progress_ = mu_ >= 0.0 ? mu_ : mu_ + kPi;
-                blend_progress_ = std::fmod(blend_progress_, kPi);
+                blend_progress_ = mu_ >= 0.0 ? mu_ : mu_ + std::numbers::pi;
+                blend_progress_ = std::fmod(blend_progress_, std::numbers::pi);
             }
         }
         if (state_ == CpgState::Stopping) {
@@ -210,7 +211,7 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
                 limiter_.reset();
                 lean_rate_x_ = lean_rate_y_ = 0.0;
                 // All offsets are zero at b = 0: snap to the nearest step boundary.
-                mu_ = std::fabs(mu_) < 0.5 * kPi ? 0.0 : kPi;
+                mu_ = std::fabs(mu_) < 0.5 * std::numbers::pi ? 0.0 : std::numbers::pi;
             }
         }
     }
@@ -243,7 +244,8 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
         }
         jl = toJoint(inv, kin);
     };
-    inverse(out_.abstract.left_leg, *left_, mu_ + kPi, out_.left_foot, out_.joint.left_leg);
+    inverse(out_.abstract.left_leg, *left_, mu_ + std::numbers::pi, out_.left_foot,
+            out_.joint.left_leg);
     inverse(out_.abstract.right_leg, *right_, mu_, out_.right_foot, out_.joint.right_leg);
 
     const double w_r = supportWeight(mu_, p_.double_support_rad);

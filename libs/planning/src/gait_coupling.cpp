@@ -2,17 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace stride::planning {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // Wraps into (−π, π] like the gait's phase.
 double wrap(double mu) {
-    double w = std::fmod(mu + kPi, 2.0 * kPi);
-    if (w <= 0.0) w += 2.0 * kPi;
-    return w - kPi;
+    double w = std::fmod(mu + std::numbers::pi, 2.0 * std::numbers::pi);
+    if (w <= 0.0) w += 2.0 * std::numbers::pi;
+    return w - std::numbers::pi;
 }
 }  // namespace
 
@@ -33,13 +33,15 @@ const char* toString(GaitCouplingStatus s) {
 common::Side supportFootFromPhase(double mu_rad) {
     const double mu = wrap(mu_rad);
     // Right touches down at 0 and supports on [0, π); left from π (≡ −π) to 0.
-    return (mu >= 0.0 && mu < kPi) ? common::Side::kRight : common::Side::kLeft;
+    return (mu >= 0.0 && mu < std::numbers::pi) ? common::Side::kRight : common::Side::kLeft;
 }
 
 double phaseToTouchdown(double mu_rad) {
     const double mu = wrap(mu_rad);
-    if (mu >= 0.0 && mu < kPi) return kPi - mu;  // right support: next touchdown at π
-    return mu >= kPi ? kPi : -mu;                // left support: next at 0 (at π: a full step)
+    if (mu >= 0.0 && mu < std::numbers::pi)
+        return std::numbers::pi - mu;  // right support: next touchdown at π
+    return mu >= std::numbers::pi ? std::numbers::pi
+                                  : -mu;  // left support: next at 0 (at π: a full step)
 }
 
 GaitCoupling coupleGait(const GaitCouplingParams& params, const PlannedStep& step, double mu_rad) {
@@ -60,7 +62,7 @@ GaitCoupling coupleGait(const GaitCouplingParams& params, const PlannedStep& ste
     const double remaining_s = step.time_to_touchdown_s - step.plan_age_s;
     double f = params.max_frequency_steps_s;
     if (remaining_s > params.min_time_to_touchdown_s)
-        f = out.phase_to_touchdown_rad / kPi / remaining_s;
+        f = out.phase_to_touchdown_rad / std::numbers::pi / remaining_s;
     out.status = GaitCouplingStatus::kOk;
     if (f < params.min_frequency_steps_s || f > params.max_frequency_steps_s ||
         remaining_s <= params.min_time_to_touchdown_s) {

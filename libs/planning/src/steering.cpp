@@ -4,14 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace stride::planning {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 const char* toString(SteeringMode m) {
     switch (m) {
@@ -39,7 +38,8 @@ double doorTarget(double door_y_m, double door_gain, double y_m) {
     // Eq. (53). Held within ±π/2 (walking across the line, never away from the door's side): the
     // paper's k1 < 1 keeps C_k small for its offsets; a far start would otherwise ask for a
     // direction pointing backwards.
-    return std::clamp(door_gain * (door_y_m - y_m), -0.5 * kPi, 0.5 * kPi);
+    return std::clamp(door_gain * (door_y_m - y_m), -0.5 * std::numbers::pi,
+                      0.5 * std::numbers::pi);
 }
 
 double destinationTarget(const Eigen::Vector2d& destination_m, const Eigen::Vector2d& position_m) {
@@ -47,9 +47,9 @@ double destinationTarget(const Eigen::Vector2d& destination_m, const Eigen::Vect
     const double dy = destination_m.y() - position_m.y();
     if (dx == 0.0 && dy == 0.0) return 0.0;
     // Eq. (54) with its two quadrant cases; dx = 0 is the limit ±π/2 of arctan.
-    if (dx == 0.0) return dy > 0.0 ? 0.5 * kPi : -0.5 * kPi;
+    if (dx == 0.0) return dy > 0.0 ? 0.5 * std::numbers::pi : -0.5 * std::numbers::pi;
     const double a = std::atan(dy / dx);
-    return dx >= 0.0 ? a : kPi + a;
+    return dx >= 0.0 ? a : std::numbers::pi + a;
 }
 
 double saturateDirectionError(double error_rad, double saturation_rad) {
@@ -90,7 +90,8 @@ void validate(const SteeringParams& p) {
     auto fail = [](const std::string& f, const std::string& why) {
         throw std::invalid_argument("steering." + f + ": " + why);
     };
-    if (!(p.saturation_rad > 0.0 && p.saturation_rad <= kPi)) fail("saturation_rad", "in (0, π]");
+    if (!(p.saturation_rad > 0.0 && p.saturation_rad <= std::numbers::pi))
+        fail("saturation_rad", "in (0, π]");
     if (!(p.turn_gain > 0.0 && p.turn_gain <= 1.0)) fail("turn_gain", "in (0, 1]");
     if (!(p.arrival_radius_m >= 0.0 && p.arrival_radius_m < 100.0))
         fail("arrival_radius_m", "in [0, 100)");

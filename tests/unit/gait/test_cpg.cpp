@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "kid_legs.hpp"
@@ -16,8 +17,6 @@ using namespace stride::gait;
 using stride::gait::test::legs;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Left and right limits of f and of its slope at x.
 template <typename F>
@@ -33,22 +32,27 @@ void expectC1At(F f, double x, const char* what, double tol_value = 1e-6, double
 }  // namespace
 
 TEST(CpgPhase, AdvancesByEquation7AndWraps) {
-    EXPECT_NEAR(advancePhase(0.0, 2.0, 0.01), kPi * 2.0 * 0.01, 1e-12);
+    EXPECT_NEAR(advancePhase(0.0, 2.0, 0.01), std::numbers::pi * 2.0 * 0.01, 1e-12);
     // One step = pi: at f = 2 steps/s, 0.5 s from touchdown of the right leg (0) is the left
     // leg's touchdown (pi), 1 s is back to 0.
     double mu = 0.0;
     for (int i = 0; i < 100; ++i) mu = advancePhase(mu, 2.0, 0.005);
-    EXPECT_NEAR(std::fabs(mu), kPi, 1e-9);
+    EXPECT_NEAR(std::fabs(mu), std::numbers::pi, 1e-9);
     for (int i = 0; i < 100; ++i) mu = advancePhase(mu, 2.0, 0.005);
     EXPECT_NEAR(mu, 0.0, 1e-9);
-    EXPECT_DOUBLE_EQ(wrapPhase(-kPi), kPi);  // (-pi, pi]
-    EXPECT_DOUBLE_EQ(wrapPhase(3 * kPi), kPi);
-    EXPECT_NEAR(wrapPhase(2 * kPi + 0.1), 0.1, 1e-12);
+    EXPECT_DOUBLE_EQ(wrapPhase(-std::numbers::pi), std::numbers::pi);  // (-pi, pi]
+    EXPECT_DOUBLE_EQ(wrapPhase(3 * std::numbers::pi), std::numbers::pi);
+    EXPECT_NEAR(wrapPhase(2 * std::numbers::pi + 0.1), 0.1, 1e-12);
 }
 
 TEST(CpgWaveforms, ContinuousInValueAndSlopeAtEveryPhaseBoundary) {
     for (double ds : {0.0, 0.3, 0.6, 1.0}) {
-        const std::vector<double> bounds = {0.0, ds, kPi, kPi + ds - 2 * kPi, -kPi, kPi / 2};
+        const std::vector<double> bounds = {0.0,
+                                            ds,
+                                            std::numbers::pi,
+                                            std::numbers::pi + ds - 2 * std::numbers::pi,
+                                            -std::numbers::pi,
+                                            std::numbers::pi / 2};
         for (double b : bounds) {
             expectC1At([&](double x) { return legSwing(x, ds); }, b, "legSwing");
             expectC1At([&](double x) { return legLift(x, ds); }, b, "legLift");
@@ -57,18 +61,18 @@ TEST(CpgWaveforms, ContinuousInValueAndSlopeAtEveryPhaseBoundary) {
         }
         // Values at the key points: foot forward at touchdown, back at lift-off, lifted mid-swing.
         EXPECT_NEAR(legSwing(0.0, ds), 1.0, 1e-12);
-        EXPECT_NEAR(legSwing(kPi + ds - 2 * kPi, ds), -1.0, 1e-9);
-        EXPECT_NEAR(legLift(0.5 * (-kPi + ds), ds), 1.0, 1e-9);
+        EXPECT_NEAR(legSwing(std::numbers::pi + ds - 2 * std::numbers::pi, ds), -1.0, 1e-9);
+        EXPECT_NEAR(legLift(0.5 * (-std::numbers::pi + ds), ds), 1.0, 1e-9);
         EXPECT_EQ(legLift(1.0, ds), 0.0);
     }
     // The two legs' support weights sum to one and switch during the double support.
-    for (double mu = -kPi; mu <= kPi; mu += 0.01) {
-        const double r = supportWeight(mu, 0.6), l = supportWeight(mu + kPi, 0.6);
+    for (double mu = -std::numbers::pi; mu <= std::numbers::pi; mu += 0.01) {
+        const double r = supportWeight(mu, 0.6), l = supportWeight(mu + std::numbers::pi, 0.6);
         EXPECT_NEAR(r + l, 1.0, 1e-12) << mu;
-        if (mu > 0.6 && mu < kPi) {
+        if (mu > 0.6 && mu < std::numbers::pi) {
             EXPECT_EQ(r, 1.0);
         }
-        if (mu > -kPi + 0.6 && mu < 0) {
+        if (mu > -std::numbers::pi + 0.6 && mu < 0) {
             EXPECT_EQ(l, 1.0);
         }
     }
@@ -209,10 +213,11 @@ TEST(Cpg, StopsAtAStepBoundaryAndRestarts) {
     const Trace tr = run(1e-3);
     ASSERT_EQ(tr.stop_phases.size(), 2u);  // both stops
     for (double mu : tr.stop_phases) {
-        const double to_boundary = std::min(std::fabs(mu), std::fabs(std::fabs(mu) - kPi));
-        EXPECT_LT(to_boundary, kPi * 2.0 * 1e-3 + 1e-9) << "stop began at mu = " << mu;
+        const double to_boundary =
+            std::min(std::fabs(mu), std::fabs(std::fabs(mu) - std::numbers::pi));
+        EXPECT_LT(to_boundary, std::numbers::pi * 2.0 * 1e-3 + 1e-9) << "stop began at mu = " << mu;
     }
-    EXPECT_TRUE(tr.final_phase == 0.0 || tr.final_phase == kPi) << tr.final_phase;
+    EXPECT_TRUE(tr.final_phase == 0.0 || tr.final_phase == std::numbers::pi) << tr.final_phase;
 }
 
 TEST(Cpg, WaveformsMoveTheFeetTheCommandedWay) {
@@ -224,12 +229,12 @@ TEST(Cpg, WaveformsMoveTheFeetTheCommandedWay) {
     const auto rf = toInverse(a.right_leg, legs().right), lf = toInverse(a.left_leg, legs().left);
     EXPECT_GT(rf.foot_pos.x(), lf.foot_pos.x() + 0.05);
     // Mid-swing of the left leg (mu = pi/2 + DS/2): lifted.
-    a = cpg.abstractPose(0.5 * (kPi + p.double_support_rad), {}, 1.0, 0, 0, {});
+    a = cpg.abstractPose(0.5 * (std::numbers::pi + p.double_support_rad), {}, 1.0, 0, 0, {});
     EXPECT_GT(toInverse(a.left_leg, legs().left).foot_pos.z(),
               toInverse(halt.left_leg, legs().left).foot_pos.z() + 0.015);
     // Sideways left: the left foot lands further left than in the halt pose, the right foot never
     // crosses inwards of its halt position (up to the small overshoot of the Hermite swing).
-    for (double mu = -kPi; mu < kPi; mu += 0.05) {
+    for (double mu = -std::numbers::pi; mu < std::numbers::pi; mu += 0.05) {
         a = cpg.abstractPose(mu, {0, 1.0, 0}, 1.0, 0, 0, {});
         EXPECT_GE(a.left_leg.angle_x - halt.left_leg.angle_x - p.hip_swing_rad * std::sin(mu),
                   -0.1 * p.lat_swing_grad_rad);
@@ -256,7 +261,7 @@ TEST(Cpg, StepOffsetChangesTheStepNotTheCommandLimiter) {
     }
     // Same phase; find the next right touchdown (mu crossing 0) and compare the feet there.
     for (int i = 0; i < 200 && !(adjusted.output().phase_rad >= 0.0 &&
-                                 adjusted.output().phase_rad < kPi * 2.0 * dt * 1.01);
+                                 adjusted.output().phase_rad < std::numbers::pi * 2.0 * dt * 1.01);
          ++i) {
         plain.update(true, {}, dt);
         adjusted.update(true, {}, dt, fb);
@@ -338,7 +343,7 @@ TEST(Cpg, VirtualSlopeOnTheSwingLegOnlyKeepsTheSupportLevel) {
     forEachTickOfASlopedCycle(p, fb, [&](double mu, double dz_r, double dz_l) {
         const double ds = p.double_support_rad;
         for (int leg = 0; leg < 2; ++leg) {
-            const double phi = leg == 0 ? mu : mu + kPi;
+            const double phi = leg == 0 ? mu : mu + std::numbers::pi;
             const double s = std::clamp(legSwing(phi, ds), -1.0, 1.0);
             const double w = supportWeight(phi, ds);
             const double dz = leg == 0 ? dz_r : dz_l;
@@ -371,7 +376,8 @@ TEST(Cpg, VirtualSlopeLiftsTheFeetTowardsTheTouchdownEndOnly) {
     int checked = 0;
     forEachTickOfASlopedCycle(p, fb, [&](double mu, double dz_r, double dz_l) {
         const double s_r = std::clamp(legSwing(mu, p.double_support_rad), -1.0, 1.0);
-        const double s_l = std::clamp(legSwing(mu + kPi, p.double_support_rad), -1.0, 1.0);
+        const double s_l =
+            std::clamp(legSwing(mu + std::numbers::pi, p.double_support_rad), -1.0, 1.0);
         EXPECT_NEAR(dz_r, 0.5 * (s_r + 1.0) * h, 1e-12) << "mu " << mu;
         EXPECT_NEAR(dz_l, 0.5 * (s_l + 1.0) * h, 1e-12) << "mu " << mu;
         EXPECT_GE(std::min(dz_r, dz_l), -1e-12);
@@ -385,14 +391,14 @@ TEST(Cpg, VirtualSlopeLiftsTheFeetTowardsTheTouchdownEndOnly) {
 
 TEST(Cpg, TheLegLeadingTheMotionStepsFirstButACommandTrimDoesNotChooseIt) {
     // Left leg first: from mu = 0; right leg first: from mu = pi (wrapped to -pi + dmu).
-    const double dt = 0.005, dmu = kPi * 2.0 * dt;
+    const double dt = 0.005, dmu = std::numbers::pi * 2.0 * dt;
     auto first = [&](const GaitCommand& target) {
         Cpg cpg(CpgParams{}, legs().left, legs().right);
         return cpg.update(true, target, dt).phase_rad;
     };
     EXPECT_NEAR(first({0.5, 0, 0}), dmu, 1e-12);
-    EXPECT_NEAR(first({0, -0.5, 0}), -kPi + dmu, 1e-12);  // stepping right
-    EXPECT_NEAR(first({0, 0, -0.5}), -kPi + dmu, 1e-12);  // turning right
+    EXPECT_NEAR(first({0, -0.5, 0}), -std::numbers::pi + dmu, 1e-12);  // stepping right
+    EXPECT_NEAR(first({0, 0, -0.5}), -std::numbers::pi + dmu, 1e-12);  // turning right
     // Walking backward with the command map's yaw trim (v_g.z -0.02): still the left leg.
     EXPECT_NEAR(first({-0.6, 0, -0.02}), dmu, 1e-12);
     EXPECT_NEAR(first({0.5, -0.03, 0}), dmu, 1e-12);

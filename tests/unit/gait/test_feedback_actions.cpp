@@ -8,7 +8,6 @@
 using namespace stride::gait;
 using A = CorrectiveAction;
 using T = FeedbackTerm;
-constexpr double kPi = std::numbers::pi;
 
 TEST(FusedFeedbackVector, Eq8Order) {
     FusedFeedbackVector e;
@@ -93,7 +92,7 @@ TEST(CorrectivePoseOffsets, SignsCorrectForwardAndRightLean) {
 TEST(SupportFootFade, NeverBothFeetAndFullInTheMiddle) {
     const SupportFootFadeParams p;
     double max_r = 0.0, max_l = 0.0;
-    for (double mu = -kPi; mu <= kPi; mu += 1e-3) {
+    for (double mu = -std::numbers::pi; mu <= std::numbers::pi; mu += 1e-3) {
         const double l = supportFootFade(Leg::Left, mu, p), r = supportFootFade(Leg::Right, mu, p);
         EXPECT_GE(l, 0.0);
         EXPECT_LE(l, 1.0);
@@ -107,21 +106,21 @@ TEST(SupportFootFade, NeverBothFeetAndFullInTheMiddle) {
     EXPECT_EQ(supportFootFade(Leg::Right, 0.3, p), 0.0);
     EXPECT_NEAR(supportFootFade(Leg::Right, 0.6 + 0.25, p), 0.5, 1e-12);
     EXPECT_NEAR(supportFootFade(Leg::Right, 1.6, p), 1.0, 1e-12);
-    EXPECT_NEAR(supportFootFade(Leg::Right, kPi - 0.1, p), 0.2, 1e-12);
+    EXPECT_NEAR(supportFootFade(Leg::Right, std::numbers::pi - 0.1, p), 0.2, 1e-12);
     EXPECT_EQ(supportFootFade(Leg::Right, -1.0, p), 0.0);
     // Left mirrors right by half a cycle, for any wrapping of mu.
     for (double mu : {0.7, 1.2, 2.9})
-        EXPECT_NEAR(supportFootFade(Leg::Left, mu - kPi, p), supportFootFade(Leg::Right, mu, p),
-                    1e-12);
-    EXPECT_NEAR(supportFootFade(Leg::Right, 1.2 + 4 * kPi, p), supportFootFade(Leg::Right, 1.2, p),
-                1e-9);
+        EXPECT_NEAR(supportFootFade(Leg::Left, mu - std::numbers::pi, p),
+                    supportFootFade(Leg::Right, mu, p), 1e-12);
+    EXPECT_NEAR(supportFootFade(Leg::Right, 1.2 + 4 * std::numbers::pi, p),
+                supportFootFade(Leg::Right, 1.2, p), 1e-9);
 }
 
 TEST(SupportFootFade, FadeClampedToHalfTheWindow) {
     SupportFootFadeParams p;
     p.double_support_phase_rad = 0.6;
     p.fade_phase_rad = 10.0;
-    const double mid = 0.5 * (0.6 + kPi);
+    const double mid = 0.5 * (0.6 + std::numbers::pi);
     EXPECT_NEAR(supportFootFade(Leg::Right, mid, p), 1.0, 1e-12);
     EXPECT_LT(supportFootFade(Leg::Right, mid - 0.3, p), 1.0);
 }

@@ -7,7 +7,6 @@
 #include "stride/gait/feedback_limit_cycle.hpp"
 
 using namespace stride::gait;
-constexpr double kPi = std::numbers::pi;
 
 TEST(LimitCycle, SineOfThePhase) {
     LimitCycleParams p;
@@ -18,7 +17,7 @@ TEST(LimitCycle, SineOfThePhase) {
     p.pitch_magnitude_rad = 0.01;
     p.pitch_phase_rad = 0.3;
     const ExpectedLimitCycle lc(p);
-    for (double mu = -kPi; mu <= kPi; mu += 0.1) {
+    for (double mu = -std::numbers::pi; mu <= std::numbers::pi; mu += 0.1) {
         EXPECT_DOUBLE_EQ(lc.expectedRoll(mu), 0.01 + 0.05 * std::sin(mu + 0.5));
         EXPECT_DOUBLE_EQ(lc.expectedPitch(mu), 0.02 + 0.01 * std::sin(mu - 0.3));
         const FusedDeviation d = lc.deviation(0.1, -0.2, mu);
@@ -30,8 +29,8 @@ TEST(LimitCycle, SineOfThePhase) {
 TEST(LimitCycle, DefaultRollSwaysOntoTheRightFootInTheFirstHalf) {
     // Phase convention: right support for mu in (0, pi), positive roll = leaning right.
     const ExpectedLimitCycle lc;
-    EXPECT_GT(lc.expectedRoll(kPi / 2), 0.0);
-    EXPECT_LT(lc.expectedRoll(-kPi / 2), 0.0);
+    EXPECT_GT(lc.expectedRoll(std::numbers::pi / 2), 0.0);
+    EXPECT_LT(lc.expectedRoll(-std::numbers::pi / 2), 0.0);
     EXPECT_DOUBLE_EQ(lc.expectedPitch(1.0), 0.0);
 }
 
@@ -40,7 +39,7 @@ TEST(LimitCycle, FitRecoversParameters) {
     std::normal_distribution<double> n(0.0, 0.003);
     std::vector<double> mu, a;
     for (int k = 0; k < 2000; ++k) {
-        const double m = std::remainder(0.0121 * k, 2 * kPi);
+        const double m = std::remainder(0.0121 * k, 2 * std::numbers::pi);
         mu.push_back(m);
         a.push_back(0.005 + 0.04 * std::sin(m - (-0.7)) + n(rng));
     }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "kid_legs.hpp"
 #include "stride/common/params.hpp"
@@ -17,8 +18,6 @@ using namespace stride::gait;
 using stride::gait::test::legs;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Largest |difference| between two abstract poses over all angles and extensions.
 double maxDifference(const AbstractPose& a, const AbstractPose& b) {
@@ -151,7 +150,7 @@ TEST(PoseLimits, DefaultsDoNotBiteInNormalWalking) {
                 for (const double off : {-0.6, 0.0, 0.6}) {
                     const GaitCommand g{gx + off, gy + off * (gy >= 0 ? 1 : -1), gz};
                     for (const double lean : {-0.09, 0.0, 0.09})
-                        for (double mu = -kPi; mu < kPi; mu += 0.05) {
+                        for (double mu = -std::numbers::pi; mu < std::numbers::pi; mu += 0.05) {
                             worst = std::max(
                                 worst, maxDifference(a.abstractPose(mu, g, 1.0, 0.0, lean, {}),
                                                      u.abstractPose(mu, g, 1.0, 0.0, lean, {})));

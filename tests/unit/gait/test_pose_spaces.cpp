@@ -13,7 +13,6 @@ namespace {
 using model::LegKinematics;
 using model::RobotModel;
 using model::Vector6d;
-constexpr double kPi = std::numbers::pi;
 
 std::string testBiped() {
     return std::string(STRIDE_SOURCE_DIR) + "/tests/unit/model/data/test_biped.urdf";
@@ -68,7 +67,7 @@ TEST(PoseSpaces, AbstractFromJointFollowsEquations4To6) {
     EXPECT_NEAR(a.foot_angle_x, 0.2 + 0.05, 1e-15);        // eq. (6)
     // Straight and fully folded legs.
     EXPECT_EQ(toAbstract(JointLegPose{}).extension, 0.0);
-    EXPECT_NEAR(toAbstract(JointLegPose{.knee_pitch = kPi}).extension, 1.0, 1e-15);
+    EXPECT_NEAR(toAbstract(JointLegPose{.knee_pitch = std::numbers::pi}).extension, 1.0, 1e-15);
     // Arms: elbow bent by -1 rad gives extension 1 - cos(0.5) and a centre line half way.
     const AbstractArmPose arm = toAbstract(JointArmPose{0.4, 0.1, -1.0});
     EXPECT_NEAR(arm.extension, 1.0 - std::cos(0.5), 1e-15);
@@ -79,17 +78,17 @@ TEST(PoseSpaces, AbstractFromJointFollowsEquations4To6) {
 TEST(PoseSpaces, JointAbstractRoundTripsAreExact) {
     std::mt19937 rng(1);
     for (int trial = 0; trial < 1000; ++trial) {
-        JointLegPose j = randomJointLeg(rng, -kPi, kPi);
+        JointLegPose j = randomJointLeg(rng, -std::numbers::pi, std::numbers::pi);
         if (trial == 0) j = JointLegPose{};
         if (trial == 1) j.knee_pitch = 1e-9;  // nearly straight: stable extension formula
         if (trial == 2) j.knee_pitch = -1e-12;
-        if (trial == 3) j.knee_pitch = kPi;  // fully folded
+        if (trial == 3) j.knee_pitch = std::numbers::pi;  // fully folded
         expectNear(toJoint(toAbstract(j)), j, 1e-12);
         if (trial == 1) {
             EXPECT_NEAR(toJoint(toAbstract(j)).knee_pitch, 1e-9, 1e-24);
         }
         const JointArmPose arm{uniform(rng, -3, 3), uniform(rng, -0.5, 2.5),
-                               uniform(rng, -kPi, kPi)};
+                               uniform(rng, -std::numbers::pi, std::numbers::pi)};
         const JointArmPose arm2 = toJoint(toAbstract(arm));
         EXPECT_NEAR(arm2.shoulder_pitch, arm.shoulder_pitch, 1e-12);
         EXPECT_NEAR(arm2.shoulder_roll, arm.shoulder_roll, 1e-12);
@@ -101,8 +100,8 @@ TEST(PoseSpaces, JointAbstractRoundTripsAreExact) {
         expectNear(toAbstract(toJoint(a)), a, 1e-12);
     }
     // Extension beyond the folded limit is coerced to knee = pi.
-    EXPECT_NEAR(toJoint(AbstractLegPose{.extension = 1.5}).knee_pitch, kPi, 1e-15);
-    EXPECT_NEAR(toJoint(AbstractLegPose{.extension = -3.0}).knee_pitch, -kPi, 1e-15);
+    EXPECT_NEAR(toJoint(AbstractLegPose{.extension = 1.5}).knee_pitch, std::numbers::pi, 1e-15);
+    EXPECT_NEAR(toJoint(AbstractLegPose{.extension = -3.0}).knee_pitch, -std::numbers::pi, 1e-15);
     EXPECT_EQ(toJoint(AbstractLegPose{}).knee_pitch, 0.0);
     // Arm extension bends the elbow negatively (kid URDF elbow limits [-2.4, 0.05]).
     EXPECT_LT(toJoint(AbstractArmPose{.extension = 0.3}).elbow_pitch, 0.0);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "stride/math/rotations.hpp"
 #include "stride/planning/steering.hpp"
@@ -12,8 +13,7 @@ namespace sp = stride::planning;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Unicycle {
     Eigen::Vector2d p = Eigen::Vector2d::Zero();
@@ -29,13 +29,15 @@ struct Unicycle {
 }  // namespace
 
 TEST(Steering, WrapAndWalkingDirectionEq39) {
-    EXPECT_NEAR(stride::math::wrapAngle(3 * kPi), kPi, 1e-12);
-    EXPECT_NEAR(stride::math::wrapAngle(-kPi), kPi, 1e-12);  // (−π, π]
-    EXPECT_NEAR(stride::math::wrapAngle(-3 * kPi / 2), kPi / 2, 1e-12);
+    EXPECT_NEAR(stride::math::wrapAngle(3 * std::numbers::pi), std::numbers::pi, 1e-12);
+    EXPECT_NEAR(stride::math::wrapAngle(-std::numbers::pi), std::numbers::pi, 1e-12);  // (−π, π]
+    EXPECT_NEAR(stride::math::wrapAngle(-3 * std::numbers::pi / 2), std::numbers::pi / 2, 1e-12);
     EXPECT_NEAR(sp::walkingDirection(0.2, 0.1), 0.15, 1e-12);
     // Across ±π the mean is the half-way direction, not 0.
-    EXPECT_NEAR(std::abs(sp::walkingDirection(kPi - 0.1, -kPi + 0.1)), kPi, 1e-12);
-    EXPECT_NEAR(sp::walkingDirection(kPi - 0.1, -kPi + 0.3), -kPi + 0.1, 1e-12);
+    EXPECT_NEAR(std::abs(sp::walkingDirection(std::numbers::pi - 0.1, -std::numbers::pi + 0.1)),
+                std::numbers::pi, 1e-12);
+    EXPECT_NEAR(sp::walkingDirection(std::numbers::pi - 0.1, -std::numbers::pi + 0.3),
+                -std::numbers::pi + 0.1, 1e-12);
 }
 
 TEST(Steering, DestinationQuadrantsEq54) {
@@ -45,16 +47,16 @@ TEST(Steering, DestinationQuadrantsEq54) {
     };
     // Each quadrant and the axes: x^d − x ≥ 0 gives arctan, else π + arctan (so angles in
     // (−π/2, 3π/2)); same direction as atan2 modulo 2π.
-    const Case cases[] = {{1, 1, kPi / 4},
-                          {-1, 1, 3 * kPi / 4},
-                          {-1, -1, 5 * kPi / 4},
-                          {1, -1, -kPi / 4},
+    const Case cases[] = {{1, 1, std::numbers::pi / 4},
+                          {-1, 1, 3 * std::numbers::pi / 4},
+                          {-1, -1, 5 * std::numbers::pi / 4},
+                          {1, -1, -std::numbers::pi / 4},
                           {2, 0, 0.0},
-                          {-2, 0, kPi},
-                          {0, 3, kPi / 2},
-                          {0, -3, -kPi / 2},
+                          {-2, 0, std::numbers::pi},
+                          {0, 3, std::numbers::pi / 2},
+                          {0, -3, -std::numbers::pi / 2},
                           {6, 1, std::atan(1.0 / 6)},
-                          {-0.5, 2, kPi + std::atan(-4.0)}};
+                          {-0.5, 2, std::numbers::pi + std::atan(-4.0)}};
     for (const auto& c : cases) {
         const double q = sp::destinationTarget(o + Eigen::Vector2d(c.dx, c.dy), o);
         EXPECT_NEAR(q, c.expected, 1e-12) << c.dx << "," << c.dy;
@@ -98,7 +100,7 @@ TEST(Steering, DoorTargetEq53) {
     EXPECT_NEAR(sp::doorTarget(-0.5, 0.8, 0.0), -0.4, 1e-12);
     EXPECT_NEAR(sp::doorTarget(-0.5, 0.8, -0.5), 0.0, 1e-12);
     EXPECT_NEAR(sp::doorTarget(-0.5, 0.8, 1.0), -1.2, 1e-12);
-    EXPECT_NEAR(sp::doorTarget(-0.5, 0.8, 3.0), -kPi / 2, 1e-12);  // held at ±π/2
+    EXPECT_NEAR(sp::doorTarget(-0.5, 0.8, 3.0), -std::numbers::pi / 2, 1e-12);  // held at ±π/2
 }
 
 // C = 180° (paper Fig. 21–22): the walking direction turns at Q_sat per step and settles at π.
@@ -106,7 +108,7 @@ TEST(Steering, DirectionTurnsRoundAtQsatPerStep) {
     sp::SteeringParams p;
     sp::SteeringTarget t;
     t.mode = sp::SteeringMode::kDirection;
-    t.direction_rad = kPi;
+    t.direction_rad = std::numbers::pi;
     Unicycle u;
     int steps_saturated = 0;
     for (int k = 0; k < 40; ++k) {
@@ -116,7 +118,7 @@ TEST(Steering, DirectionTurnsRoundAtQsatPerStep) {
         u.step(o.turn_rad, 0.05);
     }
     EXPECT_EQ(steps_saturated, 20);  // 180° / 9° per step
-    EXPECT_NEAR(std::abs(u.q0), kPi, 1e-9);
+    EXPECT_NEAR(std::abs(u.q0), std::numbers::pi, 1e-9);
 }
 
 // Door at y = −0.5 with k1 = 0.8 (paper Fig. 24–25) from several starts: y → −0.5, q0 → 0.
