@@ -52,7 +52,8 @@ RobotConfig loadRobotConfig(const std::string& robot_yaml_path) {
     const std::filesystem::path dir = std::filesystem::path(robot_yaml_path).parent_path();
     rc.urdf_path = (dir / robot.get<std::string>("urdf")).lexically_normal().string();
     rc.total_mass_kg = robot.getInRange("total_mass_kg", 0.1, 1000.0);
-    rc.sole_below_ankle_m = robot.getInRange("sole_below_ankle_m", 0.039, 0.0, 1.0);
+    rc.sole_below_ankle_m =
+        robot.getInRange("sole_below_ankle_m", 0.0, 1.0);  // required, as for the controllers
     rc.trunk_link = robot.get<std::string>("trunk_link", "trunk");
     const auto feet = robot.get<std::vector<std::string>>(
         "foot_links", std::vector<std::string>{"left_foot", "right_foot"});
@@ -76,7 +77,7 @@ RobotConfig loadRobotConfig(const std::string& robot_yaml_path) {
     const bool torque = rc.control_mode == ServoMode::kTorque;
     if (torque) rc.safe_damping_nm_s_rad.assign(rc.joint_names.size(), 0.0);
     rc.battery_voltage_v = servo.getInRange("battery_voltage_v", 0.0, 100.0);
-    rc.full_p_gain = servo.getInRange("full_p_gain", 32.0, 0.0, 1000.0);
+    rc.full_p_gain = servo.getInRange("full_p_gain", 32.0, 1e-3, 1e4);  // as node::loadRobotInfo
     const double ambient = servo.getInRange("ambient_temperature_c", 25.0, -50.0, 100.0);
     const Config groups = servo.section("groups");
     rc.servos.assign(rc.joint_names.size(), ServoParams{});
@@ -86,7 +87,7 @@ RobotConfig loadRobotConfig(const std::string& robot_yaml_path) {
         const Config g = groups.section(gname);
         ServoParams p;
         p.torque_constant_nm_per_rad_v = g.getInRange("torque_constant_nm_per_rad_v", 0.0, 100.0);
-        p.max_torque_nm = g.getInRange("max_torque_nm", 1e-3, 1000.0);
+        p.max_torque_nm = g.getInRange("max_torque_nm", 1e-3, 1e4);  // as node::loadRobotInfo
         p.max_velocity_rad_s = g.getInRange("max_velocity_rad_s", 1e-3, 1000.0);
         p.nominal_voltage_v = g.getInRange("nominal_voltage_v", p.nominal_voltage_v, 1e-3, 100.0);
         p.viscous_friction_nm_s_rad = g.getInRange("viscous_friction_nm_s_rad", 0.0, 100.0);
