@@ -6,7 +6,6 @@ gyro_scale:                # true rate = scale(T) * raw, saturated linear in T
   high_temperature_c: 45
   high_scale: 1
 imu_to_trunk_wxyz: [0.99997223144426095, 0.001014815759690855, -0.0073828510319179667, 0]   # v_trunk = q v_imu
-gyro_bias_rad_s: [0.019202563944801007, -0.014998366791207505, 0.0098700844892164394]   # IMU frame, raw
-gyro_bias_temperature_c: 35   # IMU temperature of the bias
+gyro_bias_rad_s: [0.0091975684113906608, -0.0080029004499237322, 0.0048768822845071001]   # IMU frame, raw
 info:
   last: "orientation offset: pitch -0.01477 rad, roll 0.00203 rad"
