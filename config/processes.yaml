@@ -2,23 +2,14 @@
 # Every key is checked at start-up: an unknown or misspelt key stops the process with its path.
 
 sim:
-  physics_rate_hz: 1000          # Bullet fixed step
-  sensor_rate_hz: 1000           # SERVO_STATE and IMU
-  truth_rate_hz: 1000            # SIM_TRUTH
+  # Every parameter, its default, range, unit and doc: processes::SimProcessParams
+  # (processes/sim/sim_process.hpp: rates, lockstep barrier, ground contact and the soft ground of
+  # the steering paper's §6.3); listed here only what differs. max_real_time_factor 1.0:
+  # config/overlays/interactive.yaml; the soft ground: config/overlays/adult_*.yaml, scenarios.
   lockstep:
     participants: [servo_driver, state_estimator, step_planner, walking_control, scenario]
-    startup_timeout_s: 30        # wait this long for every participant's hello
-    resend_after_s: 0.1          # re-send SIM_CLOCK if a participant has not answered
-    drop_after_s: 2.0            # then stop waiting for it (reported)
-    max_real_time_factor: 0.0    # > 0: simulated time at most this x the wall clock (1.0 in
-                                 # config/overlays/interactive.yaml); 0: as fast as the group runs
-  contact:                       # ground contact (Bullet multiplies ground and link coefficients;
-    ground_friction: 1.0         # the links' are 1.0)
-    restitution: 0.0
-    ground_model: rigid          # rigid | soft at start-up; a scenario's ground event switches it
-    soft:                        # compliant ground (steering paper §6.3), per contact point:
-      stiffness_n_m: 4.0e4       # normal force = k * penetration + c * its rate
-      damping_n_s_m: 800.0
+  contact:
+    soft: {}
 
 servo_driver:
   # Every parameter, its default, range, unit and doc: processes::ServoDriverParams
