@@ -1,6 +1,6 @@
 # The simulator as a library (hostable by the fast lockstep runner) and its executable.
 add_library(stride_proc_sim STATIC sim_process.cpp)
 target_include_directories(stride_proc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stride_proc_sim PUBLIC stride_node stride_sim PRIVATE stride_math)
+target_link_libraries(stride_proc_sim PUBLIC stride_node stride_sim)
 add_executable(stride-sim main.cpp)
 target_link_libraries(stride-sim PRIVATE stride_proc_sim)

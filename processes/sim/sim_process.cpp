@@ -26,7 +26,6 @@
 #include "sim_process.hpp"
 #include "stride/common/lockstep_barrier.hpp"
 #include "stride/common/params.hpp"
-#include "stride/math/rotations.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/wire_vectors.hpp"
 #include "stride/sim/initial_motion.hpp"
@@ -392,7 +391,7 @@ class Sim : public node::Process, public node::ClockMaster {
                     break;
                 case sim_control_t::TRUNK_HOLD:
                     if (m.enable && m.duration_s > 0 && world_.trunkHeld()) {
-                        holdMove(v3(m.hold_pos_m), v3(m.hold_rpy_rad), m.duration_s);
+                        world_.moveHeldTrunk(v3(m.hold_pos_m), v3(m.hold_rpy_rad), m.duration_s);
                     } else {
                         world_.holdTrunk(m.enable, v3(m.hold_pos_m), v3(m.hold_rpy_rad));
                     }
@@ -404,21 +403,6 @@ class Sim : public node::Process, public node::ClockMaster {
             std::fprintf(stderr, "sim: SIM_CONTROL command %d refused: %s\n", m.command, e.what());
             node_.reject("SIM_CONTROL", "refused");
         }
-    }
-
-    // TRUNK_HOLD with duration_s > 0 while held: move from the held pose towards the requested one
-    // at constant linear and angular velocity, so the IMU sees the motion (a plain TRUNK_HOLD is a
-    // teleport). The hold keeps moving until the next TRUNK_HOLD (sent at the arrival time).
-    void holdMove(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& rpy_rad, double duration_s) {
-        const auto t = world_.truth();
-        const Eigen::Matrix3d r0 = t.base_quat.toRotationMatrix();
-        const Eigen::Matrix3d r1 = math::rotmatFromEuler({rpy_rad.z(), rpy_rad.y(), rpy_rad.x()});
-        const Eigen::AngleAxisd d(r1 * r0.transpose());  // world frame
-        const Eigen::Vector3d w = d.axis() * (d.angle() / duration_s);
-        const Eigen::Vector3d v = (pos_m - t.base_pos_m) / duration_s;
-        const math::EulerZYX e0 = math::eulerFromRotmat(r0);
-        const Eigen::Vector3d rpy0(e0.roll, e0.pitch, e0.yaw);
-        world_.holdTrunk(true, t.base_pos_m, rpy0, v, w);
     }
 
     node::Node& node_;

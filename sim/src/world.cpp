@@ -1100,6 +1100,22 @@ void World::holdTrunk(bool enable, const Eigen::Vector3d& pos_m, const Eigen::Ve
     applyHold();
 }
 
+void World::moveHeldTrunk(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& rpy_rad,
+                          double duration_s) {
+    if (!(duration_s > 0.0) || !std::isfinite(duration_s) || !pos_m.allFinite() ||
+        !rpy_rad.allFinite()) {
+        throw SimError("sim: moveHeldTrunk needs a finite pose and a duration > 0 s");
+    }
+    const Truth t = truth();
+    const Eigen::Matrix3d r0 = t.base_quat.toRotationMatrix();
+    const Eigen::Matrix3d r1 = math::rotmatFromEuler({rpy_rad.z(), rpy_rad.y(), rpy_rad.x()});
+    const Eigen::AngleAxisd d(r1 * r0.transpose());  // the rotation still to go, world frame
+    const Eigen::Vector3d w = d.axis() * (d.angle() / duration_s);
+    const Eigen::Vector3d v = (pos_m - t.base_pos_m) / duration_s;
+    const math::EulerZYX e0 = math::eulerFromRotmat(r0);
+    holdTrunk(true, t.base_pos_m, Eigen::Vector3d(e0.roll, e0.pitch, e0.yaw), v, w);
+}
+
 bool World::trunkHeld() const {
     return impl_->hold.active;
 }

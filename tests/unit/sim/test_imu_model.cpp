@@ -185,3 +185,29 @@ TEST(ImuInWorld, ScriptedRotationOfTheHeldTrunkIsWhatTheGyroMeasures) {
                   Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()))),
               1e-9);
 }
+
+TEST(ImuInWorld, MovingTheHeldTrunkArrivesAtThePoseAndTheGyroSeesTheTurn) {
+    WorldParams p = kidParams();
+    p.imu = ImuParams::ideal();
+    World w(p);
+    w.setServoCommand(stride::sim::test::kidConfig().haltCommands());
+    w.holdTrunk(true, Eigen::Vector3d(0, 0, 1.0), Eigen::Vector3d::Zero());
+    w.step();
+    // 0.3 rad of yaw and 0.2 rad of pitch, 0.1 m up, over 0.5 s (500 steps).
+    const Eigen::Vector3d pos(0.0, 0.0, 1.1), rpy(0.0, 0.2, 0.3);
+    w.moveHeldTrunk(pos, rpy, 0.5);
+    Eigen::Vector3d gyro_sum = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 500; ++i) {
+        w.step();
+        gyro_sum += w.imu().gyro_rad_s * w.timeStep_s();
+    }
+    const Truth t = w.truth();
+    const Eigen::Quaterniond target(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()));
+    EXPECT_LT((t.base_pos_m - pos).norm(), 1e-6);
+    EXPECT_LT(t.base_quat.angularDistance(target), 1e-6);
+    // A constant-rate turn about one world axis: the gyro integrates to the whole angle.
+    EXPECT_NEAR(gyro_sum.norm(), Eigen::AngleAxisd(target).angle(), 5e-3);
+    EXPECT_THROW(w.moveHeldTrunk(pos, rpy, 0.0), SimError);
+    EXPECT_THROW(w.moveHeldTrunk(pos, rpy, std::nan("")), SimError);
+}

@@ -183,6 +183,11 @@ class World {
     void holdTrunk(bool enable, const Eigen::Vector3d& pos_m, const Eigen::Vector3d& rpy_rad,
                    const Eigen::Vector3d& lin_vel_m_s = Eigen::Vector3d::Zero(),
                    const Eigen::Vector3d& ang_vel_rad_s = Eigen::Vector3d::Zero());
+    // Holds the trunk and moves it from where it is now to pos / rpy (R = Rz * Ry * Rx) at constant
+    // linear and angular velocity over duration_s (> 0), so that the IMU sees the motion (a plain
+    // holdTrunk to a new pose is a teleport). The hold keeps that velocity until re-targeted.
+    void moveHeldTrunk(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& rpy_rad,
+                       double duration_s);
     bool trunkHeld() const;
     // The InitialMotion hold is on (no torque command yet).
     bool initialMotionHeld() const;
