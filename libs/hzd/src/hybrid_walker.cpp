@@ -1,6 +1,7 @@
 #include "stride/hzd/hybrid_walker.hpp"
 
 #include "stride/hzd/latency_predictor.hpp"
+#include "stride/hzd/rk4.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,7 +53,8 @@ struct HybridWalker::Integrator {
     const HybridWalker::Controller& controller;
     int stance_link;
     HybridState st;  // stance and time of the step start of the present sub-step
-    Eigen::VectorXd tau2, k1v, k2v, k3v, k4v;
+    Eigen::VectorXd tau2;
+    Rk4Stages k;
 
     bool torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t,
                 const Eigen::VectorXd& tau1, Eigen::VectorXd& tau) {
@@ -69,19 +71,18 @@ struct HybridWalker::Integrator {
 
     bool advance(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0, double t0,
                  const Eigen::VectorXd& tau1, double h, Eigen::VectorXd& q1, Eigen::VectorXd& v1) {
-        w.dynamics(stance_link, q0, v0, tau1, k1v);
-        const Eigen::VectorXd qa = q0 + 0.5 * h * v0, va = v0 + 0.5 * h * k1v;
-        if (!torque(qa, va, t0 + 0.5 * h, tau1, tau2)) return false;
-        w.dynamics(stance_link, qa, va, tau2, k2v);
-        const Eigen::VectorXd qb = q0 + 0.5 * h * va, vb = v0 + 0.5 * h * k2v;
-        if (!torque(qb, vb, t0 + 0.5 * h, tau1, tau2)) return false;
-        w.dynamics(stance_link, qb, vb, tau2, k3v);
-        const Eigen::VectorXd qc = q0 + h * vb, vc = v0 + h * k3v;
-        if (!torque(qc, vc, t0 + h, tau1, tau2)) return false;
-        w.dynamics(stance_link, qc, vc, tau2, k4v);
-        q1 = q0 + h / 6.0 * (v0 + 2.0 * va + 2.0 * vb + vc);
-        v1 = v0 + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-        return q1.allFinite() && v1.allFinite();
+        // The first stage under the tick's torque, the others under the re-evaluated one.
+        const auto accel = [&](int stage, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                               double dt, Eigen::VectorXd& qdd) {
+            if (stage == 0) {
+                w.dynamics(stance_link, q, qd, tau1, qdd);
+                return true;
+            }
+            if (!torque(q, qd, t0 + dt, tau1, tau2)) return false;
+            w.dynamics(stance_link, q, qd, tau2, qdd);
+            return true;
+        };
+        return rk4Step(q0, v0, h, accel, k, q1, v1) && q1.allFinite() && v1.allFinite();
     }
 
     /// The sub-step length τ in (0, h] at which g(state(τ)) = 0, given g(state(0)) < 0 and
@@ -145,7 +146,7 @@ std::vector<HybridStepRecord> HybridWalker::run(Eigen::VectorXd q, Eigen::Vector
         HybridStepRecord rec;
         rec.stance = stance;
         rec.stance_foot_world = stance_world;
-        Integrator in{*this, controller, r.stance_foot_link, {}, {}, {}, {}, {}, {}};
+        Integrator in{*this, controller, r.stance_foot_link, {}, {}, {}};
         in.st.stance = stance;
         const bool final_step = options.stop_at_final_section && step == last;
         const auto recordSection = [&](double t) {

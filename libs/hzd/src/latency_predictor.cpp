@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "stride/hzd/rk4.hpp"
+
 namespace stride::hzd {
 
 void stanceDynamics(const model::RobotModel& model, int stance_link, const Eigen::VectorXd& q,
@@ -48,19 +50,13 @@ const LatencyPredictor::Output& LatencyPredictor::step(const Input& in) {
     Eigen::VectorXd& q = out_.q;
     Eigen::VectorXd& v = out_.qd;
     for (const Eigen::VectorXd& tau : sent_) {
-        for (int s = 0; s < params_.substeps; ++s) {
-            // RK4 under the held torque.
-            stanceDynamics(model_, link, q, v, tau, k1v_);
-            qa_ = q + 0.5 * h * v;
-            va_ = v + 0.5 * h * k1v_;
-            stanceDynamics(model_, link, qa_, va_, tau, k2v_);
-            const Eigen::VectorXd vb = v + 0.5 * h * k2v_;
-            stanceDynamics(model_, link, q + 0.5 * h * va_, vb, tau, k3v_);
-            const Eigen::VectorXd vc = v + h * k3v_;
-            stanceDynamics(model_, link, q + h * vb, vc, tau, k4v_);
-            q += h / 6.0 * (v + 2.0 * va_ + 2.0 * vb + vc);
-            v += h / 6.0 * (k1v_ + 2.0 * k2v_ + 2.0 * k3v_ + k4v_);
-        }
+        // RK4 under the held torque.
+        const auto accel = [&](int, const Eigen::VectorXd& qs, const Eigen::VectorXd& vs, double,
+                               Eigen::VectorXd& qdd) {
+            stanceDynamics(model_, link, qs, vs, tau, qdd);
+            return true;
+        };
+        for (int s = 0; s < params_.substeps; ++s) rk4Step(q, v, h, accel, stages_, q, v);
     }
     out_.predicted = q.allFinite() && v.allFinite();
     if (!out_.predicted) {

@@ -24,6 +24,7 @@
 
 #include "stride/common/side.hpp"
 #include "stride/hzd/biped_roles.hpp"
+#include "stride/hzd/rk4.hpp"
 #include "stride/model/robot_model.hpp"
 
 namespace stride::hzd {
@@ -89,7 +90,7 @@ class LatencyPredictor {
     bool settling_ = false;
     common::Side stance_ = common::Side::kLeft;
     Output out_;
-    Eigen::VectorXd k1v_, k2v_, k3v_, k4v_, qa_, va_;
+    Rk4Stages stages_;
 };
 
 }  // namespace stride::hzd
