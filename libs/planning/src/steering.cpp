@@ -10,8 +10,6 @@
 
 namespace stride::planning {
 
-namespace {}
-
 const char* toString(SteeringMode m) {
     switch (m) {
         case SteeringMode::kNone:

@@ -21,7 +21,7 @@ const SupportOdometryOutput& SupportOdometry::step(const SupportOdometryInput& i
     if (!started_) {
         started_ = true;
         support_ = in.support;
-        out_.foot_yaw_rad[1 - s] = in.support_foot_yaw_rad;
+        out_.foot_yaw_rad[common::index(common::opposite(in.support))] = in.support_foot_yaw_rad;
         out_.support_world_m = start_com_m_ - com;
         previous_support_m_ = out_.support_world_m;
     } else if (in.support != support_) {
