@@ -5,6 +5,7 @@
 #include <iterator>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "stride/math/rotations.hpp"
 #include "stride/planning/gait_coupling.hpp"
@@ -14,7 +15,8 @@ namespace stride::planning {
 void validate(const GaitStepPlannerParams& p) {
     if (p.swing_samples < 0) throw std::invalid_argument("swing_samples must be >= 0");
     if (p.steering_lag_steps < 0 || p.steering_lag_steps > p.kMaxSteeringLagSteps)
-        throw std::invalid_argument("steering.lag_steps must be in [0, 4]");
+        throw std::invalid_argument("steering.lag_steps must be in [0, " +
+                                    std::to_string(p.kMaxSteeringLagSteps) + "]");
     if (p.steering_enabled && !p.heading_from_estimator)
         throw std::invalid_argument("steering needs heading_from_estimator (q0 is measured)");
 }
