@@ -452,6 +452,9 @@ node::ProcessSpec simSpec(const node::ProcessArgs& args, const SimCommandLine& c
     auto robot = sim::loadRobotConfig(args.robot_dir + "/robot.yaml");
     auto wp = sim::worldParamsFromRobotConfig(robot);
     wp.solver.time_step_s = 1.0 / physics_hz;
+    wp.solver.substeps = p.solver.substeps;
+    wp.solver.solver_iterations = p.solver.iterations;
+    wp.solver.contact_erp = p.solver.contact_erp;
     wp.seed = cl.seed;
     // Ground contact: Bullet multiplies the ground's and the link's coefficients.
     wp.contact.ground_friction = p.contact.ground_friction;

@@ -67,12 +67,30 @@ struct SimContactParams {
     }
 };
 
+// Bullet's solver for the robot's rigid contacts (sim::SolverParams; the adult robot's overlay
+// sets them, config/overlays/adult.yaml).
+struct SimSolverParams {
+    int substeps = sim::SolverParams{}.substeps;
+    int iterations = sim::SolverParams{}.solver_iterations;
+    double contact_erp = sim::SolverParams{}.contact_erp;
+    template <class V>
+    void describe(V& v) {
+        v.param("substeps", substeps, {1, 100}, "",
+                "Bullet steps per physics step, the servo efforts re-evaluated before each");
+        v.param("iterations", iterations, {1, 10000}, "",
+                "sequential-impulse iterations per Bullet step");
+        v.param("contact_erp", contact_erp, {0.0, 1.0}, "",
+                "share of a contact's penetration removed per Bullet step (as a velocity)");
+    }
+};
+
 struct SimProcessParams {
     double physics_rate_hz = 1000.0;
     double sensor_rate_hz = 1000.0;
     double truth_rate_hz = 1000.0;
     SimLockstepParams lockstep;
     SimContactParams contact;
+    SimSolverParams solver;
     template <class V>
     void describe(V& v) {
         v.param("physics_rate_hz", physics_rate_hz, {100.0, 10000.0}, "Hz", "Bullet fixed step");
@@ -80,6 +98,7 @@ struct SimProcessParams {
         v.param("truth_rate_hz", truth_rate_hz, {1.0, 10000.0}, "Hz", "SIM_TRUTH");
         v.section("lockstep", lockstep);
         v.section("contact", contact);
+        v.section("solver", solver);
     }
 };
 

@@ -169,6 +169,7 @@ struct World::Impl {
     bool torque_commanded = false;
     std::int64_t steps = 0;
     double dt = 0.001;
+    double sub_dt = 0.001;  // one Bullet step: dt / SolverParams::substeps
 
     // State after the last step (or placement).
     std::vector<Eigen::Isometry3d> com_pose;  // body COM frames, world
@@ -194,12 +195,15 @@ struct World::Impl {
         }
         if (s.solver_iterations < 1)
             fail("SolverParams::solver_iterations must be >= 1", "use 50-100");
+        if (s.substeps < 1 || s.substeps > 100)
+            fail("SolverParams::substeps must be in [1, 100]", "use 1 (one Bullet step) to 10");
         if (!(params.battery_voltage_v >= 0.0) || !std::isfinite(params.battery_voltage_v)) {
             fail("WorldParams::battery_voltage_v must be finite and >= 0", "use e.g. 15");
         }
         if (!params.gravity_m_s2.allFinite())
             fail("WorldParams::gravity_m_s2 must be finite", "fix it");
         dt = s.time_step_s;
+        sub_dt = dt / s.substeps;
         battery_v = params.battery_voltage_v;
 
         // Joint names: each a movable URDF joint, no duplicates, none of the URDF's missing.
@@ -309,7 +313,7 @@ struct World::Impl {
                 Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(desc.bodies[b].inertia_kg_m2);
                 i_min += es.eigenvalues().minCoeff();
             }
-            max_stiffness[j] = factor * i_min / (dt * dt);
+            max_stiffness[j] = factor * i_min / (sub_dt * sub_dt);  // per Bullet step
         }
     }
 
@@ -715,7 +719,7 @@ struct World::Impl {
 
     // ---- stepping -----------------------------------------------------------------------
 
-    void applyServos() {
+    void applyServos(double h) {
         btMultiBody& m = mb();
         for (std::size_t j = 0; j < joint_body.size(); ++j) {
             const int link = joint_body[j] - 1;
@@ -725,16 +729,17 @@ struct World::Impl {
             const ServoEffort e = ServoModel::evaluate(p, commands[j], ServoModel::quantize(p, q),
                                                        qd, battery_v, max_stiffness[j]);
             m.addJointTorque(link, e.motor_torque_nm);
-            scene->friction_motors[j]->setMaxAppliedImpulse(e.resist_torque_nm * dt);
+            scene->friction_motors[j]->setMaxAppliedImpulse(e.resist_torque_nm * h);
             efforts[j] = e;
             temperatures_c[j] =
-                ServoModel::updateTemperature(p, temperatures_c[j], e.motor_torque_nm, dt);
+                ServoModel::updateTemperature(p, temperatures_c[j], e.motor_torque_nm, h);
         }
     }
 
+    // Adds the active pushes' forces for the next Bullet step.
     void applyPushes() {
         btMultiBody& m = mb();
-        for (auto& p : pushes) {
+        for (const auto& p : pushes) {
             const auto k = static_cast<std::size_t>(p.body);
             const Eigen::Vector3d at = com_pose[k] * p.point_com;
             const Eigen::Vector3d torque = (at - com_pose[k].translation()).cross(p.force_world);
@@ -745,14 +750,19 @@ struct World::Impl {
                 m.addLinkForce(p.body - 1, toBt(p.force_world));
                 m.addLinkTorque(p.body - 1, toBt(torque));
             }
-            --p.steps_left;
         }
+    }
+
+    // One World::step() of every push has passed.
+    void countDownPushes() {
+        for (auto& p : pushes) --p.steps_left;
         pushes.erase(std::remove_if(pushes.begin(), pushes.end(),
                                     [](const Push& p) { return p.steps_left <= 0; }),
                      pushes.end());
     }
 
-    void readContacts() {
+    // The contact forces of the last Bullet step (its impulses over its length h).
+    void readContacts(double h) {
         Scene& sc = *scene;
         std::array<Eigen::Vector3d, 2> force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
         std::array<Eigen::Vector3d, 2> cop_sum{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
@@ -784,10 +794,10 @@ struct World::Impl {
                     const Eigen::Vector3d on_ground =
                         toEigen(foot_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
                     const auto k = static_cast<std::size_t>(f);
-                    force[k] += imp / dt;
+                    force[k] += imp / h;
                     ++points[k];
-                    normal[k] += ln / dt;
-                    cop_sum[k] += (ln / dt) * on_ground;
+                    normal[k] += ln / h;
+                    cop_sum[k] += (ln / h) * on_ground;
                 }
             }
         }
@@ -801,23 +811,26 @@ struct World::Impl {
     }
 
     void step() {
-        applyServos();
-        applyPushes();
-        scene->world->stepSimulation(dt, 0, dt);
-        ++steps;
-        if (hold.active) {
-            hold.pos += hold.lin_vel * dt;
-            const double w = hold.ang_vel.norm();
-            if (w > 0.0)
-                hold.rot =
-                    Eigen::AngleAxisd(w * dt, hold.ang_vel / w).toRotationMatrix() * hold.rot;
-            Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-            t.linear() = hold.rot;
-            t.translation() = hold.pos;
-            setTrunkPose(t, hold.lin_vel, hold.ang_vel);
+        for (int k = 0; k < params.solver.substeps; ++k) {
+            applyServos(sub_dt);
+            applyPushes();
+            scene->world->stepSimulation(sub_dt, 0, sub_dt);
+            if (hold.active) {
+                hold.pos += hold.lin_vel * sub_dt;
+                const double w = hold.ang_vel.norm();
+                if (w > 0.0)
+                    hold.rot = Eigen::AngleAxisd(w * sub_dt, hold.ang_vel / w).toRotationMatrix() *
+                               hold.rot;
+                Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+                t.linear() = hold.rot;
+                t.translation() = hold.pos;
+                setTrunkPose(t, hold.lin_vel, hold.ang_vel);
+            }
         }
+        countDownPushes();
+        ++steps;
         readState();
-        readContacts();
+        readContacts(sub_dt);
         // IMU: specific force from the finite difference of the IMU point's world velocity.
         const Eigen::Vector3d v = imuPointVelocity();
         const Eigen::Vector3d f_world = (v - imu_point_vel) / dt - params.gravity_m_s2;

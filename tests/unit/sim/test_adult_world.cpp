@@ -292,3 +292,39 @@ TEST(AdultWorld, PlaceOnFootStartsTheWalkWithTheStanceFootAtRest) {
     EXPECT_NEAR(w.truth().joint_vel_rad_s[0], qd0[0], 1e-12);
     EXPECT_LT((w.truth().base_pos_m - t0.base_pos_m).norm(), 1e-12);
 }
+
+// SolverParams::substeps: one World::step() of 1 ms in n Bullet steps is the same physics as n
+// World::step()s of 1/n ms under the same (held) command: the servo efforts are re-evaluated and
+// the contact forces read per Bullet step, nothing is applied twice or lost.
+TEST(AdultWorld, SubstepsAreShorterBulletStepsUnderTheHeldCommand) {
+    for (const int n : {2, 4}) {
+        WorldParams split = adultParams(), fine = adultParams();
+        split.solver.time_step_s = 1e-3;
+        split.solver.substeps = n;
+        fine.solver.time_step_s = 1e-3 / n;
+        World a(split), b(fine);
+        PdGravityStand ca, cb;
+        for (int k = 0; k < 300; ++k) {  // 0.3 s: the robot settles on its eight corners
+            a.setServoCommand(ca.commands(a));
+            a.step();
+            b.setServoCommand(cb.commands(b));
+            b.step(n);
+        }
+        EXPECT_NEAR(a.time_s(), b.time_s(), 1e-12);
+        const Truth ta = a.truth(), tb = b.truth();
+        for (std::size_t j = 0; j < ta.joint_pos_rad.size(); ++j) {
+            EXPECT_NEAR(ta.joint_pos_rad[j], tb.joint_pos_rad[j], 1e-12) << n << " " << j;
+            EXPECT_NEAR(ta.joint_vel_rad_s[j], tb.joint_vel_rad_s[j], 1e-10) << n << " " << j;
+        }
+        for (int f = 0; f < 2; ++f) {
+            EXPECT_GT(ta.feet[f].force_n.z(), 100.0) << n;  // standing: the contact forces read
+            EXPECT_NEAR(ta.feet[f].force_n.z(), tb.feet[f].force_n.z(), 1e-6) << n << " " << f;
+        }
+    }
+}
+
+TEST(AdultWorld, SubstepsOutOfRangeAreRejected) {
+    WorldParams p = adultParams();
+    p.solver.substeps = 0;
+    EXPECT_THROW(World{p}, SimError);
+}

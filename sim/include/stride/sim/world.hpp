@@ -23,7 +23,13 @@
 namespace stride::sim {
 
 struct SolverParams {
-    double time_step_s = 0.001;  // one fixed Bullet step per World::step()
+    double time_step_s = 0.001;  // one World::step()
+    // Bullet steps per World::step(), each time_step_s / substeps long, the servo efforts
+    // (commanded torque, friction, damping) re-evaluated before each under the same command. A
+    // rigid contact's impact is resolved within one Bullet step and its penetration corrected by
+    // contact_erp of it per step: a foot landing at 2 m/s sinks 2 mm in a 1 ms step and is pushed
+    // back out with energy the real (eq. 7) inelastic impact does not have. 1: one step, as before.
+    int substeps = 1;
     int solver_iterations = 50;  // sequential-impulse iterations per step
     double contact_erp = 0.2;    // share of the penetration removed per step (m_erp2; split
                                  // impulse does nothing for multibodies)
