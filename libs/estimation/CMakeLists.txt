@@ -3,4 +3,4 @@
 # the state_estimator process, and the kinematic state (CoM, DCM, support foot, from the URDF
 # model). Pure C++ + Eigen (+ urdfdom through stride_model; stride_common for the params and the
 # calibration file's parsing).
-stride_add_library(NAME estimation DEPS stride_common stride_math stride_model Eigen3::Eigen)
+stride_add_library(NAME estimation DEPS stride_common stride_robot stride_math stride_model Eigen3::Eigen)

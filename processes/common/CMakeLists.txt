@@ -3,4 +3,4 @@
 # This is the only place, with the process adapters, that knows LCM.
 add_library(stride_node STATIC src/node.cpp src/options.cpp src/robot_info.cpp src/group_clock.cpp src/process.cpp src/tick_trigger.cpp)
 target_include_directories(stride_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(stride_node PUBLIC stride_common stride_actuation PkgConfig::URDFDOM stride_lcmtypes stride_lcmtypes_checked PkgConfig::LCM Threads::Threads)
+target_link_libraries(stride_node PUBLIC stride_common stride_actuation stride_robot PkgConfig::URDFDOM stride_lcmtypes stride_lcmtypes_checked PkgConfig::LCM Threads::Threads)

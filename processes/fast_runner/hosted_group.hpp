@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stride/launcher/group_config.hpp"
@@ -33,6 +34,12 @@ struct Hostable {
 };
 // Every program the runner can host.
 const std::vector<Hostable>& hostablePrograms();
+
+// The spec of every autostart process of the group, in the group's order. Throws
+// std::runtime_error naming the process for an exec line that is not a hostable program's, a bad
+// command line, or a wall-clock process.
+std::vector<std::pair<const launcher::ProcessConfig*, node::ProcessSpec>> hostedSpecs(
+    const launcher::GroupConfig& group);
 
 struct FastRunOptions {
     std::string run_dir;                          // absolute; log and status go here

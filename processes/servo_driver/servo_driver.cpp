@@ -216,7 +216,7 @@ node::ProcessSpec servoDriverSpec(const node::ProcessArgs& args) {
     const auto p = common::readParams<ServoDriverParams>(cfg);
     auto robot = node::loadRobotInfo(args.robot_dir);
     actuation::CommandGuardParams gp = p.guard;
-    gp.control = robot.control_mode;
+    gp.control = robot.servo.control_mode;
     auto actuator = actuatorParamsPerJoint(cfg, p.actuator, robot);
     cfg.finish();
     node::saveResolvedConfig(args, name, cfg);

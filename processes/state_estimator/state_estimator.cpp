@@ -149,8 +149,7 @@ node::ProcessSpec stateEstimatorSpec(const node::ProcessArgs& args) {
     node::saveResolvedConfig(args, name, cfg);
 
     // Robot: IMU mounting, sole offset and trunk link (robot.yaml); the model for the kinematics.
-    const auto robot_file =
-        estimation::readStateEstimatorRobot(common::Config::loadFile(s.robot.dir + "/robot.yaml"));
+    const auto robot_file = estimation::stateEstimatorRobot(s.robot);
     s.robot_geometry = robot_file.geometry;
     s.robot_geometry.halt_q = Eigen::Map<const Eigen::VectorXd>(
         s.robot.halt_positions_rad.data(),

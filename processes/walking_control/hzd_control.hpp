@@ -1,5 +1,6 @@
 #pragma once
-// walking_control's controllers `zmp` and `classical` for the adult-size torque-controlled biped:
+// walking_control's controllers `zmp` and `classical` for the adult-size torque-controlled biped,
+// the LCM adapter of stride::hzd::TorqueWalker:
 // the steering paper's proposed law (ZMP, swing ankle rotation and partial joint angles
 // controllers with the step-start polynomials u_c, ξ_xyc, eq. 10–31; stride::hzd::ZmpController)
 // or its classical baseline (PD computed torque on all joints, eq. 38;
@@ -31,59 +32,32 @@
 #include <string>
 
 #include "stride/common/config.hpp"
-#include "stride/hzd/biped_roles.hpp"
-#include "stride/hzd/computed_torque.hpp"
-#include "stride/hzd/friction_compensation.hpp"
-#include "stride/hzd/gait_evaluator.hpp"
-#include "stride/hzd/latency_predictor.hpp"
-#include "stride/hzd/reference_gait.hpp"
-#include "stride/hzd/stance_tracker.hpp"
-#include "stride/hzd/zmp_controller.hpp"
-#include "stride/model/robot_model.hpp"
+#include "stride/hzd/torque_walker.hpp"
 #include "stride/node/process.hpp"
 #include "stride/node/robot_info.hpp"
 
 namespace stride::walking_control {
 
-enum class HzdLaw { kZmp, kClassical };
+using hzd::TorqueLaw;
 
 /// walking_control.hzd (both laws).
 struct HzdControlSettings {
     std::string reference_file = "reference_gait.txt";  ///< relative to the robot's directory
     double est_timeout_s = 0.005;                       ///< EST_STATE older than this: no JOINT_CMD
-    /// Horizon of the joint-PD reference (s): q + q̇ h + ½ q̈ h², q̇ + q̈ h of the commanded q̈.
-    double prediction_s = 0.0;
-    double stiffness_nm_rad = 0.0;  ///< servo_driver joint PD about that reference
+    double stiffness_nm_rad = 0.0;  ///< servo_driver joint PD about the predicted reference
     double damping_nm_s_rad = 0.0;
-    /// The drives' gearbox friction of robot.yaml added to Γ (hzd/friction_compensation.hpp): the
-    /// laws' model has none, and on the 0.68 kg swing foot 0.3 N m of ankle friction against the
-    /// PD of eq. (16) (400 1/s²) leaves ~0.25 rad of pitch error (measured: the foot lands on its
-    /// heel); with the measured rate's sign alone the swing ankle roll and yaw stick at rest.
-    hzd::FrictionCompensationParams friction;
-    hzd::StanceTrackerParams stance;
-    /// Both laws see the state predicted over the pipeline latency (hzd/latency_predictor.hpp;
-    /// off by default, on in config/overlays/adult_walk.yaml: with the friction's commanded
-    /// direction it halves the q2 error growth in Bullet, libs/hzd/README.md).
-    hzd::LatencyPredictorParams latency;
-    hzd::ZmpControllerParams zmp;
-    hzd::ComputedTorqueParams classical;
+    hzd::TorqueWalkerParams walker;  ///< the tick's library object (same section, its keys)
 
     template <class V>
     void describe(V& v) {
         v.text("reference_file", reference_file, "reference gait h^d(theta), in the robot dir");
         v.param("est_timeout_s", est_timeout_s, {0.001, 1.0}, "s",
                 "EST_STATE older than this: no JOINT_CMD (servo_driver damps)");
-        v.param("prediction_s", prediction_s, {0.0, 0.05}, "s",
-                "horizon of the joint-PD reference under the commanded accelerations");
         v.param("stiffness_nm_rad", stiffness_nm_rad, {0.0, 1e4}, "N m/rad",
                 "servo_driver joint PD stiffness about the predicted state (0: torque only)");
         v.param("damping_nm_s_rad", damping_nm_s_rad, {0.0, 1e3}, "N m s/rad",
                 "servo_driver joint PD damping about the predicted state");
-        v.section("friction", friction);
-        v.section("stance", stance);
-        v.section("latency", latency);
-        v.section("zmp", zmp);
-        v.section("classical", classical);
+        walker.describe(v);
     }
 };
 
@@ -91,16 +65,16 @@ struct HzdControlSettings {
 HzdControlSettings hzdControlSettings(const common::Config& section);
 
 /// "zmp" or "classical" -> the law; anything else throws common::ConfigError.
-HzdLaw hzdLaw(const std::string& controller);
+TorqueLaw hzdLaw(const std::string& controller);
 
 /// The sole of robot.yaml (foot_size_m, foot_centre_offset_m, sole_below_ankle_m).
-hzd::SoleGeometry soleFromRobotYaml(const std::string& robot_dir);
+hzd::SoleGeometry soleOf(const robot::RobotYaml& robot);
 
 class HzdControl : public node::Process {
   public:
     /// Throws common::ConfigError when the robot is not a torque-controlled 14-joint biped or the
     /// reference does not match its joints.
-    HzdControl(node::Node& n, const node::RobotInfo& robot, HzdLaw law,
+    HzdControl(node::Node& n, const node::RobotInfo& robot, TorqueLaw law,
                const HzdControlSettings& settings);
     void tick(int64_t now_us) override;
 
@@ -110,23 +84,11 @@ class HzdControl : public node::Process {
 
     node::Node& node_;
     node::RobotInfo robot_;
-    HzdLaw law_;
     HzdControlSettings settings_;
-    model::RobotModel model_;
-    hzd::BipedRoles roles_;
-    hzd::ReferenceGait ref_;
-    hzd::SoleGeometry sole_;
-    hzd::StanceTracker tracker_;
-    hzd::LatencyPredictor predictor_;
-    std::unique_ptr<hzd::ZmpController> zmp_;
-    std::unique_ptr<hzd::ComputedTorqueController> classical_;
-    Eigen::VectorXd torque_limit_;
-    hzd::FrictionCompensation friction_;
-    Eigen::VectorXd tau_cmd_;
+    std::unique_ptr<hzd::TorqueWalker> walker_;
+    hzd::TorqueWalker::Input in_;
     est_state_t est_{};
     bool have_est_ = false;
-    hzd::StanceTracker::Input track_in_;
-    hzd::ReferenceSample sample_;
     joint_cmd_t cmd_{};
     hzd_state_t hs_{};
     gait_state_t gs_{};
@@ -134,6 +96,6 @@ class HzdControl : public node::Process {
 
 /// The controller as walking_control's process (walking_control.cpp chooses it by name).
 std::function<std::unique_ptr<node::Process>(node::Node&)> hzdControlFactory(
-    const node::RobotInfo& robot, HzdLaw law, const HzdControlSettings& settings);
+    const node::RobotInfo& robot, TorqueLaw law, const HzdControlSettings& settings);
 
 }  // namespace stride::walking_control

@@ -118,7 +118,7 @@ class PdGravityControl : public node::Process {
 }  // namespace
 
 ProcessFactory pdGravityFactory(const node::RobotInfo& robot, const PdGravitySettings& settings) {
-    if (robot.control_mode != actuation::ControlMode::kTorque)
+    if (robot.servo.control_mode != actuation::ControlMode::kTorque)
         throw common::ConfigError(
             "walking_control.controller: pd_gravity needs a torque-controlled robot (robot.yaml "
             "servo.control_mode: torque); " +
@@ -126,13 +126,9 @@ ProcessFactory pdGravityFactory(const node::RobotInfo& robot, const PdGravitySet
     const std::size_t nj = robot.joint_names.size();
     control::PdGravityHoldParams hp;
     hp.gravity_reference = settings.gravity_reference;
-    const auto robot_yaml = common::Config::loadFile(robot.dir + "/robot.yaml").section("robot");
-    hp.sole_below_ankle_m = robot_yaml.getInRange("sole_below_ankle_m", 0.0, 1.0);
-    hp.trunk_link = robot_yaml.get<std::string>("trunk_link", "trunk");
-    const auto feet = robot_yaml.get<std::vector<std::string>>(
-        "foot_links", std::vector<std::string>{"left_foot", "right_foot"});
-    if (feet.size() != 2) robot_yaml.fail("foot_links", "must list exactly two links");
-    hp.support_links = feet;
+    hp.sole_below_ankle_m = robot.body.sole_below_ankle_m;
+    hp.trunk_link = robot.body.trunk_link;
+    hp.support_links.assign(robot.foot_links.begin(), robot.foot_links.end());
     try {
         control::assignJointGains(robot.joint_names, settings.gains, hp);
     } catch (const std::invalid_argument& e) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stride/actuation/drive_friction.hpp"
+
 namespace stride::sim {
 
 namespace {
@@ -25,13 +27,13 @@ void ServoParams::validate(const std::string& where) const {
             "must be > 0");
     require(finite(nominal_voltage_v) && nominal_voltage_v > 0, where, "nominal_voltage_v",
             "must be > 0");
-    require(finite(viscous_friction_nm_s_rad) && viscous_friction_nm_s_rad >= 0, where,
+    require(finite(friction.viscous_nm_s_rad) && friction.viscous_nm_s_rad >= 0, where,
             "viscous_friction_nm_s_rad", "must be >= 0");
-    require(finite(coulomb_friction_nm) && coulomb_friction_nm >= 0, where, "coulomb_friction_nm",
+    require(finite(friction.coulomb_nm) && friction.coulomb_nm >= 0, where, "coulomb_friction_nm",
             "must be >= 0");
-    require(finite(static_friction_nm) && static_friction_nm >= 0, where, "static_friction_nm",
+    require(finite(friction.static_nm) && friction.static_nm >= 0, where, "static_friction_nm",
             "must be >= 0");
-    require(finite(stribeck_velocity_rad_s) && stribeck_velocity_rad_s > 0, where,
+    require(finite(friction.stribeck_rad_s) && friction.stribeck_rad_s > 0, where,
             "stribeck_velocity_rad_s", "must be > 0");
     require(finite(position_resolution_rad) && position_resolution_rad >= 0, where,
             "position_resolution_rad", "must be >= 0");
@@ -51,9 +53,9 @@ ServoParams armServoParams() {
     p.torque_constant_nm_per_rad_v = 0.0735;
     p.max_torque_nm = 3.0;
     p.max_velocity_rad_s = 7.0;
-    p.viscous_friction_nm_s_rad = 0.05;
-    p.coulomb_friction_nm = 0.02;
-    p.static_friction_nm = 0.04;
+    p.friction.viscous_nm_s_rad = 0.05;
+    p.friction.coulomb_nm = 0.02;
+    p.friction.static_nm = 0.04;
     p.heating_c_per_nm2 = 6.0;
     p.thermal_time_constant_s = 200.0;
     return p;
@@ -78,20 +80,15 @@ double ServoModel::quantize(const ServoParams& p, double q_rad) {
 
 double ServoModel::friction(const ServoParams& p, double qd_rad_s) {
     // eq. (2) without tau_d; beta as the igus servo model's exp(-|v| / v_s).
-    const double beta = std::exp(-std::abs(qd_rad_s) / p.stribeck_velocity_rad_s);
-    const double s = (qd_rad_s > 0.0) ? 1.0 : (qd_rad_s < 0.0 ? -1.0 : 0.0);
-    return p.viscous_friction_nm_s_rad * qd_rad_s +
-           s * (p.coulomb_friction_nm * (1.0 - beta) + p.static_friction_nm * beta);
+    return actuation::signedFriction(p.friction, qd_rad_s);
 }
 
 ServoEffort ServoModel::evaluate(const ServoParams& p, const ServoCommand& cmd, double q_meas_rad,
                                  double qd_rad_s, double battery_voltage_v,
                                  double max_stiffness_nm_rad) {
     ServoEffort e;
-    const double beta = std::exp(-std::abs(qd_rad_s) / p.stribeck_velocity_rad_s);
     // At rest the full breakaway (static) friction is available to hold the joint.
-    double resist = p.viscous_friction_nm_s_rad * std::abs(qd_rad_s) +
-                    p.coulomb_friction_nm * (1.0 - beta) + p.static_friction_nm * beta;
+    double resist = actuation::frictionMagnitude(p.friction, qd_rad_s);
     if (cmd.torque_enabled && cmd.mode == ServoMode::kTorque) {
         // Current-controlled drive: the commanded torque up to the stall torque; the current loop
         // compensates the back-EMF, so only the gearbox friction opposes the motion.

@@ -62,4 +62,11 @@ std::vector<std::string> LockstepBarrier::names() const {
     return out;
 }
 
+std::vector<std::string> LockstepBarrier::missing(const std::vector<std::string>& expected) const {
+    std::vector<std::string> out;
+    for (const auto& name : expected)
+        if (!has(name)) out.push_back(name);
+    return out;
+}
+
 }  // namespace stride::common

@@ -127,18 +127,15 @@ const StateEstimatorOutput& StateEstimator::step(const StateEstimatorInput& in) 
     return out_;
 }
 
-StateEstimatorRobotFile readStateEstimatorRobot(const common::Config& robot_yaml) {
+StateEstimatorRobotFile stateEstimatorRobot(const robot::RobotYaml& robot) {
     StateEstimatorRobotFile f;
-    const auto imu = robot_yaml.optionalSection("imu");
-    const auto rpy = imu.getVector("rpy_rad", 3, {0, 0, 0});
+    const auto& rpy = robot.imu.rpy_rad;
     f.nominal_imu_to_trunk = math::quatFromEuler({rpy[2], rpy[1], rpy[0]});
-    const auto p = imu.getVector("position_m", 3, {0, 0, 0});
+    const auto& p = robot.imu.position_m;
     auto& geo = f.geometry;
     geo.imu_position_m = Eigen::Vector3d(p[0], p[1], p[2]);
-    const auto robot = robot_yaml.section("robot");
-    geo.sole_below_ankle_m =
-        robot.getInRange("sole_below_ankle_m", geo.sole_below_ankle_m, 0.0, 1.0);
-    geo.trunk_link = robot.get<std::string>("trunk_link", geo.trunk_link);
+    geo.sole_below_ankle_m = robot.body.sole_below_ankle_m;
+    geo.trunk_link = robot.body.trunk_link;
     return f;
 }
 

@@ -23,10 +23,7 @@ const Eigen::VectorXd& FrictionCompensation::step(const Input& in) {
         const double w = (*in.qd)[j];
         const double w_dir = w + (*in.qdd)[j] * params_.lookahead_s;
         // The servo model's friction magnitude at the measured rate (static at rest, Stribeck).
-        const double beta = std::exp(-std::abs(w) / f.stribeck_rad_s);
-        const double magnitude =
-            f.viscous_nm_s_rad * std::abs(w) + f.coulomb_nm * (1.0 - beta) + f.static_nm * beta;
-        tau_[j] = std::tanh(w_dir / params_.sign_rate_rad_s) * magnitude;
+        tau_[j] = std::tanh(w_dir / params_.sign_rate_rad_s) * actuation::frictionMagnitude(f, w);
     }
     return tau_;
 }

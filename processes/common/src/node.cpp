@@ -28,12 +28,6 @@ void onSignal(int) {
     g_signal_stop = 1;
 }
 
-int64_t monoUs() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
-}
-
 // CPU time of the calling thread: the work a tick costs, without time lost to preemption.
 int64_t threadCpuUs() {
     timespec ts{};
@@ -48,6 +42,19 @@ int64_t realUs() {
 }
 
 }  // namespace
+
+int64_t monotonicUs() {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
+}
+
+void sleepUntilMonotonicUs(int64_t t_us) {
+    const timespec ts{static_cast<time_t>(t_us / 1000000),
+                      static_cast<long>((t_us % 1000000) * 1000)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+    }
+}
 
 bool allFinite(const double* v, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -255,7 +262,7 @@ void Node::publishStatus(int64_t now_us) {
 }
 
 void Node::onTrigger() {
-    trigger_.onTrigger(monoUs());
+    trigger_.onTrigger(monotonicUs());
 }
 
 void Node::runWall(const std::function<void(int64_t)>& tick) {
@@ -265,12 +272,12 @@ void Node::runWall(const std::function<void(int64_t)>& tick) {
                                   "' is not a channel this process subscribes to");
     }
     const int fd = lcm_->getFileno();
-    trigger_.start(monoUs());
-    const int64_t real_minus_mono = realUs() - monoUs();
+    trigger_.start(monotonicUs());
+    const int64_t real_minus_mono = realUs() - monotonicUs();
     while (!shouldStop(stop_requested_)) {
         // Wait for the deadline or a trigger, handling messages as they arrive.
         for (;;) {
-            const int64_t now = monoUs();
+            const int64_t now = monotonicUs();
             if (trigger_.due(now)) break;
             const int64_t left = trigger_.deadlineUs() - now;
             pollfd pfd{fd, POLLIN, 0};
@@ -280,11 +287,11 @@ void Node::runWall(const std::function<void(int64_t)>& tick) {
             if (r > 0 && (pfd.revents & POLLIN)) lcm_->handle();
             if (shouldStop(stop_requested_)) return;
         }
-        const int64_t start = monoUs();
+        const int64_t start = monotonicUs();
         const auto t = trigger_.take(start);
         if (t.overrun) stats_.recordOverrun();
         doTick(tick, start + real_minus_mono, t.reference_us + real_minus_mono);
-        trigger_.finished(monoUs());
+        trigger_.finished(monotonicUs());
     }
 }
 
@@ -328,7 +335,7 @@ void Node::runSim(const std::function<void(int64_t)>& tick) {
     while (!shouldStop(stop_requested_)) {
         if (sim_clock_us_ < 0) {
             // Announce ourselves until the first clock arrives, so the simulator waits for us.
-            const int64_t now = monoUs();
+            const int64_t now = monotonicUs();
             if (last_hello < 0 || now - last_hello > 200000) {
                 sendSync(-1);
                 last_hello = now;

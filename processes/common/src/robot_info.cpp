@@ -11,9 +11,9 @@ namespace stride::node {
 
 RobotInfo loadRobotInfo(const std::string& robot_dir) {
     RobotInfo info;
-    info.dir = robot_dir;
-    info.urdf_path = (std::filesystem::path(robot_dir) / "robot.urdf").string();
-    const std::string yaml_path = (std::filesystem::path(robot_dir) / "robot.yaml").string();
+    static_cast<robot::RobotYaml&>(info) =
+        robot::loadRobotYaml((std::filesystem::path(robot_dir) / "robot.yaml").string());
+    info.dir = robot_dir;  // as given (--robot)
     std::ifstream in(info.urdf_path);
     if (!in) {
         throw common::ConfigError(info.urdf_path +
@@ -27,12 +27,11 @@ RobotInfo loadRobotInfo(const std::string& robot_dir) {
                                   ": malformed URDF (urdfdom could not parse it; the parser's "
                                   "message is above)");
     }
-    auto robot_yaml = common::Config::loadFile(yaml_path);
-    info.joint_names = robot_yaml.get<std::vector<std::string>>("joints");
-    for (const auto& name : info.joint_names) {
+    for (std::size_t j = 0; j < info.joint_names.size(); ++j) {
+        const auto& name = info.joint_names[j];
         auto joint = model->getJoint(name);
         if (!joint) {
-            throw common::ConfigError(yaml_path + ": joints names '" + name +
+            throw common::ConfigError(info.file + ": joints names '" + name +
                                       "', which is not a joint of " + info.urdf_path);
         }
         actuation::JointLimit lim;
@@ -42,37 +41,13 @@ RobotInfo loadRobotInfo(const std::string& robot_dir) {
             lim.upper_rad = joint->limits->upper;
             if (joint->limits->velocity > 0) lim.max_velocity_rad_s = joint->limits->velocity;
         }
+        // The servo group's torque limit, and the safe damping of torque drives.
+        lim.max_torque_nm = info.drives[j].max_torque_nm;
+        lim.safe_damping_nm_s_rad =
+            info.torqueControlled() ? info.drives[j].safe_damping_nm_s_rad : 0.0;
         info.limits.push_back(lim);
-    }
-    // Actuators: control mode, and per joint the torque limit (and the safe damping of torque
-    // drives) of its servo group. stride::sim::loadRobotConfig checks the groups in full.
-    const auto servo = robot_yaml.section("servo");
-    const auto mode = servo.get<std::string>("control_mode", "position");
-    if (mode != "position" && mode != "torque")
-        servo.fail("control_mode", "must be 'position' or 'torque'");
-    info.control_mode =
-        mode == "torque" ? actuation::ControlMode::kTorque : actuation::ControlMode::kPosition;
-    const auto groups = servo.section("groups");
-    for (const auto& kv : groups.node()) {
-        const auto g = groups.section(kv.first.as<std::string>());
-        const double max_torque = g.getInRange("max_torque_nm", 1e-3, 1e4);
-        const double damping = info.control_mode == actuation::ControlMode::kTorque
-                                   ? g.getInRange("safe_damping_nm_s_rad", 0.0, 1e4)
-                                   : 0.0;
-        for (const auto& j : g.get<std::vector<std::string>>("joints")) {
-            const auto idx = mapJoints(info, {j});
-            if (idx[0] < 0) g.fail("joints", "'" + j + "' is not listed in 'joints'");
-            info.limits[static_cast<std::size_t>(idx[0])].max_torque_nm = max_torque;
-            info.limits[static_cast<std::size_t>(idx[0])].safe_damping_nm_s_rad = damping;
-        }
-    }
-    const auto halt = robot_yaml.section("halt_pose");
-    const auto positions = halt.section("positions_rad");
-    const auto gains = halt.section("p_gains");
-    const double full_gain = servo.getInRange("full_p_gain", 32.0, 1e-3, 1e4);
-    for (const auto& name : info.joint_names) {
-        info.halt_positions_rad.push_back(positions.get<double>(name));
-        info.halt_compliance.push_back(std::clamp(gains.get<double>(name) / full_gain, 0.0, 1.0));
+        info.halt_compliance.push_back(
+            std::clamp(info.halt_p_gains[j] / info.servo.full_p_gain, 0.0, 1.0));
     }
     return info;
 }
@@ -80,13 +55,7 @@ RobotInfo loadRobotInfo(const std::string& robot_dir) {
 std::vector<int> mapJoints(const RobotInfo& info, const std::vector<std::string>& names) {
     std::vector<int> idx;
     idx.reserve(names.size());
-    for (const auto& n : names) {
-        int found = -1;
-        for (std::size_t i = 0; i < info.joint_names.size(); ++i) {
-            if (info.joint_names[i] == n) found = static_cast<int>(i);
-        }
-        idx.push_back(found);
-    }
+    for (const auto& n : names) idx.push_back(info.jointIndex(n));
     return idx;
 }
 

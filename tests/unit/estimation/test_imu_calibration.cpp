@@ -135,10 +135,13 @@ TEST(ImuCalibrationFile, SavedThenLoadedIsTheSameAndNoFileIsTheNominalModel) {
                  std::runtime_error);
 }
 
-TEST(StateEstimatorRobotFile, ReadsTheImuMountingAndTheSoleOffsetOrKeepsTheDefaults) {
-    const auto f = se::readStateEstimatorRobot(
-        Config::fromString("imu: {rpy_rad: [0.1, -0.2, 0.3], position_m: [-0.03, 0.0, 0.05]}\n"
-                           "robot: {sole_below_ankle_m: 0.04, trunk_link: torso}\n"));
+TEST(StateEstimatorRobotFile, TakesTheImuMountingTheSoleOffsetAndTheTrunkOfTheRobotDescription) {
+    stride::robot::RobotYaml robot;
+    robot.imu.rpy_rad = {0.1, -0.2, 0.3};
+    robot.imu.position_m = {-0.03, 0.0, 0.05};
+    robot.body.sole_below_ankle_m = 0.04;
+    robot.body.trunk_link = "torso";
+    const auto f = se::stateEstimatorRobot(robot);
     const Eigen::Matrix3d expected =
         (Eigen::AngleAxisd(0.3, Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.2, Vector3d::UnitY()) *
          Eigen::AngleAxisd(0.1, Vector3d::UnitX()))
@@ -148,10 +151,11 @@ TEST(StateEstimatorRobotFile, ReadsTheImuMountingAndTheSoleOffsetOrKeepsTheDefau
     EXPECT_EQ(f.geometry.sole_below_ankle_m, 0.04);
     EXPECT_EQ(f.geometry.trunk_link, "torso");
 
-    const auto d = se::readStateEstimatorRobot(Config::fromString("robot: {}\n"));
-    EXPECT_EQ(d.nominal_imu_to_trunk.coeffs(), Quaterniond::Identity().coeffs());
-    EXPECT_EQ(d.geometry.sole_below_ankle_m, se::StateEstimatorRobot{}.sole_below_ankle_m);
-    EXPECT_EQ(d.geometry.trunk_link, "trunk");
-    EXPECT_THROW(se::readStateEstimatorRobot(Config::fromString("robot: {sole_below_ankle_m: 2}")),
-                 ConfigError);
+    // The kid's robot.yaml: IMU 3 cm behind and 5 cm above the trunk origin, axes aligned.
+    const auto kid = se::stateEstimatorRobot(stride::robot::loadRobotYaml(
+        std::string(STRIDE_SOURCE_DIR) + "/config/robots/kid/robot.yaml"));
+    EXPECT_EQ(kid.nominal_imu_to_trunk.coeffs(), Quaterniond::Identity().coeffs());
+    EXPECT_EQ(kid.geometry.imu_position_m, Vector3d(-0.03, 0.0, 0.05));
+    EXPECT_EQ(kid.geometry.sole_below_ankle_m, 0.039);
+    EXPECT_EQ(kid.geometry.trunk_link, "trunk");
 }

@@ -248,3 +248,76 @@ TEST(MessageChecks, CalibCmdRefusesAnUnknownKindADurationOutOfRangeAndNonFinite)
     m.reference_angle_rad = kNan;
     EXPECT_EQ(node::checkCalibCmd(m), "nan");
 }
+
+TEST(MessageChecks, ServoCmdRefusesNonFiniteAGainOutOfRangeAnUnknownModeAndNegativeDamping) {
+    servo_cmd_t valid{};
+    valid.num_joints = 2;
+    valid.name = {"a", "b"};
+    valid.position_rad = {0.1, -0.2};
+    valid.p_gain = {32.0, 0.0};
+    valid.torque_nm = {0.0, 1.0};
+    valid.damping_nm_s_rad = {0.0, 5.0};
+    valid.mode = {servo_cmd_t::MODE_POSITION, servo_cmd_t::MODE_DAMPING};
+    ASSERT_EQ(node::checkServoCmd(valid), "");
+    using F = std::function<double&(servo_cmd_t&)>;
+    std::vector<F> fields;
+    for (std::size_t k = 0; k < 2; ++k) {
+        fields.push_back([k](servo_cmd_t& m) -> double& { return m.position_rad[k]; });
+        fields.push_back([k](servo_cmd_t& m) -> double& { return m.p_gain[k]; });
+        fields.push_back([k](servo_cmd_t& m) -> double& { return m.torque_nm[k]; });
+        fields.push_back([k](servo_cmd_t& m) -> double& { return m.damping_nm_s_rad[k]; });
+    }
+    expectNonFiniteIsNan<servo_cmd_t>(valid, node::checkServoCmd, fields);
+    for (const auto& [g, why] : std::vector<std::pair<double, std::string>>{
+             {-1e-9, "range"}, {0.0, ""}, {254.0, ""}, {254.0 + 1e-9, "range"}}) {
+        servo_cmd_t m = valid;
+        m.p_gain[1] = g;
+        EXPECT_EQ(node::checkServoCmd(m), why) << "p_gain " << g;
+    }
+    for (int v = -128; v <= 127; ++v) {
+        servo_cmd_t m = valid;
+        m.mode[0] = static_cast<int8_t>(v);
+        const bool known = v >= servo_cmd_t::MODE_POSITION && v <= servo_cmd_t::MODE_DAMPING;
+        EXPECT_EQ(node::checkServoCmd(m), known ? "" : "mode") << "mode " << v;
+    }
+    servo_cmd_t m = valid;
+    m.damping_nm_s_rad[0] = -1e-9;
+    EXPECT_EQ(node::checkServoCmd(m), "range");
+}
+
+TEST(MessageChecks, SimControlRefusesNonFiniteADurationOutOfRangeAndAnUnknownGround) {
+    sim_control_t valid{};
+    valid.command = sim_control_t::PUSH;
+    valid.duration_s = 0.1;
+    ASSERT_EQ(node::checkSimControl(valid), "");
+    using F = std::function<double&(sim_control_t&)>;
+    std::vector<F> fields;
+    for (int k = 0; k < 3; ++k) {
+        fields.push_back([k](sim_control_t& m) -> double& { return m.force_n[k]; });
+        fields.push_back([k](sim_control_t& m) -> double& { return m.point_m[k]; });
+        fields.push_back([k](sim_control_t& m) -> double& { return m.gyro_bias_rad_s[k]; });
+        fields.push_back([k](sim_control_t& m) -> double& { return m.gyro_scale[k]; });
+        fields.push_back([k](sim_control_t& m) -> double& { return m.hold_pos_m[k]; });
+        fields.push_back([k](sim_control_t& m) -> double& { return m.hold_rpy_rad[k]; });
+    }
+    fields.push_back([](sim_control_t& m) -> double& { return m.duration_s; });
+    fields.push_back([](sim_control_t& m) -> double& { return m.step_height_m; });
+    fields.push_back([](sim_control_t& m) -> double& { return m.step_x_m; });
+    fields.push_back([](sim_control_t& m) -> double& { return m.slope_rad; });
+    fields.push_back([](sim_control_t& m) -> double& { return m.temperature_c; });
+    expectNonFiniteIsNan<sim_control_t>(valid, node::checkSimControl, fields);
+    for (const auto& [d, why] : std::vector<std::pair<double, std::string>>{
+             {-1e-9, "range"}, {0.0, ""}, {60.0, ""}, {60.0 + 1e-9, "range"}}) {
+        sim_control_t m = valid;
+        m.duration_s = d;
+        EXPECT_EQ(node::checkSimControl(m), why) << "duration " << d;
+    }
+    for (int v = -128; v <= 127; ++v) {
+        sim_control_t m = valid;
+        m.ground_model = static_cast<int8_t>(v);
+        EXPECT_EQ(node::checkSimControl(m), "") << "not a GROUND command: ground_model unread";
+        m.command = sim_control_t::GROUND;
+        const bool known = v == sim_control_t::GROUND_RIGID || v == sim_control_t::GROUND_SOFT;
+        EXPECT_EQ(node::checkSimControl(m), known ? "" : "range") << "ground_model " << v;
+    }
+}

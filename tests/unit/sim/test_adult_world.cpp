@@ -67,7 +67,7 @@ class PdGravityStand {
     static stride::control::PdGravityHoldParams params() {
         stride::control::PdGravityHoldParams p;
         p.gravity_m_s2 = 9.81;  // the world's
-        p.sole_below_ankle_m = adultConfig().sole_below_ankle_m;
+        p.sole_below_ankle_m = adultConfig().body.sole_below_ankle_m;
         for (const std::string& name : adultConfig().joint_names) {
             const bool yaw = name.find("ankle_yaw") != std::string::npos;
             const bool ankle = name.find("ankle") != std::string::npos;
@@ -114,13 +114,13 @@ double meanCornerHeight(World& w, PdGravityStand& c, double seconds) {
 
 TEST(AdultWorld, LoadsAsATorqueRobotWithTheHaltPoseOnTheFloor) {
     const RobotConfig& rc = adultConfig();
-    EXPECT_EQ(rc.name, "adult");
-    EXPECT_EQ(rc.control_mode, ServoMode::kTorque);
+    EXPECT_EQ(rc.body.name, "adult");
+    EXPECT_TRUE(rc.torqueControlled());
     ASSERT_EQ(rc.joint_names.size(), 14u);
-    ASSERT_EQ(rc.safe_damping_nm_s_rad.size(), 14u);
+    ASSERT_EQ(rc.drives.size(), 14u);
     World w(adultParams());
     EXPECT_NEAR(w.totalMass(), 40.752, 1e-9);
-    EXPECT_NEAR(w.totalMass(), rc.total_mass_kg, 1e-9);
+    EXPECT_NEAR(w.totalMass(), rc.body.total_mass_kg, 1e-9);
     const Truth t = w.truth();
     EXPECT_FALSE(t.fallen);
     for (const auto& f : t.feet) {

@@ -95,7 +95,7 @@ TEST(RobotDescription, KidUrdfHasTheEighteenJointsInTheContributingOrder) {
 
 TEST(RobotDescription, TotalMassMatchesRobotYaml) {
     const RobotDescription d = loadRobotDescription(kidUrdf());
-    EXPECT_NEAR(d.totalMass(), kidConfig().total_mass_kg, 0.005);
+    EXPECT_NEAR(d.totalMass(), kidConfig().body.total_mass_kg, 0.005);
     EXPECT_NEAR(d.totalMass(), 6.43, 0.1);  // ~6.5 kg class
     // Trunk incl. head ~2.2 kg; the merged inertia stays positive definite.
     EXPECT_NEAR(d.bodies[0].mass_kg, 2.25, 1e-9);

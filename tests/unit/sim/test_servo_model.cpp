@@ -44,11 +44,11 @@ TEST(ServoModel, TorqueSaturatesAtTheVoltageScaledStallTorque) {
 TEST(ServoModel, FrictionIsViscousPlusCoulombWithStribeckAndLimpKeepsOnlyFriction) {
     const ServoParams p = legServoParams();
     // At rest the breakaway torque, at speed Coulomb + viscous.
-    EXPECT_NEAR(ServoModel::friction(p, 1e-9), p.static_friction_nm, 1e-6);
+    EXPECT_NEAR(ServoModel::friction(p, 1e-9), p.friction.static_nm, 1e-6);
     EXPECT_NEAR(ServoModel::friction(p, 2.0),
-                p.viscous_friction_nm_s_rad * 2.0 + p.coulomb_friction_nm +
-                    (p.static_friction_nm - p.coulomb_friction_nm) *
-                        std::exp(-2.0 / p.stribeck_velocity_rad_s),
+                p.friction.viscous_nm_s_rad * 2.0 + p.friction.coulomb_nm +
+                    (p.friction.static_nm - p.friction.coulomb_nm) *
+                        std::exp(-2.0 / p.friction.stribeck_rad_s),
                 1e-12);
     EXPECT_NEAR(ServoModel::friction(p, -2.0), -ServoModel::friction(p, 2.0), 1e-12);
 
@@ -123,7 +123,7 @@ TEST(ServoInWorld, HoldsAnArmAgainstGravityWithTheExpectedTorqueAndError) {
     const ServoParams& arm = w.params().servos[sp];
     // Static friction may carry part of the load; the encoder step adds a little.
     const double slack =
-        arm.static_friction_nm + 0.0735 * 15.0 * 32.0 * arm.position_resolution_rad;
+        arm.friction.static_nm + 0.0735 * 15.0 * 32.0 * arm.position_resolution_rad;
     EXPECT_NEAR(r.torque_nm, tau_g, slack);
     EXPECT_NEAR(-M_PI / 2 - r.position_rad, tau_g / (0.0735 * 15.0 * 32.0),
                 slack / (0.0735 * 15.0 * 32.0) + 1e-3);

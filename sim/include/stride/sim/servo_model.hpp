@@ -12,27 +12,18 @@
 // loop compensates) and for its damping mode (kDamping: a viscous torque applied implicitly like
 // the friction, stable for any damping).
 
+#include "stride/robot/robot_yaml.hpp"
 #include "stride/sim/types.hpp"
 
 #include <limits>
-#include <numbers>
 #include <string>
 
 namespace stride::sim {
 
-struct ServoParams {
-    double torque_constant_nm_per_rad_v = 0.196;  // K_c: torque per (rad * V * p_gain unit)
-    double max_torque_nm = 8.0;                   // stall torque at nominal_voltage_v
-    double max_velocity_rad_s = 5.5;              // no-load speed at nominal_voltage_v
-    double nominal_voltage_v = 15.0;              // voltage at which the two figures above hold
-    double viscous_friction_nm_s_rad = 0.15;      // alpha_1, gearbox (also when limp)
-    double coulomb_friction_nm = 0.06;            // alpha_2
-    double static_friction_nm = 0.10;             // alpha_3 (breakaway)
-    double stribeck_velocity_rad_s = 0.1;         // v_s: beta(qd) = exp(-|qd| / v_s)
-    double position_resolution_rad = 2.0 * std::numbers::pi / 4096.0;  // encoder step; 0: exact
+// One joint's servo: robot.yaml's drive group (robot::DriveParams, its friction eq. (2) in
+// actuation::DriveFriction) and the servo bus's ambient temperature.
+struct ServoParams : robot::DriveParams {
     double ambient_temperature_c = 25.0;
-    double heating_c_per_nm2 = 2.0;  // steady-state temperature rise per (N m)^2
-    double thermal_time_constant_s = 300.0;
 
     // Throws SimError naming `where` when a value is out of range (negative, zero where it
     // divides, non-finite).
@@ -67,7 +58,8 @@ class ServoModel {
         double battery_voltage_v,
         double max_stiffness_nm_rad = std::numeric_limits<double>::infinity());
 
-    // Friction of eq. (2) alone, signed, as a function of velocity (for tests and plots).
+    // Friction of eq. (2) alone, signed, as a function of velocity (for tests and plots;
+    // actuation::signedFriction).
     static double friction(const ServoParams& p, double qd_rad_s);
 
     // One explicit step of the first-order winding temperature model.

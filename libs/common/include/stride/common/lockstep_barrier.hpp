@@ -51,6 +51,8 @@ class LockstepBarrier {
         return wall_us - last_send_wall_us > static_cast<int64_t>(params_.resend_after_s * 1e6);
     }
     bool has(const std::string& name) const { return parts_.count(name) > 0; }
+    // Those of `expected` that have not announced themselves yet, in their order.
+    std::vector<std::string> missing(const std::vector<std::string>& expected) const;
     std::vector<std::string> names() const;
 
   private:

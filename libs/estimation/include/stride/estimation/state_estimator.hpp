@@ -29,6 +29,7 @@
 #include "stride/estimation/stance_frame.hpp"
 #include "stride/math/fused_angles.hpp"
 #include "stride/model/robot_model.hpp"
+#include "stride/robot/robot_yaml.hpp"
 
 namespace stride::estimation {
 
@@ -63,14 +64,15 @@ struct StateEstimatorRobot {
     std::string trunk_link = "trunk";
 };
 
-/// A robot's estimator geometry and nominal IMU mounting from its robot.yaml (root section):
-/// imu.rpy_rad (IMU axes relative to the trunk, ZYX: R = Rz Ry Rx), imu.position_m,
-/// robot.sole_below_ankle_m and robot.trunk_link. halt_q is left to the caller (robot_info).
+/// A robot's estimator geometry and nominal IMU mounting from its robot.yaml as
+/// robot::loadRobotYaml reads it: imu.rpy_rad (IMU axes relative to the trunk, ZYX:
+/// R = Rz Ry Rx), imu.position_m, robot.sole_below_ankle_m and robot.trunk_link. halt_q is left
+/// to the caller.
 struct StateEstimatorRobotFile {
     StateEstimatorRobot geometry;
     Eigen::Quaterniond nominal_imu_to_trunk = Eigen::Quaterniond::Identity();
 };
-StateEstimatorRobotFile readStateEstimatorRobot(const common::Config& robot_yaml);
+StateEstimatorRobotFile stateEstimatorRobot(const robot::RobotYaml& robot);
 
 /// A joint state as received: for each entry the model index of its joint (-1: not one of the
 /// model's, ignored), position and velocity.

@@ -9,22 +9,20 @@
 // roll error and 0.08 rad of pitch error against h^d (libs/hzd/README.md). The direction here is
 // that of the rate the law asks for when the torque acts: q̇ + q̈ lookahead (the commanded q̈ of
 // eq. 30–31 over the pipeline latency); a joint at rest gets the breakaway torque in the direction
-// of its commanded acceleration. The magnitude is the servo model's at the measured rate.
+// of its commanded acceleration. The magnitude is the servo model's at the measured rate
+// (actuation::frictionMagnitude, the one home of eq. 2).
 #pragma once
 
 #include <Eigen/Core>
 
 #include <vector>
 
+#include "stride/actuation/drive_friction.hpp"
+
 namespace stride::hzd {
 
-/// One drive's friction (robot.yaml servo.groups; the simulator's servo model reads the same keys).
-struct DriveFriction {
-    double viscous_nm_s_rad = 0.0;
-    double coulomb_nm = 0.0;
-    double static_nm = 0.0;
-    double stribeck_rad_s = 0.1;
-};
+/// One drive's friction (robot.yaml servo.groups; the simulator's servo model applies the same).
+using actuation::DriveFriction;
 
 struct FrictionCompensationParams {
     bool enabled = true;

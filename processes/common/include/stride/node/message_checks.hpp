@@ -11,6 +11,8 @@
 #include <stride/imu_t.hpp>
 #include <stride/joint_state_t.hpp>
 #include <stride/nav_goal_t.hpp>
+#include <stride/servo_cmd_t.hpp>
+#include <stride/sim_control_t.hpp>
 #include <stride/step_plan_t.hpp>
 #include <stride/walk_cmd_t.hpp>
 
@@ -98,6 +100,39 @@ inline std::string checkCalibCmd(const calib_cmd_t& m) {
     if (m.kind < calib_cmd_t::GYRO_SCALE_LOW || m.kind > calib_cmd_t::GYRO_BIAS) return "kind";
     if (!std::isfinite(m.duration_s) || m.duration_s <= 0 || m.duration_s > 600) return "range";
     if (!std::isfinite(m.reference_angle_rad)) return "nan";
+    return "";
+}
+
+// SERVO_CMD: finite; p gains in the servos' range [0, 254]; a known mode; damping >= 0. (The
+// joint names are the robot's: the simulator checks them against its world.)
+inline std::string checkServoCmd(const servo_cmd_t& m) {
+    if (!allFinite(m.position_rad) || !allFinite(m.p_gain) || !allFinite(m.torque_nm) ||
+        !allFinite(m.damping_nm_s_rad))
+        return "nan";
+    for (double g : m.p_gain) {
+        if (g < 0.0 || g > 254.0) return "range";
+    }
+    for (int8_t mode : m.mode) {
+        if (mode < servo_cmd_t::MODE_POSITION || mode > servo_cmd_t::MODE_DAMPING) return "mode";
+    }
+    for (double d : m.damping_nm_s_rad) {
+        if (d < 0.0) return "range";
+    }
+    return "";
+}
+
+// SIM_CONTROL: every number finite; duration in [0, 60] s; a GROUND command names a known model.
+inline std::string checkSimControl(const sim_control_t& m) {
+    if (!allFinite(m.force_n, 3) || !allFinite(m.point_m, 3) || !std::isfinite(m.duration_s) ||
+        !std::isfinite(m.step_height_m) || !std::isfinite(m.step_x_m) ||
+        !std::isfinite(m.slope_rad) || !allFinite(m.gyro_bias_rad_s, 3) ||
+        !allFinite(m.gyro_scale, 3) || !std::isfinite(m.temperature_c) ||
+        !allFinite(m.hold_pos_m, 3) || !allFinite(m.hold_rpy_rad, 3))
+        return "nan";
+    if (m.duration_s < 0.0 || m.duration_s > 60.0) return "range";
+    if (m.command == sim_control_t::GROUND && m.ground_model != sim_control_t::GROUND_RIGID &&
+        m.ground_model != sim_control_t::GROUND_SOFT)
+        return "range";
     return "";
 }
 

@@ -246,6 +246,11 @@ void Node::subscribe(const std::string& channel, std::function<void(const Msg&)>
     subs_.push_back(std::move(s));
 }
 
+// CLOCK_MONOTONIC in µs, and an absolute sleep on it (the wall-clock pacing of a clock master or a
+// runner; the node's own loop waits in its poll).
+int64_t monotonicUs();
+void sleepUntilMonotonicUs(int64_t t_us);
+
 // Validation helpers shared by the processes.
 bool allFinite(const double* v, std::size_t n);
 template <typename Vec>
