@@ -22,8 +22,8 @@ planning::StepPlanFollowerParams stepPlanParams(const common::Config& c, const g
 
 }  // namespace
 
-CpgControlSettings cpgControlSettings(const common::Config& cfg, bool walk_enabled) {
-    CpgControlSettings s;
+walking::KidWalkingParams cpgControlSettings(const common::Config& cfg, bool walk_enabled) {
+    walking::KidWalkingParams s;
     s.walk_enabled = walk_enabled;
     s.use_feedforward = cfg.get<bool>("use_feedforward", true);
     s.feedforward_torques = cfg.get<bool>("feedforward_torques", true);
