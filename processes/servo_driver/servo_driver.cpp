@@ -21,8 +21,9 @@
 #include "stride/actuation/actuator_control.hpp"
 #include "stride/actuation/actuator_groups.hpp"
 #include "stride/actuation/command_guard.hpp"
-#include "stride/actuation/torque_command.hpp"
+#include "stride/actuation/servo_command.hpp"
 #include "stride/common/params.hpp"
+#include "stride/node/message_checks.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/robot_info.hpp"
 
@@ -58,29 +59,13 @@ class ServoDriver : public node::Process {
           robot_(std::move(robot)),
           guard_(robot_.limits, guard_params),
           actuator_(std::move(actuator)),
-          last_torque_nm_(robot_.joint_names.size(), 0.0),
-          last_saturated_(robot_.joint_names.size(), false) {
+          drive_(robot_.joint_names.size()) {
         for (const auto& j : robot_.joint_names) saturation_counter_.push_back("saturated/" + j);
         n.subscribe<joint_cmd_t>(
-            "JOINT_CMD", [this](const joint_cmd_t& m) { onJointCmd(m); },
-            [](const joint_cmd_t& m) -> std::string {
-                if (!node::allFinite(m.position_rad) || !node::allFinite(m.velocity_rad_s) ||
-                    !node::allFinite(m.acceleration_rad_s2) ||
-                    !node::allFinite(m.feedforward_torque_nm) || !node::allFinite(m.compliance) ||
-                    !node::allFinite(m.stiffness_nm_rad) || !node::allFinite(m.damping_nm_s_rad))
-                    return "nan";
-                if (m.mode != joint_cmd_t::MODE_POSITION && m.mode != joint_cmd_t::MODE_TORQUE)
-                    return "mode";
-                return "";
-            });
+            "JOINT_CMD", [this](const joint_cmd_t& m) { onJointCmd(m); }, node::checkJointCmd);
         n.subscribe<servo_state_t>(
             "SERVO_STATE", [this](const servo_state_t& m) { onServoState(m); },
-            [](const servo_state_t& m) -> std::string {
-                if (!node::allFinite(m.position_rad) || !node::allFinite(m.velocity_rad_s) ||
-                    !std::isfinite(m.battery_voltage_v))
-                    return "nan";
-                return "";
-            });
+            node::checkServoState);
         n.subscribe<estop_t>("ESTOP", [this](const estop_t& m) { guard_.setEStop(m.stop); });
     }
 
@@ -89,51 +74,20 @@ class ServoDriver : public node::Process {
         publishJointState(now_us);
         const auto& cmd = guard_.current(now_us);
         node_.setState(guard_.stateText());
+        actuation::servoCommand(cmd, measured_, actuator_, guard_.limits(), drive_);
         servo_cmd_t out{};
         out.utime = now_us;
         out.source_utime = guard_.mode() == actuation::GuardMode::Commanded ? source_utime_ : 0;
         out.num_joints = static_cast<int32_t>(robot_.joint_names.size());
         out.name = robot_.joint_names;
-        out.position_rad.resize(out.num_joints);
-        out.p_gain.assign(out.num_joints, 0.0);
-        out.torque_nm.assign(out.num_joints, 0.0);
-        out.damping_nm_s_rad.assign(out.num_joints, 0.0);
-        std::fill(last_saturated_.begin(), last_saturated_.end(), false);
-        std::fill(last_torque_nm_.begin(), last_torque_nm_.end(), 0.0);
-        switch (cmd.mode) {
-            case actuation::CommandMode::kPosition:
-                last_mode_ = servo_cmd_t::MODE_POSITION;
-                for (int i = 0; i < out.num_joints; ++i) {
-                    const auto sp =
-                        actuation::servoSetpoint(cmd.joints[i], joint_state_.battery_voltage_v,
-                                                 actuator_[i], cmd.use_feedforward);
-                    out.position_rad[i] = sp.position_rad;
-                    out.p_gain[i] = sp.p_gain;
-                }
-                break;
-            case actuation::CommandMode::kTorque:
-                last_mode_ = servo_cmd_t::MODE_TORQUE;
-                for (int i = 0; i < out.num_joints; ++i) {
-                    const auto t = actuation::jointTorque(
-                        cmd.joints[i], joint_state_.position_rad[i], joint_state_.velocity_rad_s[i],
-                        robot_.limits[i].max_torque_nm);
-                    out.position_rad[i] = cmd.joints[i].position_rad;
-                    out.torque_nm[i] = t.torque_nm;
-                    last_torque_nm_[i] = t.torque_nm;
-                    last_saturated_[i] = t.saturated;
-                    if (t.saturated) node_.counters().increment(saturation_counter_[i]);
-                }
-                break;
-            case actuation::CommandMode::kDamping:
-                last_mode_ = servo_cmd_t::MODE_DAMPING;
-                for (int i = 0; i < out.num_joints; ++i) {
-                    out.position_rad[i] = joint_state_.position_rad[i];
-                    out.damping_nm_s_rad[i] = cmd.joints[i].damping_nm_s_rad;
-                }
-                break;
-        }
-        out.mode.assign(out.num_joints, last_mode_);
+        out.position_rad = drive_.position_rad;
+        out.p_gain = drive_.p_gain;
+        out.torque_nm = drive_.torque_nm;
+        out.damping_nm_s_rad = drive_.damping_nm_s_rad;
+        out.mode.assign(out.num_joints, wireMode(drive_.mode));
         out.torque_enabled = true;
+        for (std::size_t i = 0; i < drive_.torque_saturated.size(); ++i)
+            if (drive_.torque_saturated[i]) node_.counters().increment(saturation_counter_[i]);
         node_.publish("SERVO_CMD", out);
     }
 
@@ -179,17 +133,25 @@ class ServoDriver : public node::Process {
         }
         if (found != js.num_joints) return node_.reject("SERVO_STATE", "missing_joint");
         js.battery_voltage_v = m.battery_voltage_v;
+        measured_ = {js.position_rad, js.velocity_rad_s, js.battery_voltage_v};
         joint_state_ = std::move(js);
         servo_state_ = true;
         guard_.setHoldPose(joint_state_.position_rad);
     }
 
+    static int8_t wireMode(actuation::CommandMode m) {
+        if (m == actuation::CommandMode::kTorque) return servo_cmd_t::MODE_TORQUE;
+        if (m == actuation::CommandMode::kDamping) return servo_cmd_t::MODE_DAMPING;
+        return servo_cmd_t::MODE_POSITION;
+    }
+
     // The joint state with what was commanded on the previous tick.
     void publishJointState(int64_t now_us) {
         joint_state_.utime = now_us;
-        joint_state_.mode = last_mode_;
-        joint_state_.command_torque_nm = last_torque_nm_;
-        joint_state_.torque_saturated.assign(last_saturated_.begin(), last_saturated_.end());
+        joint_state_.mode = wireMode(drive_.mode);
+        joint_state_.command_torque_nm = drive_.torque_nm;
+        joint_state_.torque_saturated.assign(drive_.torque_saturated.begin(),
+                                             drive_.torque_saturated.end());
         node_.publish("JOINT_STATE", joint_state_);
     }
 
@@ -200,10 +162,8 @@ class ServoDriver : public node::Process {
     joint_state_t joint_state_{};
     bool servo_state_ = false;
     int64_t source_utime_ = 0;
-    // The previous tick's command, for JOINT_STATE.
-    int8_t last_mode_ = servo_cmd_t::MODE_POSITION;
-    std::vector<double> last_torque_nm_;
-    std::vector<bool> last_saturated_;
+    actuation::MeasuredJoints measured_;           // of the newest SERVO_STATE
+    actuation::ServoCommand drive_;                // this tick's (JOINT_STATE: the previous tick's)
     std::vector<std::string> saturation_counter_;  // "saturated/<joint>"
 };
 

@@ -23,6 +23,18 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Every entry of the array `field` set to NaN or +-inf: refused as "nan".
+template <class M, class Check>
+void expectEachNonFiniteEntryRefused(const M& valid, std::vector<double> M::*field, Check check) {
+    for (const double bad : {kNan, kInf, -kInf}) {
+        for (std::size_t j = 0; j < (valid.*field).size(); ++j) {
+            M m = valid;
+            (m.*field)[j] = bad;
+            EXPECT_EQ(check(m), "nan") << j << " " << bad;
+        }
+    }
+}
+
 est_state_t validEst() {
     est_state_t m{};
     m.quat_wxyz[0] = 1.0;
@@ -210,16 +222,8 @@ TEST(MessageChecks, JointStateRefusesANameCountOtherThanNumJointsAndNonFiniteVal
         m.num_joints = n;
         EXPECT_EQ(node::checkJointState(m), "size") << n;
     }
-    for (const double bad : {kNan, kInf}) {
-        for (std::size_t j = 0; j < 2; ++j) {
-            joint_state_t p = valid;
-            p.position_rad[j] = bad;
-            EXPECT_EQ(node::checkJointState(p), "nan");
-            joint_state_t v = valid;
-            v.velocity_rad_s[j] = bad;
-            EXPECT_EQ(node::checkJointState(v), "nan");
-        }
-    }
+    for (const auto f : {&joint_state_t::position_rad, &joint_state_t::velocity_rad_s})
+        expectEachNonFiniteEntryRefused(valid, f, node::checkJointState);
 }
 
 TEST(MessageChecks, CalibCmdRefusesAnUnknownKindADurationOutOfRangeAndNonFinite) {
@@ -247,4 +251,43 @@ TEST(MessageChecks, CalibCmdRefusesAnUnknownKindADurationOutOfRangeAndNonFinite)
     calib_cmd_t m = valid;
     m.reference_angle_rad = kNan;
     EXPECT_EQ(node::checkCalibCmd(m), "nan");
+}
+
+TEST(MessageChecks, JointCmdRefusesNonFiniteSetpointsAndAModeNoControllerMayCommand) {
+    joint_cmd_t valid{};
+    valid.num_joints = 2;
+    valid.name = {"a", "b"};
+    valid.position_rad = {0.1, 0.2};
+    valid.velocity_rad_s = valid.acceleration_rad_s2 = valid.feedforward_torque_nm = {0.0, 0.0};
+    valid.compliance = {0.5, 0.5};
+    valid.stiffness_nm_rad = valid.damping_nm_s_rad = {0.0, 0.0};
+    ASSERT_EQ(node::checkJointCmd(valid), "");
+    for (const auto f :
+         {&joint_cmd_t::position_rad, &joint_cmd_t::velocity_rad_s,
+          &joint_cmd_t::acceleration_rad_s2, &joint_cmd_t::feedforward_torque_nm,
+          &joint_cmd_t::compliance, &joint_cmd_t::stiffness_nm_rad, &joint_cmd_t::damping_nm_s_rad})
+        expectEachNonFiniteEntryRefused(valid, f, node::checkJointCmd);
+    for (int k = -128; k <= 127; ++k) {
+        joint_cmd_t m = valid;
+        m.mode = static_cast<int8_t>(k);
+        const bool known = k == joint_cmd_t::MODE_POSITION || k == joint_cmd_t::MODE_TORQUE;
+        EXPECT_EQ(node::checkJointCmd(m), known ? "" : "mode") << k;
+    }
+}
+
+TEST(MessageChecks, ServoStateRefusesNonFinitePositionsVelocitiesAndVoltage) {
+    servo_state_t valid{};
+    valid.num_joints = 2;
+    valid.name = {"a", "b"};
+    valid.position_rad = {0.1, 0.2};
+    valid.velocity_rad_s = valid.torque_nm = valid.temperature_c = {0.0, 0.0};
+    valid.battery_voltage_v = 15.0;
+    ASSERT_EQ(node::checkServoState(valid), "");
+    for (const auto f : {&servo_state_t::position_rad, &servo_state_t::velocity_rad_s})
+        expectEachNonFiniteEntryRefused(valid, f, node::checkServoState);
+    for (const double bad : {kNan, kInf, -kInf}) {
+        servo_state_t b = valid;
+        b.battery_voltage_v = bad;
+        EXPECT_EQ(node::checkServoState(b), "nan");
+    }
 }

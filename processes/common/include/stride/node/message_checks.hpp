@@ -9,8 +9,10 @@
 #include <stride/est_state_t.hpp>
 #include <stride/gait_state_t.hpp>
 #include <stride/imu_t.hpp>
+#include <stride/joint_cmd_t.hpp>
 #include <stride/joint_state_t.hpp>
 #include <stride/nav_goal_t.hpp>
+#include <stride/servo_state_t.hpp>
 #include <stride/step_plan_t.hpp>
 #include <stride/walk_cmd_t.hpp>
 
@@ -91,6 +93,26 @@ inline std::string checkImu(const imu_t& m) {
 inline std::string checkJointState(const joint_state_t& m) {
     if (m.num_joints < 0 || static_cast<std::size_t>(m.num_joints) != m.name.size()) return "size";
     return allFinite(m.position_rad) && allFinite(m.velocity_rad_s) ? "" : "nan";
+}
+
+// JOINT_CMD: every setpoint finite, a mode a controller may command (position or torque; the
+// damping mode is the servo driver's safe state, not a command).
+inline std::string checkJointCmd(const joint_cmd_t& m) {
+    if (!allFinite(m.position_rad) || !allFinite(m.velocity_rad_s) ||
+        !allFinite(m.acceleration_rad_s2) || !allFinite(m.feedforward_torque_nm) ||
+        !allFinite(m.compliance) || !allFinite(m.stiffness_nm_rad) ||
+        !allFinite(m.damping_nm_s_rad))
+        return "nan";
+    if (m.mode != joint_cmd_t::MODE_POSITION && m.mode != joint_cmd_t::MODE_TORQUE) return "mode";
+    return "";
+}
+
+// SERVO_STATE: positions, velocities and the battery voltage finite.
+inline std::string checkServoState(const servo_state_t& m) {
+    return allFinite(m.position_rad) && allFinite(m.velocity_rad_s) &&
+                   std::isfinite(m.battery_voltage_v)
+               ? ""
+               : "nan";
 }
 
 // CALIB_CMD: a known kind, duration in (0, 600] s, the reference angle finite.
