@@ -71,8 +71,10 @@ constexpr double kEndAfterFall_s = 1.0;
 enum class Runner { kMultiProcess, kFast };
 // Runner::kFast: on stride-fast (the same processes hosted in one OS process, byte-identical
 // payloads: integration_test_fast_runner), for long runs that test the gait, not the transport.
+// extra_sets: more launcher settings (e.g. CONFIG_OVERLAY) after CONFIG.
 Trial runTrial(const std::string& name, double duration_s, const std::vector<std::string>& events,
-               const ConfigOverrides& config, Runner runner = Runner::kMultiProcess) {
+               const ConfigOverrides& config, Runner runner = Runner::kMultiProcess,
+               const std::vector<std::string>& extra_sets = {}) {
     const std::string scen = runDir() + "/" + name + ".scenario.yaml";
     {
         std::filesystem::create_directories(runDir());
@@ -81,7 +83,8 @@ Trial runTrial(const std::string& name, double duration_s, const std::vector<std
           << "\nend_after_fall_s: " << kEndAfterFall_s << "\nevents:\n";
         for (const auto& e : events) f << "  - " << e << "\n";
     }
-    const std::vector<std::string> sets = {"CONFIG=" + writeConfig(name, config)};
+    std::vector<std::string> sets = {"CONFIG=" + writeConfig(name, config)};
+    sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
     const auto run =
         runner == Runner::kFast ? runFast(name, scen, sets) : runGroup(name, scen, sets);
     EXPECT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
@@ -548,6 +551,31 @@ TEST(Feedback, ClosedLoopForwardSpeed) {
     EXPECT_GE(v_on.path_m_s, 0.21);  // the paper's closed-loop figure
     EXPECT_TRUE(off.fell) << "the open loop walked the minute too: nothing shown by the loop";
     drawAndCheckPlots(on.dir, {"feedback", "footsteps"});
+}
+
+TEST(Feedback, TopSpeedOnTheShippedGaitFor60s) {
+    // Issue 19 item 7: the shipped gait (config/overlays/closed-loop.yaml: the fused angle
+    // feedback and the step plan) walks a minute at kTopSpeed_m_s without a fall. The command is
+    // beyond the open-loop calibration's v_g.x = 1 (command_map max_forward_m_s): the forward
+    // reach of the limiter (GaitCommandLimiterParams::max_forward) lets v_g.x follow it, and the
+    // planner plans steps of that speed. On the fast runner.
+    constexpr double kTopSpeed_m_s = 0.30;
+    char walk[96];
+    std::snprintf(walk, sizeof walk, "{t: 2.0, walk: {vx_m_s: %.3f, vy_m_s: 0.0, wz_rad_s: 0.0}}",
+                  kTopSpeed_m_s);
+    const auto run =
+        runTrial("top_speed", 66.0, {walk, "{t: 62.0, stop: {}}"}, {}, Runner::kFast,
+                 {"CONFIG_OVERLAY=" + sourceDir() + "/config/overlays/closed-loop.yaml"});
+    const auto v = walkSpeed(run.dir, 32.0, run.fell ? std::min(62.0, run.fall_time_s) : 62.0);
+    std::printf(
+        "60 s at %.3f m/s on the shipped gait: %s, speed over the last 30 s: path %.3f m/s, "
+        "forward %.3f m/s\n",
+        kTopSpeed_m_s, run.fell ? "fell" : "walked on", v.path_m_s, v.forward_m_s);
+    std::ofstream(runDir() + "/top_speed.txt")
+        << "command_m_s " << kTopSpeed_m_s << "\nfell " << run.fell << "\nforward_m_s "
+        << v.forward_m_s << "\npath_m_s " << v.path_m_s << "\n";
+    EXPECT_FALSE(run.fell) << "fell at t = " << run.fall_time_s << " s";
+    EXPECT_GE(v.forward_m_s, kTopSpeed_m_s);
 }
 
 TEST(Feedback, PushTable) {

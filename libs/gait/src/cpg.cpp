@@ -27,9 +27,33 @@ double advancePhase(double mu, double frequency_steps_s, double dt_s) {
     return wrapPhase(mu + std::numbers::pi * frequency_steps_s * dt_s);  // eq. (7)
 }
 
-double legSwing(double phi, double ds) {
+namespace {
+// Cubic Hermite on s in [0, 1] from y0 (slope m0) to y1 (slope m1), slopes per unit s.
+double hermite(double s, double y0, double m0, double y1, double m1) {
+    const double s2 = s * s, s3 = s2 * s;
+    return y0 * (2 * s3 - 3 * s2 + 1) + m0 * (s3 - 2 * s2 + s) + y1 * (-2 * s3 + 3 * s2) +
+           m1 * (s3 - s2);
+}
+}  // namespace
+
+double legSwing(double phi, double ds, double stop_advance) {
     const double t = sinceTouchdown(phi);
     const double support_len = std::numbers::pi + ds;
+    if (stop_advance > 0.0) {
+        // See cpg.hpp: ramp from touchdown with slope m, ease (-a, 0), Hermite to +1 at -a.
+        const double a = stop_advance;
+        const double m = -2.0 / (support_len + 0.5 * a);
+        const double s0 = 1.0 + 0.5 * m * a;  // value at touchdown
+        if (t <= support_len) return s0 + m * t;
+        const double to_touchdown = 2.0 * std::numbers::pi - t;  // in (0, pi - DS)
+        if (to_touchdown <= a) {
+            // S(u) = 1 + m u^2 / (2 a), u = a - to_touchdown: slope 0 at -a, m at touchdown.
+            const double u = a - to_touchdown;
+            return 1.0 + 0.5 * m * u * u / a;
+        }
+        const double len = std::numbers::pi - ds - a;
+        return hermite((t - support_len) / len, -1.0, m * len, 1.0, 0.0);
+    }
     const double m = -2.0 / support_len;  // slope of the support ramp, per rad
     if (t <= support_len) return 1.0 - 2.0 * t / support_len;
     // Cubic Hermite from -1 to +1 with the ramp's slope at both ends (C1 joins).
@@ -40,11 +64,17 @@ double legSwing(double phi, double ds) {
     return -(2 * s3 - 3 * s2 + 1) + ms * (s3 - 2 * s2 + s) + (-2 * s3 + 3 * s2) + ms * (s3 - s2);
 }
 
-double legLift(double phi, double ds) {
+double legLift(double phi, double ds, double ramp_fraction) {
     const double t = sinceTouchdown(phi);
     const double support_len = std::numbers::pi + ds;
     if (t <= support_len) return 0.0;
     const double s = (t - support_len) / (std::numbers::pi - ds);
+    if (ramp_fraction < 0.5) {
+        // Flat top: half (1 - cos) rise over [0, r], 1, mirrored fall over [1 - r, 1].
+        const double r = ramp_fraction;
+        const double e = std::min(s, 1.0 - s);  // distance to the nearer end of the swing
+        return e >= r ? 1.0 : 0.5 * (1.0 - std::cos(std::numbers::pi * e / r));
+    }
     return 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * s));
 }
 
@@ -91,8 +121,9 @@ AbstractPose Cpg::abstractPose(double mu, const GaitCommand& g, double b, double
     AbstractPose a = halt_;
     const double ds = p_.double_support_rad;
     const double phi_r = mu, phi_l = mu + std::numbers::pi;
-    const double s_l = legSwing(phi_l - p_.sag_swing_phase_offset_rad, ds);
-    const double s_r = legSwing(phi_r - p_.sag_swing_phase_offset_rad, ds);
+    const double adv = p_.swing_stop_advance_rad;
+    const double s_l = legSwing(phi_l - p_.sag_swing_phase_offset_rad, ds, adv);
+    const double s_r = legSwing(phi_r - p_.sag_swing_phase_offset_rad, ds, adv);
 
     // Sagittal swing magnitude, forward and backward gradients joined smoothly at v_g.x = 0.
     const double e = std::max(p_.abs_smoothing, 1e-9);
@@ -117,9 +148,12 @@ AbstractPose Cpg::abstractPose(double mu, const GaitCommand& g, double b, double
     const double hip_ext_left = hipCompensation(*left_), hip_ext_right = hipCompensation(*right_);
     auto leg = [&](AbstractLegPose& l, double phi, double side, double swing, double fade,
                    double hip_extension) {
-        const double lift = legLift(phi, ds);
+        const double lift = legLift(phi, ds, p_.lift_ramp_fraction);
         l.extension += b * height * lift;
         l.foot_angle_y += b * p_.foot_lift_trim_rad * lift;
+        // The lift angle (the paper's "angle at which the feet are lifted"): the leg pitches by a
+        // fixed ratio of its lift extension; the foot angle is trunk-relative and stays.
+        l.angle_y += p_.lift_angle_ratio * b * height * lift;
         l.angle_y += -b * sag_mag * swing;
         // Lateral and rotational swing: the leg leading in the direction of motion opens
         // outwards, the trailing one closes back to the halt pose, so the feet never cross.
@@ -236,8 +270,8 @@ const CpgOutput& Cpg::update(bool walk, const GaitCommand& target, double dt_s,
         inv.foot_pos.x() += b * limitComShift(fb.offsets.foot_pos_x_m, p_.limits);
         inv.foot_pos.y() += b * limitComShift(fb.offsets.foot_pos_y_m, p_.limits);
         if (fb.virtual_slope.height_gradient_m != 0.0) {
-            const double swing =
-                legSwing(phi - p_.sag_swing_phase_offset_rad, p_.double_support_rad);
+            const double swing = legSwing(phi - p_.sag_swing_phase_offset_rad,
+                                          p_.double_support_rad, p_.swing_stop_advance_rad);
             inv.foot_pos.z() +=
                 b * VirtualSlope::footHeightOffset(fb.virtual_slope, swing,
                                                    supportWeight(phi, p_.double_support_rad));

@@ -78,6 +78,71 @@ TEST(CpgWaveforms, ContinuousInValueAndSlopeAtEveryPhaseBoundary) {
     }
 }
 
+TEST(CpgWaveforms, SwingStopAdvanceAndFlatLiftAreC1AndTheDefaultsAreTheBumpAndTheRamp) {
+    const double pi = std::numbers::pi;
+    for (double ds : {0.0, 0.3, 0.6}) {
+        // Off at their defaults: bit for bit the plain waveforms.
+        for (double phi = -pi; phi <= pi; phi += 0.013) {
+            EXPECT_EQ(legSwing(phi, ds, 0.0), legSwing(phi, ds)) << phi;
+            EXPECT_EQ(legLift(phi, ds, 0.5), legLift(phi, ds)) << phi;
+        }
+        for (double a : {0.1, 0.25, 0.5}) {
+            auto sw = [&](double x) { return legSwing(x, ds, a); };
+            for (double b : {0.0, ds, pi, pi + ds - 2 * pi, -a, -pi, 0.5 * pi})
+                expectC1At(sw, b, "legSwing with stop advance");
+            // At rest at +1 the advance before touchdown, -1 at lift-off, never beyond.
+            EXPECT_NEAR(sw(-a), 1.0, 1e-12);
+            EXPECT_NEAR((sw(-a + 1e-6) - sw(-a - 1e-6)) / 2e-6, 0.0, 1e-5);
+            EXPECT_NEAR(sw(pi + ds - 2 * pi), -1.0, 1e-9);
+            // Moving back at touchdown with the support ramp's slope.
+            EXPECT_LT(sw(1e-6) - sw(-1e-6), 0.0);
+            // Never ahead of +1; behind -1 after lift-off (the Hermite's dip, as the plain swing's)
+            // by at most 0.02 more than the plain swing.
+            double plain_min = 0.0;
+            for (double phi = -pi; phi <= pi; phi += 0.01)
+                plain_min = std::min(plain_min, legSwing(phi, ds));
+            for (double phi = -pi; phi <= pi; phi += 0.01) {
+                EXPECT_LE(sw(phi), 1.0 + 1e-12) << phi;
+                EXPECT_GE(sw(phi), plain_min - 0.02) << phi;
+            }
+        }
+        for (double r : {0.1, 0.25, 0.4}) {
+            auto lf = [&](double x) { return legLift(x, ds, r); };
+            const double swing_start = -pi + ds, len = pi - ds;
+            for (double b : {0.0, swing_start, swing_start + r * len, -r * len, 1.0})
+                expectC1At(lf, b, "legLift with a flat top");
+            // Area under the lift: (1 - r) of the swing (0.5 for the bump).
+            double area = 0.0, bump = 0.0;
+            const double h = 1e-4;
+            for (double phi = -pi; phi < pi; phi += h) {
+                area += lf(phi) * h;
+                bump += legLift(phi, ds) * h;
+            }
+            EXPECT_NEAR(area, (1.0 - r) * len, 1e-3) << r;
+            EXPECT_NEAR(bump, 0.5 * len, 1e-3);
+            EXPECT_EQ(lf(0.5 * (swing_start)), 1.0);
+            EXPECT_EQ(lf(1.0), 0.0);
+        }
+    }
+}
+
+TEST(Cpg, TheLiftAnglePitchesTheLiftedLegByItsRatioOfTheLiftOnly) {
+    CpgParams p;
+    const CpgParams p0 = p;
+    p.lift_angle_ratio = 0.75;
+    Cpg with(p, legs().left, legs().right), without(p0, legs().left, legs().right);
+    const GaitCommand g{0.5, 0, 0};
+    const double height = p.step_height + p.step_height_grad_x * (std::sqrt(0.25 + 4e-4) - 0.02);
+    for (double mu = -std::numbers::pi; mu < std::numbers::pi; mu += 0.05) {
+        const auto a = with.abstractPose(mu, g, 1.0, 0, 0, {});
+        const auto b = without.abstractPose(mu, g, 1.0, 0, 0, {});
+        const double lift_l = legLift(mu + std::numbers::pi, p.double_support_rad);
+        EXPECT_NEAR(a.left_leg.angle_y - b.left_leg.angle_y, 0.75 * height * lift_l, 1e-12) << mu;
+        EXPECT_NEAR(a.left_leg.extension, b.left_leg.extension, 1e-12);
+        EXPECT_NEAR(a.left_leg.foot_angle_y, b.left_leg.foot_angle_y, 1e-12);
+    }
+}
+
 TEST(GaitCommand, MetricMappingRoundTrips) {
     MetricCommandMapParams p;
     const auto g = toGaitCommand(0.1, -0.05, 0.3, p);
@@ -102,6 +167,22 @@ TEST(GaitCommand, NormAccelerationAndJerkLimited) {
     EXPECT_NEAR(n.y, 0.8, 1e-12);
     const auto m = GaitCommandLimiter::normLimited({0.3, 0.4, 0}, 1.0);
     EXPECT_DOUBLE_EQ(m.x, 0.3);
+
+    // The forward reach: straight forward up to max_forward, the rest as the 2-norm; 1 = plain.
+    EXPECT_DOUBLE_EQ(GaitCommandLimiter::normLimited({3, 0, 0}, 1.0, 1.5).x, 1.5);
+    EXPECT_DOUBLE_EQ(GaitCommandLimiter::normLimited({1.4, 0, 0}, 1.0, 1.5).x, 1.4);
+    EXPECT_DOUBLE_EQ(GaitCommandLimiter::normLimited({-3, 0, 0}, 1.0, 1.5).x, -1.0);
+    EXPECT_DOUBLE_EQ(GaitCommandLimiter::normLimited({0, 0, 3}, 1.0, 1.5).z, 1.0);
+    const auto c = GaitCommandLimiter::normLimited({1.5, 0, 1}, 1.0, 1.5);  // (1, 0, 1) scaled
+    EXPECT_NEAR(c.x, 1.5 / std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(c.z, 1.0 / std::sqrt(2.0), 1e-12);
+    for (const GaitCommand g : {GaitCommand{3, 4, 0}, GaitCommand{0.3, -0.2, 0.9}}) {
+        const auto one = GaitCommandLimiter::normLimited(g, 1.0, 1.0);
+        const auto plain = GaitCommandLimiter::normLimited(g, 1.0);
+        EXPECT_EQ(one.x, plain.x);
+        EXPECT_EQ(one.y, plain.y);
+        EXPECT_EQ(one.z, plain.z);
+    }
 
     GaitCommandLimiter lim(p);
     const double dt = 0.005;

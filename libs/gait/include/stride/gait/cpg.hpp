@@ -40,9 +40,19 @@ double advancePhase(double mu, double frequency_steps_s, double dt_s);
 /// Leg swing S(phi) in [-1, 1]: +1 at touchdown (foot forward), decreasing linearly to -1 over
 /// the support (0, pi + DS), then a cubic Hermite swing forward over (-pi + DS, 0) whose end
 /// slopes match the support ramp (C1).
-double legSwing(double phi, double double_support_rad);
-/// Leg lift L(phi) in [0, 1]: (1 - cos) bump over the swing (-pi + DS, 0), 0 elsewhere (C1).
-double legLift(double phi, double double_support_rad);
+///
+/// stop_advance_rad = a > 0 (the authors' engine ends its forward swing 0.25 rad before
+/// touchdown at zero velocity, swingStopPhaseOffset): the Hermite swing reaches +1 at phi = -a
+/// with zero slope, a quadratic over (-a, 0) eases into the support ramp, which starts at
+/// touchdown with slope m = -2 / (pi + DS + a / 2) (so that ramp and ease join C1 and the ramp
+/// still ends at -1). The foot is at rest at its front extreme a before touchdown and already
+/// moves back with the ground when it lands. a = 0: the waveform above.
+double legSwing(double phi, double double_support_rad, double stop_advance_rad = 0.0);
+/// Leg lift L(phi) in [0, 1] over the swing (-pi + DS, 0), 0 elsewhere (C1). ramp_fraction = r
+/// in (0, 0.5]: a half (1 - cos) rise over the first r of the swing, 1 in between, the mirrored
+/// fall over the last r; the area under L is (1 - r) of the swing (r = 0.5, the plain (1 - cos)
+/// bump: half; the authors' sine lift with its fillets has ~1.8x the area of the bump).
+double legLift(double phi, double double_support_rad, double ramp_fraction = 0.5);
 /// Support weight of a leg in [0, 1]: smoothstep 0 -> 1 over its double support (0, DS), 1 in
 /// single support, 1 -> 0 over the other leg's double support (pi, pi + DS), 0 in swing (C1).
 double supportWeight(double phi, double double_support_rad);
@@ -59,6 +69,14 @@ struct CpgParams {
     double step_height_grad_x = 0.02;  ///< per |v_g.x|
     double step_height_grad_y = 0.02;  ///< per |v_g.y|
     double foot_lift_trim_rad = 0.0;   ///< foot angle y added while lifted (+ = toes down)
+    /// Waveform candidates (issue 19 item 6), each off at its default:
+    /// lift angle: leg angle y added per unit of lift extension (the paper's "angle at which the
+    /// feet are lifted"; the authors' engine adds 0.75 x the lift), + = the lifted foot trails.
+    double lift_angle_ratio = 0.0;
+    /// Lift shape (legLift): rise / fall fraction of the swing, 0.5 = the (1 - cos) bump.
+    double lift_ramp_fraction = 0.5;
+    /// Forward swing ends this phase before touchdown at zero velocity (legSwing).
+    double swing_stop_advance_rad = 0.0;
     /// Lateral hip angle feedback (§V-C) with the leg-extension compensation: rotating both legs
     /// by theta about +x tilts the trunk by -theta with the feet planted, which lowers the left
     /// hip (at y = +h) by h sin(theta) and raises the right one; each leg's extension changes by
@@ -120,6 +138,12 @@ struct CpgParams {
         v.param("step_height_grad_y", step_height_grad_y, {0.0, 0.3}, "1", "lift per |v_g.y|");
         v.param("foot_lift_trim_rad", foot_lift_trim_rad, {-0.3, 0.3}, "rad",
                 "foot pitch while lifted, + = toes down");
+        v.param("lift_angle_ratio", lift_angle_ratio, {-2.0, 2.0}, "rad",
+                "leg angle y per unit lift extension, + = lifted foot trails");
+        v.param("lift_ramp_fraction", lift_ramp_fraction, {0.05, 0.5}, "1",
+                "lift rise/fall fraction of the swing (0.5: (1 - cos) bump)");
+        v.param("swing_stop_advance_rad", swing_stop_advance_rad, {0.0, 0.8}, "rad",
+                "forward swing ends this phase before touchdown, at rest");
         v.flag("hip_angle_extension_compensation", hip_angle_extension_compensation,
                "leg extensions follow the hip roll");
         v.param("sag_swing_grad_fwd_rad", sag_swing_grad_fwd_rad, {0.0, 0.6}, "rad",
