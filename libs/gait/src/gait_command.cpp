@@ -31,18 +31,8 @@ GaitCommand GaitCommandLimiter::normLimited(const GaitCommand& g, double max_nor
     return {g.x * s, g.y * s, g.z * s};
 }
 
-GaitCommand GaitCommandLimiter::normLimited(const GaitCommand& g, double max_norm,
-                                            double max_forward) {
-    if (!(g.x > 0.0) || max_forward == 1.0) return normLimited(g, max_norm);
-    // The norm of (x / max_forward, y, z); the command is scaled onto the bound as a whole.
-    const double n = GaitCommand{g.x / max_forward, g.y, g.z}.norm();
-    if (!(n > max_norm)) return g;
-    const double s = max_norm / n;
-    return {g.x * s, g.y * s, g.z * s};
-}
-
 const GaitCommand& GaitCommandLimiter::update(const GaitCommand& target, double dt_s) {
-    const GaitCommand t = normLimited(target, p_.max_norm, p_.max_forward);
+    const GaitCommand t = normLimited(target, p_.max_norm);
     value_.x = x_.update(t.x, dt_s);
     value_.y = y_.update(t.y, dt_s);
     value_.z = z_.update(t.z, dt_s);

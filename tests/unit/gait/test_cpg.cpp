@@ -168,22 +168,6 @@ TEST(GaitCommand, NormAccelerationAndJerkLimited) {
     const auto m = GaitCommandLimiter::normLimited({0.3, 0.4, 0}, 1.0);
     EXPECT_DOUBLE_EQ(m.x, 0.3);
 
-    // The forward reach: straight forward up to max_forward, the rest as the 2-norm; 1 = plain.
-    EXPECT_DOUBLE_EQ(GaitCommandLimiter::normLimited({3, 0, 0}, 1.0, 1.5).x, 1.5);
-    EXPECT_DOUBLE_EQ(GaitCommandLimiter::normLimited({1.4, 0, 0}, 1.0, 1.5).x, 1.4);
-    EXPECT_DOUBLE_EQ(GaitCommandLimiter::normLimited({-3, 0, 0}, 1.0, 1.5).x, -1.0);
-    EXPECT_DOUBLE_EQ(GaitCommandLimiter::normLimited({0, 0, 3}, 1.0, 1.5).z, 1.0);
-    const auto c = GaitCommandLimiter::normLimited({1.5, 0, 1}, 1.0, 1.5);  // (1, 0, 1) scaled
-    EXPECT_NEAR(c.x, 1.5 / std::sqrt(2.0), 1e-12);
-    EXPECT_NEAR(c.z, 1.0 / std::sqrt(2.0), 1e-12);
-    for (const GaitCommand g : {GaitCommand{3, 4, 0}, GaitCommand{0.3, -0.2, 0.9}}) {
-        const auto one = GaitCommandLimiter::normLimited(g, 1.0, 1.0);
-        const auto plain = GaitCommandLimiter::normLimited(g, 1.0);
-        EXPECT_EQ(one.x, plain.x);
-        EXPECT_EQ(one.y, plain.y);
-        EXPECT_EQ(one.z, plain.z);
-    }
-
     GaitCommandLimiter lim(p);
     const double dt = 0.005;
     GaitCommand prev{}, prev_rate{};

@@ -18,12 +18,7 @@ struct GaitCommand {
 };
 
 struct GaitCommandLimiterParams {
-    double max_norm = 1.0;  ///< 2-norm bound of v_g (scaled down onto it)
-    /// Forward reach of v_g.x (issue 19 item 7): the norm bound applies to (v_g.x / max_forward,
-    /// v_g.y, v_g.z) for v_g.x > 0, so walking straight forward may reach v_g.x = max_forward
-    /// max_norm (the gait's step length and lean grow linearly with v_g.x past 1). 1: the plain
-    /// 2-norm bound.
-    double max_forward = 1.0;
+    double max_norm = 1.0;         ///< 2-norm bound of v_g (scaled down onto it)
     double max_acc_x_per_s = 0.5;  ///< |d v_g.x / dt|, 1/s
     double max_acc_y_per_s = 0.5;
     double max_acc_z_per_s = 0.8;
@@ -33,8 +28,6 @@ struct GaitCommandLimiterParams {
     template <class V>
     void describe(V& v) {
         v.param("max_norm", max_norm, {0.0, 2.0}, "1", "2-norm bound of v_g");
-        v.param("max_forward", max_forward, {1.0, 3.0}, "1",
-                "v_g.x reach forward: the norm bounds (v_g.x / max_forward, v_g.y, v_g.z)");
         v.param("max_acc_x_per_s", max_acc_x_per_s, {1e-3, 10.0}, "1/s", "|d v_g.x / dt|");
         v.param("max_acc_y_per_s", max_acc_y_per_s, {1e-3, 10.0}, "1/s", "|d v_g.y / dt|");
         v.param("max_acc_z_per_s", max_acc_z_per_s, {1e-3, 10.0}, "1/s", "|d v_g.z / dt|");
@@ -58,8 +51,6 @@ class GaitCommandLimiter {
     GaitCommand rate() const;
     void reset(const GaitCommand& value = {});
     static GaitCommand normLimited(const GaitCommand& g, double max_norm);
-    /// The norm bound with the forward reach (GaitCommandLimiterParams::max_forward).
-    static GaitCommand normLimited(const GaitCommand& g, double max_norm, double max_forward);
 
   private:
     GaitCommandLimiterParams p_;
