@@ -23,6 +23,8 @@
 //    (eq. 18) and designs LQR / PD gains (eq. 23-24).
 //  - Feedback.ClosedLoopForwardSpeed: 60 s at the full forward command with longer steps; the
 //    closed loop keeps walking at >= 0.21 m/s (the paper's figure), the open loop falls.
+//  - Feedback.TopSpeedOnTheShippedGaitFor60s: 60 s at 0.33 m/s on the shipped closed loop on the
+//    step plan (config/overlays/closed-loop.yaml), no fall, >= 0.30 m/s (issue 19 item 7).
 //  - Feedback.PushTable (STRIDE_FEEDBACK_PUSH_TABLE=1, ~25 min: run the binary itself,
 //    `tools/netns/stride-netns build/bin/integration_test_feedback
 //    --gtest_filter=Feedback.PushTable`): bisection of the largest survivable 0.1 s push while
@@ -555,24 +557,26 @@ TEST(Feedback, ClosedLoopForwardSpeed) {
 
 TEST(Feedback, TopSpeedOnTheShippedGaitFor60s) {
     // Issue 19 item 7: the shipped gait (config/overlays/closed-loop.yaml: the fused angle
-    // feedback and the step plan) walks a minute at kTopSpeed_m_s without a fall. The command is
-    // beyond the open-loop calibration's v_g.x = 1 (command_map max_forward_m_s): the forward
-    // reach of the limiter (GaitCommandLimiterParams::max_forward) lets v_g.x follow it, and the
-    // planner plans steps of that speed. On the fast runner.
-    constexpr double kTopSpeed_m_s = 0.30;
+    // feedback and the step plan) walks a minute at >= 0.30 m/s without a fall. The command is
+    // beyond the open-loop calibration (command_map max_forward_m_s 0.2 at v_g.x = 1, where the
+    // limiter's norm bound holds v_g.x): the step planner plans the commanded speed's steps and
+    // the step follower lengthens the CPG's steps to them (its offset, up to max_step_offset).
+    // Measured on stride-fast: 0.33 m/s walks at 0.301 m/s; 0.36 m/s falls at 8.1 s; v_g.x
+    // past 1 through the limiter instead (0.30 m/s at v_g.x 1.5) fell at 7.7 s.
+    constexpr double kCommand_m_s = 0.33, kTopSpeed_m_s = 0.30;
     char walk[96];
     std::snprintf(walk, sizeof walk, "{t: 2.0, walk: {vx_m_s: %.3f, vy_m_s: 0.0, wz_rad_s: 0.0}}",
-                  kTopSpeed_m_s);
+                  kCommand_m_s);
     const auto run =
         runTrial("top_speed", 66.0, {walk, "{t: 62.0, stop: {}}"}, {}, Runner::kFast,
                  {"CONFIG_OVERLAY=" + sourceDir() + "/config/overlays/closed-loop.yaml"});
     const auto v = walkSpeed(run.dir, 32.0, run.fell ? std::min(62.0, run.fall_time_s) : 62.0);
     std::printf(
-        "60 s at %.3f m/s on the shipped gait: %s, speed over the last 30 s: path %.3f m/s, "
-        "forward %.3f m/s\n",
-        kTopSpeed_m_s, run.fell ? "fell" : "walked on", v.path_m_s, v.forward_m_s);
+        "60 s at a %.3f m/s command on the shipped gait: %s, speed over the last 30 s: path "
+        "%.3f m/s, forward %.3f m/s\n",
+        kCommand_m_s, run.fell ? "fell" : "walked on", v.path_m_s, v.forward_m_s);
     std::ofstream(runDir() + "/top_speed.txt")
-        << "command_m_s " << kTopSpeed_m_s << "\nfell " << run.fell << "\nforward_m_s "
+        << "command_m_s " << kCommand_m_s << "\nfell " << run.fell << "\nforward_m_s "
         << v.forward_m_s << "\npath_m_s " << v.path_m_s << "\n";
     EXPECT_FALSE(run.fell) << "fell at t = " << run.fall_time_s << " s";
     EXPECT_GE(v.forward_m_s, kTopSpeed_m_s);
