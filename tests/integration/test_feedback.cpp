@@ -23,8 +23,10 @@
 //    (eq. 18) and designs LQR / PD gains (eq. 23-24).
 //  - Feedback.ClosedLoopForwardSpeed: 60 s at the full forward command with longer steps; the
 //    closed loop keeps walking at >= 0.21 m/s (the paper's figure), the open loop falls.
-//  - Feedback.TopSpeedOnTheShippedGaitFor60s: 60 s at 0.33 m/s on the shipped closed loop on the
+//  - Feedback.TopSpeedOnTheShippedGaitFor60s: 60 s at 0.35 m/s on the shipped closed loop on the
 //    step plan (config/overlays/closed-loop.yaml), no fall, >= 0.30 m/s (issue 19 item 7).
+//  - Feedback.FlatTopLiftRaisesTheTopSpeed: 60 s at 0.40 m/s: with the flat-top lift
+//    (lift_ramp_fraction 0.3) the closed loop walks on, with the shipped (1 - cos) lift it falls.
 //  - Feedback.PushTable (STRIDE_FEEDBACK_PUSH_TABLE=1, ~25 min: run the binary itself,
 //    `tools/netns/stride-netns build/bin/integration_test_feedback
 //    --gtest_filter=Feedback.PushTable`): bisection of the largest survivable 0.1 s push while
@@ -561,9 +563,10 @@ TEST(Feedback, TopSpeedOnTheShippedGaitFor60s) {
     // beyond the open-loop calibration (command_map max_forward_m_s 0.2 at v_g.x = 1, where the
     // limiter's norm bound holds v_g.x): the step planner plans the commanded speed's steps and
     // the step follower lengthens the CPG's steps to them (its offset, up to max_step_offset).
-    // Measured on stride-fast: 0.33 m/s walks at 0.301 m/s; 0.36 m/s falls at 8.1 s; v_g.x
-    // past 1 through the limiter instead (0.30 m/s at v_g.x 1.5) fell at 7.7 s.
-    constexpr double kCommand_m_s = 0.33, kTopSpeed_m_s = 0.30;
+    // Measured on stride-fast (forward speed over the last 30 s): 0.33 m/s walks at 0.301 m/s,
+    // 0.35 at 0.315, 0.36 falls at 8.1 s (ramped up from 0.15 over 6 s: at 55.5 s); v_g.x past 1
+    // through the limiter instead (0.30 m/s at v_g.x 1.5) fell at 7.7 s.
+    constexpr double kCommand_m_s = 0.35, kTopSpeed_m_s = 0.30;
     char walk[96];
     std::snprintf(walk, sizeof walk, "{t: 2.0, walk: {vx_m_s: %.3f, vy_m_s: 0.0, wz_rad_s: 0.0}}",
                   kCommand_m_s);
@@ -580,6 +583,33 @@ TEST(Feedback, TopSpeedOnTheShippedGaitFor60s) {
         << v.forward_m_s << "\npath_m_s " << v.path_m_s << "\n";
     EXPECT_FALSE(run.fell) << "fell at t = " << run.fall_time_s << " s";
     EXPECT_GE(v.forward_m_s, kTopSpeed_m_s);
+}
+
+TEST(Feedback, FlatTopLiftRaisesTheTopSpeed) {
+    // Issue 19 item 6, the lift-shape candidate (CpgParams::lift_ramp_fraction, off in the
+    // shipped gait): a flat-top lift (rise and fall over 0.3 of the swing each, area 0.7 of the
+    // swing instead of the (1 - cos) bump's 0.5) on the shipped closed loop. At a 0.40 m/s
+    // command the shipped gait falls; with the flat top it walks the minute. Measured on
+    // stride-fast (forward speed over the last 30 s): flat top 0.36 m/s -> 0.323, 0.38 -> 0.335,
+    // 0.40 -> 0.351; the shipped bump falls from 0.36 (8.1 s). The other candidates at 0.36 /
+    // 0.40: the forward swing at rest 0.25 rad before touchdown (swing_stop_advance_rad) walks
+    // / falls at 9.3 s; the lift angle (lift_angle_ratio 0.75) falls at 8.7 s / -.
+    const std::string walk = "{t: 2.0, walk: {vx_m_s: 0.40, vy_m_s: 0.0, wz_rad_s: 0.0}}";
+    const std::string overlay =
+        "CONFIG_OVERLAY=" + sourceDir() + "/config/overlays/closed-loop.yaml";
+    const auto flat =
+        runTrial("top_speed_flat_lift", 66.0, {walk, "{t: 62.0, stop: {}}"},
+                 {{"walking_control.cpg.lift_ramp_fraction", "0.3"}}, Runner::kFast, {overlay});
+    const auto bump = runTrial("top_speed_bump_lift", 66.0, {walk, "{t: 62.0, stop: {}}"}, {},
+                               Runner::kFast, {overlay});
+    const auto v = walkSpeed(flat.dir, 32.0, flat.fell ? std::min(62.0, flat.fall_time_s) : 62.0);
+    std::printf(
+        "60 s at a 0.40 m/s command: flat-top lift %s (forward %.3f m/s over the last 30 s), "
+        "the shipped lift %s\n",
+        flat.fell ? "fell" : "walked on", v.forward_m_s, bump.fell ? "fell" : "walked on");
+    EXPECT_FALSE(flat.fell) << "fell at t = " << flat.fall_time_s << " s";
+    EXPECT_GE(v.forward_m_s, 0.34);
+    EXPECT_TRUE(bump.fell) << "the shipped lift walked 0.40 m/s too: nothing shown by the shape";
 }
 
 TEST(Feedback, PushTable) {
