@@ -58,10 +58,7 @@ double legSwing(double phi, double ds, double stop_advance) {
     if (t <= support_len) return 1.0 - 2.0 * t / support_len;
     // Cubic Hermite from -1 to +1 with the ramp's slope at both ends (C1 joins).
     const double len = std::numbers::pi - ds;
-    const double s = (t - support_len) / len;
-    const double ms = m * len;
-    const double s2 = s * s, s3 = s2 * s;
-    return -(2 * s3 - 3 * s2 + 1) + ms * (s3 - 2 * s2 + s) + (-2 * s3 + 3 * s2) + ms * (s3 - s2);
+    return hermite((t - support_len) / len, -1.0, m * len, 1.0, m * len);
 }
 
 double legLift(double phi, double ds, double ramp_fraction) {
