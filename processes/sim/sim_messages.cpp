@@ -14,6 +14,7 @@ namespace stride::processes {
 
 using node::put3;
 using node::putQ;
+using node::v3;
 
 int64_t newSession() {
     std::random_device rd;
@@ -129,7 +130,6 @@ std::string servoCommands(const sim::World& world, const servo_cmd_t& m,
 
 std::string applySimControl(sim::World& world, const sim::RobotConfig& robot,
                             const sim_control_t& m, bool& paused) {
-    const auto v3 = [](const double* p) { return Eigen::Vector3d(p[0], p[1], p[2]); };
     try {
         switch (m.command) {
             case sim_control_t::PUSH:

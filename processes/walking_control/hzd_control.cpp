@@ -4,6 +4,7 @@
 #include "stride/common/params.hpp"
 #include "stride/node/node.hpp"
 #include "stride/node/options.hpp"
+#include "stride/node/wire_vectors.hpp"
 
 namespace stride::walking_control {
 
@@ -76,10 +77,6 @@ std::unique_ptr<hzd::TorqueWalker> makeWalker(const node::RobotInfo& robot, Torq
     } catch (const std::invalid_argument& e) {
         throw common::ConfigError(std::string("walking_control: ") + e.what());
     }
-}
-
-std::vector<double> toStd(const Eigen::VectorXd& v) {
-    return std::vector<double>(v.data(), v.data() + v.size());
 }
 
 }  // namespace
@@ -171,10 +168,10 @@ void HzdControl::tick(int64_t now_us) {
         node_.setState("no torques: A singular or invalid state");
         return publishState(now_us, status);
     }
-    cmd_.position_rad = toStd(out.position_ref_rad);
-    cmd_.velocity_rad_s = toStd(out.velocity_ref_rad_s);
-    cmd_.acceleration_rad_s2 = toStd(out.qdd);
-    cmd_.feedforward_torque_nm = toStd(out.tau);
+    cmd_.position_rad = node::toVector(out.position_ref_rad);
+    cmd_.velocity_rad_s = node::toVector(out.velocity_ref_rad_s);
+    cmd_.acceleration_rad_s2 = node::toVector(out.qdd);
+    cmd_.feedforward_torque_nm = node::toVector(out.tau);
     cmd_.utime = now_us;
     cmd_.source_utime = est_.source_utime;
     node_.publish("JOINT_CMD", cmd_);

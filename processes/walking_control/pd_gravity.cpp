@@ -10,6 +10,7 @@
 
 #include "stride/model/robot_model.hpp"
 #include "stride/node/message_checks.hpp"
+#include "stride/node/wire_vectors.hpp"
 
 namespace stride::walking_control {
 
@@ -84,14 +85,11 @@ class PdGravityControl : public node::Process {
             in_.world_from_trunk = Eigen::Quaterniond(est_.quat_wxyz[0], est_.quat_wxyz[1],
                                                       est_.quat_wxyz[2], est_.quat_wxyz[3]);
             const auto& out = hold_.step(in_);
-            const auto vec = [](const Eigen::VectorXd& v) {
-                return std::vector<double>(v.data(), v.data() + v.size());
-            };
-            cmd_.position_rad = vec(out.position_rad);
-            cmd_.velocity_rad_s = vec(out.velocity_rad_s);
-            cmd_.feedforward_torque_nm = vec(out.feedforward_torque_nm);
-            cmd_.stiffness_nm_rad = vec(out.stiffness_nm_rad);
-            cmd_.damping_nm_s_rad = vec(out.damping_nm_s_rad);
+            cmd_.position_rad = node::toVector(out.position_rad);
+            cmd_.velocity_rad_s = node::toVector(out.velocity_rad_s);
+            cmd_.feedforward_torque_nm = node::toVector(out.feedforward_torque_nm);
+            cmd_.stiffness_nm_rad = node::toVector(out.stiffness_nm_rad);
+            cmd_.damping_nm_s_rad = node::toVector(out.damping_nm_s_rad);
             cmd_.utime = now;
             cmd_.source_utime = est_.source_utime;
             node_.publish("JOINT_CMD", cmd_);

@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <vector>
+
 namespace stride::node {
 
 inline Eigen::Vector3d v3(const double* p) {
@@ -16,6 +18,10 @@ inline void put2(const Eigen::Vector2d& v, double* out) {
 }
 inline void put3(const Eigen::Vector3d& v, double* out) {
     for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+// A joint-indexed Eigen vector as an LCM variable-length array.
+inline std::vector<double> toVector(const Eigen::VectorXd& v) {
+    return std::vector<double>(v.data(), v.data() + v.size());
 }
 inline void putQ(const Eigen::Quaterniond& q, double* out) {
     out[0] = q.w();
