@@ -13,7 +13,10 @@ vars:
   SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
   CONFIG_OVERLAY: ""   # FILE[:FILE...] merged over CONFIG, e.g. ${ROOT}/config/overlays/closed-loop.yaml
   REALTIME: ""         # --realtime: every process SCHED_FIFO + mlockall (tools/bench/run-bench.sh)
-  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR} ${REALTIME}"
+  # --no-channel-filter: every process receives every channel's datagrams (the kernel channel
+  # filter, processes/common channel_filter.hpp, is on by default; the bench measures both)
+  CHANNEL_FILTER: ""
+  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR} ${REALTIME} ${CHANNEL_FILTER}"
 logger: {enabled: true, channels: ".*"}
 processes:
   - name: sim

@@ -10,7 +10,10 @@ vars:
   SCENARIO: "${ROOT}/config/scenarios/stand.yaml"
   CONFIG_OVERLAY: ""   # FILE[:FILE...] merged over CONFIG, e.g. ${ROOT}/config/overlays/closed-loop.yaml
   REALTIME: ""         # --realtime: every process SCHED_FIFO + mlockall (tools/bench/run-bench.sh)
-  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR} ${REALTIME}"
+  # --no-channel-filter: every process receives every channel's datagrams (the kernel channel
+  # filter, processes/common channel_filter.hpp, is on by default; the bench measures both)
+  CHANNEL_FILTER: ""
+  COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR} ${REALTIME} ${CHANNEL_FILTER}"
 # Lockstep waits for every process but not for lcm-logger, which drops datagrams when it falls 30
 # messages behind: as root it runs SCHED_FIFO (it blocks on its socket, so it only preempts the
 # busy processes when a message is there), else at niceness -10, so that they do not starve it.

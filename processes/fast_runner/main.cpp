@@ -16,6 +16,7 @@
 
 #include "hosted_group.hpp"
 #include "stride/common/config.hpp"
+#include "stride/node/resource_usage.hpp"
 
 #ifndef STRIDE_FAST_SOURCE_DIR
 #define STRIDE_FAST_SOURCE_DIR ""
@@ -116,6 +117,12 @@ int main(int argc, char** argv) {
         log(std::string("cannot run the group: ") + e.what());
         code = 2;
     }
+    // The whole group's cost in this one OS process, in the line a multi-process group's processes
+    // print at exit (stride-bench-report --process-logs RUNDIR/logs).
+    std::ofstream(run_dir / "logs" / "stride-fast.log")
+        << stride::node::formatResourceUsage("stride-fast",
+                                             stride::node::resourceUsageOfThisProcess())
+        << "\n";
     log("group stopped" + (code != 0 ? ", exit code " + std::to_string(code) : std::string()));
     return code;
 }

@@ -66,7 +66,9 @@ Node::Node(NodeOptions options, lcm::LCM* shared)
       stats_(period_us_),
       trigger_(period_us_, !opts_.tick_on.empty() && opts_.clock == ClockMode::Wall),
       clock_gap_us_(std::max<int64_t>(period_us_, kReplayClockGapUs)),
-      clock_filter_(common::SimClockFilterParams{5, clock_gap_us_}) {
+      clock_filter_(common::SimClockFilterParams{5, clock_gap_us_}),
+      channel_filter_(shared == nullptr && opts_.kernel_channel_filter ? udpmPort(opts_.lcm_url)
+                                                                       : std::nullopt) {
     if (!(opts_.rate_hz > 0.0) || opts_.rate_hz > 20000.0) {
         throw std::runtime_error(opts_.name + ": rate_hz " + std::to_string(opts_.rate_hz) +
                                  " is out of range (0, 20000]");
@@ -182,6 +184,11 @@ bool Node::checkOrder(const std::string& stream, const std::string& channel, int
     }
     last_utime_.emplace_back(stream, utime);
     return true;
+}
+
+void Node::afterSubscribe(const std::string& channel) {
+    const std::string said = channel_filter_.afterSubscribe(channel);
+    if (!said.empty()) std::fprintf(stderr, "%s: %s\n", opts_.name.c_str(), said.c_str());
 }
 
 void Node::drain() {

@@ -24,6 +24,8 @@ void addProcessOptions(CLI::App& app, ProcessArgs& args) {
     app.add_option("--lcm-url", args.lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, ttl=0)");
     app.add_option("--run-dir", args.run_dir, "run folder: resolved config goes to config/");
     app.add_flag("--realtime", args.realtime, "SCHED_FIFO + mlockall");
+    app.add_flag("--no-channel-filter", args.no_channel_filter,
+                 "udpm://: receive every channel's datagrams (no kernel channel filter)");
 }
 
 common::Config loadProcessSection(const ProcessArgs& args, const std::string& name) {
@@ -56,6 +58,7 @@ NodeOptions nodeOptions(const std::string& name, const ProcessArgs& args,
     o.clock = args.clock == "sim" ? ClockMode::Sim : ClockMode::Wall;
     o.lcm_url = args.lcm_url;
     o.realtime = args.realtime;
+    o.kernel_channel_filter = !args.no_channel_filter;
     return o;
 }
 

@@ -1,5 +1,9 @@
 #include "stride/node/process.hpp"
 
+#include <cstdio>
+
+#include "stride/node/resource_usage.hpp"
+
 namespace stride::node {
 
 ProcessSpec specFromCommandLine(const std::string& description,
@@ -46,6 +50,9 @@ int processMain(const std::string& name, const std::string& description, int arg
         Node n(spec.options);
         const std::unique_ptr<Process> p = spec.make(n);
         runProcess(n, *p);
+        // The process's whole cost, load-independent (tools/bench reads it from the log).
+        std::fprintf(stderr, "%s\n",
+                     formatResourceUsage(spec.options.name, resourceUsageOfThisProcess()).c_str());
         return 0;
     });
 }

@@ -8,16 +8,21 @@
 #include <stride/proc_status_t.hpp>
 #include <stride/servo_cmd_t.hpp>
 #include <stride/sim_clock_t.hpp>
+#include <stride/sim_sync_t.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "stride/lcmtypes/checked.hpp"
 #include "stride/logexport/lcmlog.hpp"
+#include "stride/node/resource_usage.hpp"
 
 namespace {
 
@@ -77,6 +82,59 @@ void printLatency(const char* what, const Latency& l, bool first) {
                 quantile(us, 0.99), maxOf(us), *std::min_element(us.begin(), us.end()), us.size());
 }
 
+// Each process's exit line (node/resource_usage.hpp) from the launcher's per-process logs in
+// `dir`; a respawned process's lives add up.
+std::map<std::string, stride::node::ResourceUsage> readResourceUsage(const std::string& dir) {
+    std::map<std::string, stride::node::ResourceUsage> by_name;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".log") continue;
+        std::ifstream in(entry.path());
+        std::string line;
+        while (std::getline(in, line)) {
+            const auto r = stride::node::parseResourceUsage(line);
+            if (!r) continue;
+            auto& u = by_name[r->name];
+            u.cpu_user_us += r->usage.cpu_user_us;
+            u.cpu_sys_us += r->usage.cpu_sys_us;
+            u.voluntary_switches += r->usage.voluntary_switches;
+            u.involuntary_switches += r->usage.involuntary_switches;
+        }
+    }
+    return by_name;
+}
+
+void printResourceUsage(const std::map<std::string, stride::node::ResourceUsage>& by_name,
+                        double sim_ms) {
+    std::printf(
+        "\nCost per simulated ms, load-independent (getrusage over each process's life, all its "
+        "threads, start-up included)\n");
+    if (by_name.empty()) {
+        std::printf("  no 'resources at exit' line in the process logs\n");
+        return;
+    }
+    std::printf("  %-16s %12s %12s %12s %12s\n", "process", "cpu us/ms", "sys share", "vol sw/ms",
+                "invol sw/ms");
+    stride::node::ResourceUsage total;
+    const auto row = [&](const std::string& name, const stride::node::ResourceUsage& u) {
+        std::printf("  %-16s %12.1f %12.2f %12.2f %12.2f\n", name.c_str(), u.cpuUs() / sim_ms,
+                    u.cpuUs() > 0 ? static_cast<double>(u.cpu_sys_us) / u.cpuUs() : 0.0,
+                    u.voluntary_switches / sim_ms, u.involuntary_switches / sim_ms);
+    };
+    for (const auto& [name, u] : by_name) {
+        row(name, u);
+        total.cpu_user_us += u.cpu_user_us;
+        total.cpu_sys_us += u.cpu_sys_us;
+        total.voluntary_switches += u.voluntary_switches;
+        total.involuntary_switches += u.involuntary_switches;
+    }
+    row("sum", total);
+    // On n cores the group cannot run faster than n / (its CPU time per simulated time).
+    std::printf(
+        "  cpu-time bound                      %.3f x real time on 1 core (sum of CPU "
+        "time: %.1f us per simulated ms)\n",
+        1e3 / (total.cpuUs() / sim_ms), total.cpuUs() / sim_ms);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -92,6 +150,10 @@ int main(int argc, char** argv) {
                    "the log (start-up)")
         ->capture_default_str();
     app.add_option("--title", title, "heading");
+    std::string process_logs;
+    app.add_option("--process-logs", process_logs,
+                   "the run's logs/ folder: adds each process's CPU time and context switches "
+                   "per simulated ms (its 'resources at exit' line)");
     CLI11_PARSE(app, argc, argv);
 
     std::map<std::string, Proc> procs;
@@ -105,6 +167,10 @@ int main(int argc, char** argv) {
     int64_t log_first = -1, log_last = 0, clk_count = 0, paused = 0;
     bool lockstep = false;
     int64_t bad = 0;
+    // The barrier's round trips: SIM_CLOCK steps that some participant answered (SIM_SYNC with
+    // utime >= 0; -1 is a hello).
+    std::set<int64_t> answered_clocks;
+    int64_t answers = 0;
     try {
         stride::logexport::LogReader reader(log);
         stride::logexport::LogEvent ev;
@@ -129,6 +195,16 @@ int main(int argc, char** argv) {
                 lockstep = m.lockstep;
                 if (m.paused) ++paused;
                 if (warm && m.real_time_factor > 0.0) rtf_msg.push_back(m.real_time_factor);
+            } else if (ev.channel == "SIM_SYNC") {
+                stride::sim_sync_t m{};
+                if (!decode(ev, m)) {
+                    ++bad;
+                    continue;
+                }
+                if (m.utime >= 0) {
+                    ++answers;
+                    answered_clocks.insert(m.utime);
+                }
             } else if (ev.channel == "PROC_STATUS") {
                 stride::proc_status_t m{};
                 if (!decode(ev, m)) {
@@ -232,6 +308,22 @@ int main(int argc, char** argv) {
             }
             std::printf("  datagrams per simulated ms          %.2f (%s)\n", total / (sim_s * 1e3),
                         top.c_str());
+            if (lockstep)
+                std::printf(
+                    "  barrier round trips per sim. ms     %.3f (%.2f answers per round trip)\n",
+                    static_cast<double>(answered_clocks.size()) / (sim_s * 1e3),
+                    answered_clocks.empty() ? 0.0
+                                            : static_cast<double>(answers) /
+                                                  static_cast<double>(answered_clocks.size()));
+            if (!process_logs.empty()) {
+                try {
+                    printResourceUsage(readResourceUsage(process_logs), sim_s * 1e3);
+                } catch (const std::exception& e) {
+                    std::fprintf(stderr, "stride-bench-report: %s: %s\n", process_logs.c_str(),
+                                 e.what());
+                    return 1;
+                }
+            }
         }
     }
 

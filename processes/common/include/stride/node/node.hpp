@@ -47,6 +47,7 @@
 #include "stride/common/loop_stats.hpp"
 #include "stride/common/sim_clock_filter.hpp"
 #include "stride/lcmtypes/checked.hpp"
+#include "stride/node/channel_filter.hpp"
 #include "stride/node/tick_trigger.hpp"
 
 namespace stride::node {
@@ -64,6 +65,9 @@ struct NodeOptions {
     // Wall clock: tick on each accepted message of this channel, rate_hz the fallback ("": fixed
     // rate). Lockstep keeps the grid (the simulator's barrier waits on it).
     std::string tick_on;
+    // udpm://: drop datagrams on channels this Node does not subscribe to in the kernel, before
+    // they wake its LCM receive thread (channel_filter.hpp; the order of the rest is unchanged).
+    bool kernel_channel_filter = true;
 };
 
 // Returns "" when the message is acceptable, else a short reason ("nan", "size", "range", ...).
@@ -150,6 +154,9 @@ class Node {
     void sendSync(int64_t clock_utime);
     // False (counted as <channel>/out_of_order) if utime is older than the last on `stream`.
     bool checkOrder(const std::string& stream, const std::string& channel, int64_t utime);
+    // Around every subscription on an own udpm LCM: the kernel channel filter follows it.
+    void beforeSubscribe() { channel_filter_.beforeSubscribe(); }
+    void afterSubscribe(const std::string& channel);
 
     NodeOptions opts_;
     int64_t period_us_;
@@ -176,6 +183,7 @@ class Node {
     static constexpr int64_t kReplayClockGapUs = 500'000;
     int64_t clock_gap_us_;
     common::SimClockFilter clock_filter_;
+    ChannelFilter channel_filter_;    // own udpm LCM only
     int64_t sim_clock_us_ = -1;       // newest SIM_CLOCK accepted
     bool sim_clock_pending_ = false;  // a new clock arrived and has not been acted on
     bool sim_clock_repeat_ = false;   // the simulator re-sent a clock: re-send our SYNC
@@ -239,7 +247,9 @@ void Node::subscribe(const std::string& channel, std::function<void(const Msg&)>
     s->validate = std::move(validate);
     s->triggers = trigger_.eventDriven() && channel == opts_.tick_on;
     trigger_subscribed_ = trigger_subscribed_ || s->triggers;
+    beforeSubscribe();
     s->sub = lcm_->subscribe(channel, &Subscription<Msg>::onMessage, s.get());
+    afterSubscribe(channel);
     // Latest-state loops: keep every queued message so none is lost between ticks.
     s->sub->setQueueCapacity(0);
     lcm_subs_.push_back(s->sub);

@@ -19,6 +19,7 @@ struct ProcessArgs {
     std::string lcm_url;
     std::string run_dir;  // where to save the resolved configuration (optional)
     bool realtime = false;
+    bool no_channel_filter = false;  // NodeOptions::kernel_channel_filter off
 };
 
 // Adds the shared options to a CLI11 app.
