@@ -240,13 +240,13 @@ if [[ $system -eq 1 ]]; then
         [[ -s "$out/$1.report.txt" ]] || { echo "-"; return; }
         awk -v c="$2" '$1 == "sum" { print $c; exit }' "$out/$1.report.txt"
     }
-    bullet() {  # bullet NAME: a bench_sim row's time per step in us
+    bullet() {  # bullet NAME: a bench_sim row's CPU time per step in us
         [[ -s "$out/bench_sim.txt" ]] || { echo "-"; return; }
         case "$1" in
             replay) awk '/^BM_WorldStepKidReplaying/ { for (i = 1; i <= NF; ++i) if ($i ~ /^per_step=/) {
                         v = substr($i, 10); u = substr(v, length(v)); n = v + 0;
                         if (u == "m") n *= 1000; else if (u != "u") n *= 1e6; printf "%.1f us", n } exit }' "$out/bench_sim.txt" ;;
-            *) awk -v b="$1" '$1 == b { printf "%s %s", $2, $3; exit }' "$out/bench_sim.txt" ;;
+            *) awk -v b="$1" '$1 == b { printf "%s %s", $4, $5; exit }' "$out/bench_sim.txt" ;;  # CPU time
         esac
     }
     echo "=================== summary (issue 17; $(cut -d' ' -f1-3 /proc/loadavg) load, $(nproc) cores) ==================="
@@ -272,7 +272,7 @@ if [[ $system -eq 1 ]]; then
     printf '%-44s %14s %14s\n' "  voluntary context switches, --no-channel-filter" "$(cost lockstep-stand-nofilter 4)" "$(cost lockstep-demo-nofilter 4)"
     printf '%-44s %14s %14s\n' "  datagrams (multi-process)" "$(figure lockstep-stand 'datagrams per simulated ms' 5)" "$(figure lockstep-demo 'datagrams per simulated ms' 5)"
     printf '%-44s %14s %14s\n' "  barrier round trips (multi-process)" "$(figure lockstep-stand 'barrier round trips' 7)" "$(figure lockstep-demo 'barrier round trips' 7)"
-    printf '%-44s %14s %14s\n' "Bullet alone, sim::World::step (bench_sim)" "$(bullet BM_WorldStepKidStanding)" "$(bullet replay)"
+    printf '%-44s %14s %14s\n' "Bullet alone, CPU per World::step (bench_sim)" "$(bullet BM_WorldStepKidStanding)" "$(bullet replay)"
     echo "(targets: fast >= 10x walking, within 25 % of its compute-only bound; multi-process >= 1.5x;"
     echo " servo driver p99 <= 2 % of its 1 ms period; 10x needs <= 100 us of CPU per simulated ms)"
     if [[ $realtime -eq 1 ]]; then

@@ -122,7 +122,8 @@ void BM_WorldStepKidReplayingLoggedServoCommands(benchmark::State& state) {
     }
     state.counters["logged_commands"] = static_cast<double>(cmds.size());
     state.counters["fallen"] = w->truth().fallen ? 1.0 : 0.0;
-    // Seconds per step (shown with its SI prefix: "95u" is 95 us).
+    // CPU seconds per step (Google Benchmark divides rates by the CPU time; shown with its SI
+    // prefix: "95u" is 95 us).
     state.counters["per_step"] = benchmark::Counter(
         static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
