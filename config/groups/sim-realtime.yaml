@@ -17,7 +17,11 @@ vars:
   # filter, processes/common channel_filter.hpp, is on by default; the bench measures both)
   CHANNEL_FILTER: ""
   COMMON: "--config ${CONFIG} --config-overlay '${CONFIG_OVERLAY}' --robot ${ROBOT} --clock ${CLOCK} --run-dir ${RUNDIR} ${REALTIME} ${CHANNEL_FILTER}"
-logger: {enabled: true, channels: ".*"}
+# lcm-logger drops datagrams once 30 are queued for it: at SCHED_OTHER under load it lost ~40 % of
+# SERVO_CMD and JOINT_CMD (573 of 1000 Hz logged while the driver ticked 1000 Hz), which made the
+# first-appearance latency's tail (a dropped SERVO_CMD moves the first one logged later). As root
+# it runs SCHED_FIFO 5 (below the group's --realtime 40; it blocks on its socket), else nice -10.
+logger: {enabled: true, channels: ".*", nice: -10, realtime_priority: 5}
 processes:
   - name: sim
     exec: "${BIN}/stride-sim ${COMMON}"
