@@ -193,7 +193,8 @@ if [[ $system -eq 1 ]]; then
     }
     servo() {  # servo REPORT: "mean/p99 us"
         [[ -s "$out/$1.report.txt" ]] || { echo "-"; return; }
-        awk '$1 == "servo_driver" { printf "%s / %s us (%.1f %%)", $5, $6, 100 * $6 / 1000; exit }' "$out/$1.report.txt"
+        # The per-process PROC_STATUS row (its second column is the clock), not the cost table's.
+        awk '$1 == "servo_driver" && ($2 == "sim" || $2 == "wall") { printf "%s / %s us (%.1f %%)", $5, $6, 100 * $6 / 1000; exit }' "$out/$1.report.txt"
     }
     if [[ $realtime -eq 1 ]]; then
         # The real-time runs: stand for rt_s seconds (a generated scenario, same as stand.yaml but
@@ -244,8 +245,9 @@ if [[ $system -eq 1 ]]; then
         [[ -s "$out/bench_sim.txt" ]] || { echo "-"; return; }
         case "$1" in
             replay) awk '/^BM_WorldStepKidReplaying/ { for (i = 1; i <= NF; ++i) if ($i ~ /^per_step=/) {
-                        v = substr($i, 10); u = substr(v, length(v)); n = v + 0;
-                        if (u == "m") n *= 1000; else if (u != "u") n *= 1e6; printf "%.1f us", n } exit }' "$out/bench_sim.txt" ;;
+                        v = substr($i, 10); sub(/s$/, "", v); u = substr(v, length(v)); n = v + 0;
+                        if (u == "m") n *= 1000; else if (u == "n") n /= 1000; else if (u != "u") n *= 1e6
+                        printf "%.1f us", n } exit }' "$out/bench_sim.txt" ;;
             *) awk -v b="$1" '$1 == b { printf "%s %s", $4, $5; exit }' "$out/bench_sim.txt" ;;  # CPU time
         esac
     }
@@ -268,8 +270,8 @@ if [[ $system -eq 1 ]]; then
     printf '%-44s %14s %14s\n' "  CPU us, sum of the processes (getrusage)" "$(cost lockstep-stand 2)" "$(cost lockstep-demo 2)"
     printf '%-44s %14s %14s\n' "  CPU us, fast runner (one process)" "$(cost fast-stand 2)" "$(cost fast-demo 2)"
     printf '%-44s %14s %14s\n' "  CPU us, processes, --no-channel-filter" "$(cost lockstep-stand-nofilter 2)" "$(cost lockstep-demo-nofilter 2)"
-    printf '%-44s %14s %14s\n' "  voluntary context switches, processes" "$(cost lockstep-stand 4)" "$(cost lockstep-demo 4)"
-    printf '%-44s %14s %14s\n' "  voluntary context switches, --no-channel-filter" "$(cost lockstep-stand-nofilter 4)" "$(cost lockstep-demo-nofilter 4)"
+    printf '%-44s %14s %14s\n' "  vol. context switches, processes" "$(cost lockstep-stand 4)" "$(cost lockstep-demo 4)"
+    printf '%-44s %14s %14s\n' "  vol. context switches, --no-channel-filter" "$(cost lockstep-stand-nofilter 4)" "$(cost lockstep-demo-nofilter 4)"
     printf '%-44s %14s %14s\n' "  datagrams (multi-process)" "$(figure lockstep-stand 'datagrams per simulated ms' 5)" "$(figure lockstep-demo 'datagrams per simulated ms' 5)"
     printf '%-44s %14s %14s\n' "  barrier round trips (multi-process)" "$(figure lockstep-stand 'barrier round trips' 7)" "$(figure lockstep-demo 'barrier round trips' 7)"
     printf '%-44s %14s %14s\n' "Bullet alone, CPU per World::step (bench_sim)" "$(bullet BM_WorldStepKidStanding)" "$(bullet replay)"
