@@ -323,6 +323,8 @@ TEST(MessageChecks, SimControlRefusesNonFiniteADurationOutOfRangeAndAnUnknownGro
         m.command = sim_control_t::GROUND;
         const bool known = v == sim_control_t::GROUND_RIGID || v == sim_control_t::GROUND_SOFT;
         EXPECT_EQ(node::checkSimControl(m), known ? "" : "range") << "ground_model " << v;
+    }
+}
 
 TEST(MessageChecks, JointCmdRefusesNonFiniteSetpointsAndAModeNoControllerMayCommand) {
     joint_cmd_t valid{};
