@@ -59,6 +59,10 @@ void GaitEvaluator::sample(const Eigen::MatrixXd& alpha, double T, double s,
                                  0.5 * (sole_.y_min_m + sole_.y_max_m), -sole_.height_m);
     out.swing_position_m = sw * centre - centre;
     out.swing_rpy_rad = rpy(sw.linear());
+    const Eigen::Matrix<double, 6, 1> twist =
+        model_.frameJacobian(out.q, r.swing_foot_link, r.stance_foot_link, centre) * out.qd;
+    out.swing_velocity_m_s = twist.head<3>();
+    out.swing_angular_velocity_rad_s = twist.tail<3>();
     out.swing_corner_heights_m =
         swingCornerHeights(model_, out.q, r.swing_foot_link, r.stance_foot_link, sole_);
     out.swing_lowest_corner_m = out.swing_corner_heights_m.minCoeff();

@@ -17,7 +17,7 @@ GaitProblem::GaitProblem(const model::RobotModel& model, const BipedRoles& roles
       n_(model.numDofs()) {}
 
 namespace {
-constexpr int kImpactRows = 14 + 6 + 3;
+constexpr int kImpactRows = 14 + 6 + 3 + 5;  // periodicity, touchdown pose, impulse, rates
 constexpr int kSampleRows = 13;
 double samplePhase(int k, int K) {
     return 0.5 * (1.0 - std::cos(M_PI * k / (K - 1)));
@@ -30,9 +30,20 @@ double clearanceProfile(double s) {
 }  // namespace
 
 std::string GaitProblem::rowName(int i) {
-    static const char* impact[] = {"swing x",    "swing y",          "swing z",
-                                   "swing roll", "swing pitch",      "swing yaw",
-                                   "impulse z",  "impulse friction", "old foot lift"};
+    static const char* impact[] = {"swing x",
+                                   "swing y",
+                                   "swing z",
+                                   "swing roll",
+                                   "swing pitch",
+                                   "swing yaw",
+                                   "impulse z",
+                                   "impulse friction",
+                                   "old foot lift",
+                                   "touchdown sink rate",
+                                   "touchdown roll rate",
+                                   "touchdown pitch rate",
+                                   "touchdown slip x",
+                                   "touchdown slip y"};
     static const char* sample[] = {
         "zmp x",    "zmp y",    "Fz",       "friction",   "theta rate",  "corner 0", "corner 1",
         "corner 2", "corner 3", "feet gap", "torso roll", "torso pitch", "knee bend"};
@@ -84,6 +95,12 @@ double GaitProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& g) const
     g[row++] = (spec_.friction * spec_.friction * J.z() * J.z() - J.head<2>().squaredNorm()) /
                (model_.totalMass() * model_.totalMass());
     g[row++] = imp.impact.old_foot_velocity_m_s.z();
+    // What the swing foot brings into the impact (bounded in bounds() when the spec asks).
+    g[row++] = -end.swing_velocity_m_s.z();
+    g[row++] = end.swing_angular_velocity_rad_s.x();
+    g[row++] = end.swing_angular_velocity_rad_s.y();
+    g[row++] = end.swing_velocity_m_s.x();
+    g[row++] = end.swing_velocity_m_s.y();
 
     const int K = spec_.samples;
     double cost = 0.0;
@@ -142,6 +159,16 @@ void GaitProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vector
     gl.segment(row, 3).setZero();
     gu.segment(row, 3).setConstant(inf);
     row += 3;
+    // A negative spec value leaves the row free.
+    const auto bound = [&](double limit, bool one_sided) {
+        const double b = limit < 0.0 ? inf : limit;
+        gl[row] = one_sided ? -inf : -b, gu[row++] = b;
+    };
+    bound(spec_.touchdown_max_sink_m_s, true);
+    bound(spec_.touchdown_max_rotation_rad_s, false);
+    bound(spec_.touchdown_max_rotation_rad_s, false);
+    bound(spec_.touchdown_max_slip_m_s, false);
+    bound(spec_.touchdown_max_slip_m_s, false);
     const SoleGeometry& sole = spec_.sole;
     const double mgn = spec_.zmp_margin_m;
     for (int k = 0; k < spec_.samples; ++k) {

@@ -26,7 +26,14 @@ struct GaitSpec {
     double min_theta_rate_rad_s = 0.05;   ///< θ̇ ≥ this (strictly monotone θ, eq. 8)
     double min_feet_gap_m = 0.12;  ///< lateral distance of the sole centres ≥ this (no collision)
     double max_torso_tilt_rad = 0.15;
-    double hip_height_m = 0.74;  ///< initial guess: hip above the stance ankle
+    // The touchdown as Bullet's rigid box contact can reproduce it (eq. 7 is an instantaneous
+    // impact; a sole arriving fast or rotating makes a several-ms, bouncing corner-first impact in
+    // the simulator: libs/hzd/README.md, "Why the Bullet walk diverges"). Negative: no bound.
+    double touchdown_max_sink_m_s = -1.0;  ///< swing sole centre's downward speed at s = 1 ≤ this
+    /// |roll|, |pitch| rate of the swing foot at s = 1 ≤ this (rad/s)
+    double touchdown_max_rotation_rad_s = -1.0;
+    double touchdown_max_slip_m_s = -1.0;  ///< |x|, |y| speed of the swing sole centre at s = 1
+    double hip_height_m = 0.74;            ///< initial guess: hip above the stance ankle
     // Objective: ∫ΓᵀΓ dt / L (energy of the paper's "minimization of the energy consumption",
     // as the usual torque-squared proxy), scaled to O(1), plus the torso tilt.
     double torque_weight = 1e-4;

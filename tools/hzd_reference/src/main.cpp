@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Periodic reference gait h^d(theta), ZMP^d(theta) of the steering paper (IPOPT)"};
     std::string urdf, out_path, left = "left_", right = "right_", torso_name = "trunk";
     tool::GaitSpec spec;
+    std::string warm_start;
     int print_level = 0;
     app.add_option("--urdf", urdf, "robot URDF")->required();
     app.add_option("--out", out_path, "output reference file")->required();
@@ -33,6 +34,20 @@ int main(int argc, char** argv) {
     app.add_option("--sole-y-max", spec.sole.y_max_m, "sole y max in the foot frame (m)");
     app.add_option("--sole-height", spec.sole.height_m, "ankle above the sole (m)");
     app.add_option("--degree", spec.degree, "Bezier degree");
+    app.add_option("--duration-min", spec.duration_min_s, "shortest step duration T (s)");
+    app.add_option("--duration-max", spec.duration_max_s, "longest step duration T (s)");
+    app.add_option("--duration-guess", spec.duration_guess_s, "T of the initial guess (s)");
+    app.add_option("--touchdown-max-sink", spec.touchdown_max_sink_m_s,
+                   "bound on the swing sole's downward speed at touchdown (m/s; < 0: none)");
+    app.add_option(
+        "--touchdown-max-rotation", spec.touchdown_max_rotation_rad_s,
+        "bound on the swing foot's roll and pitch rates at touchdown (rad/s; < 0: none)");
+    app.add_option("--touchdown-max-slip", spec.touchdown_max_slip_m_s,
+                   "bound on the swing sole's horizontal speed at touchdown (m/s; < 0: none)");
+    app.add_option("--initial", warm_start,
+                   "start IPOPT from this reference file's coefficients and T instead of the "
+                   "built-in guess (e.g. the committed reference, to add a constraint to it)");
+    app.add_option("--max-iterations", spec.max_iterations, "IPOPT iteration limit");
     app.add_option("--print-level", print_level, "IPOPT print level (0-12)");
     CLI11_PARSE(app, argc, argv);
 
@@ -40,8 +55,19 @@ int main(int argc, char** argv) {
         const model::RobotModel m = model::RobotModel::fromUrdfFile(urdf);
         const BipedRoles roles(m, LegNames::withPrefix(left), LegNames::withPrefix(right));
         const int torso = m.linkIndex(torso_name);
-        const tool::InitialGuess guess = tool::makeInitialGuess(m, roles, torso, spec);
-        std::printf("initial guess: IK residual %.2e\n", guess.ik_residual);
+        tool::InitialGuess guess;
+        if (warm_start.empty()) {
+            guess = tool::makeInitialGuess(m, roles, torso, spec);
+            std::printf("initial guess: IK residual %.2e\n", guess.ik_residual);
+        } else {
+            const ReferenceGait start = ReferenceGait::readFile(warm_start);
+            if (start.jointNames() != m.jointNames() || start.degree() != spec.degree)
+                throw std::runtime_error("--initial " + warm_start +
+                                         ": another joint order or Bezier degree");
+            guess.alpha = start.alpha();
+            guess.duration_s = start.duration();
+            std::printf("initial guess: %s (T %.4f s)\n", warm_start.c_str(), guess.duration_s);
+        }
         const tool::GaitProblem problem(m, roles, torso, spec);
         const tool::GaitNlpResult res =
             solveGait(problem, guess.alpha, guess.duration_s, print_level);
@@ -106,7 +132,16 @@ int main(int argc, char** argv) {
             << "min ZMP margin to the sole edges " << min_margin << " m, min swing clearance "
             << min_clear << " m, max |torque| " << max_tau << " Nm\n"
             << "periodicity residual |qd(0) - E I qd(1)| = " << imp.velocity_residual.norm()
-            << " rad/s, impact impulse (" << imp.impact.impulse_ns.transpose() << ") N s";
+            << " rad/s, impact impulse (" << imp.impact.impulse_ns.transpose() << ") N s\n"
+            << "swing sole at touchdown: velocity (" << smp.swing_velocity_m_s.transpose()
+            << ") m/s, angular velocity (" << smp.swing_angular_velocity_rad_s.transpose()
+            << ") rad/s\n"
+            << "options: duration " << spec.duration_min_s << " .. " << spec.duration_max_s
+            << " s (guess " << spec.duration_guess_s << "), touchdown max sink "
+            << spec.touchdown_max_sink_m_s << " m/s, max rotation "
+            << spec.touchdown_max_rotation_rad_s << " rad/s, max slip "
+            << spec.touchdown_max_slip_m_s << " m/s (< 0: none), initial guess "
+            << (warm_start.empty() ? std::string("built-in") : warm_start);
         std::ofstream out(out_path);
         if (!out) throw std::runtime_error("cannot write '" + out_path + "'");
         ref.writeText(out, hdr.str());

@@ -42,6 +42,10 @@ struct GaitSample {
     /// (stance frame).
     Eigen::Vector3d swing_position_m = Eigen::Vector3d::Zero();
     Eigen::Vector3d swing_rpy_rad = Eigen::Vector3d::Zero();
+    /// Velocity of the swing sole centre and angular velocity of the swing foot relative to the
+    /// stance foot (stance frame): at s = 1 what the foot brings into the impact.
+    Eigen::Vector3d swing_velocity_m_s = Eigen::Vector3d::Zero();
+    Eigen::Vector3d swing_angular_velocity_rad_s = Eigen::Vector3d::Zero();
     /// Heights of the four swing sole corners above the stance sole plane, and the lowest.
     Eigen::Vector4d swing_corner_heights_m = Eigen::Vector4d::Zero();
     double swing_lowest_corner_m = 0.0;
