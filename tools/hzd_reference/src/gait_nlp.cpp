@@ -17,7 +17,7 @@ GaitProblem::GaitProblem(const model::RobotModel& model, const BipedRoles& roles
       n_(model.numDofs()) {}
 
 namespace {
-constexpr int kImpactRows = 14 + 6 + 3 + 5;  // periodicity, touchdown pose, impulse, rates
+constexpr int kImpactRows = 14 + 6 + 3 + 6;  // periodicity, touchdown pose, impulse, rates
 constexpr int kSampleRows = 13;
 double samplePhase(int k, int K) {
     return 0.5 * (1.0 - std::cos(M_PI * k / (K - 1)));
@@ -42,6 +42,7 @@ std::string GaitProblem::rowName(int i) {
                                    "touchdown sink rate",
                                    "touchdown roll rate",
                                    "touchdown pitch rate",
+                                   "touchdown yaw rate",
                                    "touchdown slip x",
                                    "touchdown slip y"};
     static const char* sample[] = {
@@ -99,6 +100,7 @@ double GaitProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& g) const
     g[row++] = -end.swing_velocity_m_s.z();
     g[row++] = end.swing_angular_velocity_rad_s.x();
     g[row++] = end.swing_angular_velocity_rad_s.y();
+    g[row++] = end.swing_angular_velocity_rad_s.z();
     g[row++] = end.swing_velocity_m_s.x();
     g[row++] = end.swing_velocity_m_s.y();
 
@@ -165,8 +167,10 @@ void GaitProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vector
         gl[row] = one_sided ? -inf : -b, gu[row++] = b;
     };
     bound(spec_.touchdown_max_sink_m_s, true);
+    if (spec_.touchdown_min_sink_m_s > 0.0) gl[row - 1] = spec_.touchdown_min_sink_m_s;
     bound(spec_.touchdown_max_rotation_rad_s, false);
     bound(spec_.touchdown_max_rotation_rad_s, false);
+    bound(spec_.touchdown_max_yaw_rate_rad_s, false);
     bound(spec_.touchdown_max_slip_m_s, false);
     bound(spec_.touchdown_max_slip_m_s, false);
     const SoleGeometry& sole = spec_.sole;

@@ -29,9 +29,14 @@ struct GaitSpec {
     // The touchdown as Bullet's rigid box contact can reproduce it (eq. 7 is an instantaneous
     // impact; a sole arriving fast or rotating makes a several-ms, bouncing corner-first impact in
     // the simulator: libs/hzd/README.md, "Why the Bullet walk diverges"). Negative: no bound.
-    double touchdown_max_sink_m_s = -1.0;  ///< swing sole centre's downward speed at s = 1 ≤ this
+    double touchdown_max_sink_m_s = -1.0;
+    /// The swing sole centre's downward speed at s = 1 ≥ this (m/s; ≤ 0: none): a sole arriving
+    /// too slowly makes the touchdown time hang on millimetres of height error.
+    double touchdown_min_sink_m_s = 0.0;  ///< swing sole centre's downward speed at s = 1 ≤ this
     /// |roll|, |pitch| rate of the swing foot at s = 1 ≤ this (rad/s)
     double touchdown_max_rotation_rad_s = -1.0;
+    /// |yaw| rate of the swing foot at s = 1 ≤ this (rad/s): Bullet's friction has to stop it
+    double touchdown_max_yaw_rate_rad_s = -1.0;
     double touchdown_max_slip_m_s = -1.0;  ///< |x|, |y| speed of the swing sole centre at s = 1
     double hip_height_m = 0.74;            ///< initial guess: hip above the stance ankle
     // Objective: ∫ΓᵀΓ dt / L (energy of the paper's "minimization of the energy consumption",

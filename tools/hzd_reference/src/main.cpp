@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
     app.add_option(
         "--touchdown-max-rotation", spec.touchdown_max_rotation_rad_s,
         "bound on the swing foot's roll and pitch rates at touchdown (rad/s; < 0: none)");
+    app.add_option("--touchdown-max-yaw-rate", spec.touchdown_max_yaw_rate_rad_s,
+                   "bound on the swing foot's yaw rate at touchdown (rad/s; < 0: none)");
     app.add_option("--touchdown-max-slip", spec.touchdown_max_slip_m_s,
                    "bound on the swing sole's horizontal speed at touchdown (m/s; < 0: none)");
     app.add_option("--initial", warm_start,
@@ -137,9 +139,10 @@ int main(int argc, char** argv) {
             << ") m/s, angular velocity (" << smp.swing_angular_velocity_rad_s.transpose()
             << ") rad/s\n"
             << "options: duration " << spec.duration_min_s << " .. " << spec.duration_max_s
-            << " s (guess " << spec.duration_guess_s << "), touchdown max sink "
-            << spec.touchdown_max_sink_m_s << " m/s, max rotation "
-            << spec.touchdown_max_rotation_rad_s << " rad/s, max slip "
+            << " s (guess " << spec.duration_guess_s << "), touchdown sink "
+            << spec.touchdown_min_sink_m_s << " .. " << spec.touchdown_max_sink_m_s
+            << " m/s, max rotation " << spec.touchdown_max_rotation_rad_s << " rad/s, max yaw rate "
+            << spec.touchdown_max_yaw_rate_rad_s << " rad/s, max slip "
             << spec.touchdown_max_slip_m_s << " m/s (< 0: none), initial guess "
             << (warm_start.empty() ? std::string("built-in") : warm_start);
         std::ofstream out(out_path);
