@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
     app.add_option(
         "--touchdown-max-rotation", spec.touchdown_max_rotation_rad_s,
         "bound on the swing foot's roll and pitch rates at touchdown (rad/s; < 0: none)");
+    app.add_option("--touchdown-min-sink", spec.touchdown_min_sink_m_s,
+                   "least downward speed of the swing sole at touchdown (m/s; <= 0: none)");
     app.add_option("--touchdown-max-yaw-rate", spec.touchdown_max_yaw_rate_rad_s,
                    "bound on the swing foot's yaw rate at touchdown (rad/s; < 0: none)");
     app.add_option("--touchdown-max-slip", spec.touchdown_max_slip_m_s,
