@@ -4,6 +4,8 @@
 // flat-foot model.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -56,6 +58,33 @@ TEST(AdultReference, PeriodicZmpInSoleMonotoneThetaFlatImpact) {
     EXPECT_LT(s.swing_rpy_rad.head<2>().norm(), 1e-5);  // flat at the impact
     EXPECT_LT(s.swing_corner_heights_m.cwiseAbs().maxCoeff(), 1e-4);
     EXPECT_GT(s.swing_position_m.x(), 0.1);  // forward
+}
+
+// GaitSample's swing sole twist (what the foot brings into the impact; stride-hzd-reference's
+// --touchdown-* rows bound it at s = 1) against central differences in s of the swing sole's
+// position and of the swing foot's orientation, along the committed reference and near touchdown.
+TEST(AdultReference, SwingSoleTwistMatchesDifferencesOfItsPose) {
+    const Adult& a = adult();
+    GaitEvaluator ev(a.model, a.roles, a.sole, a.model.linkIndex("trunk"));
+    const StanceRoles& r = a.roles.roles(stride::common::Side::kLeft);
+    const double T = a.ref.duration(), h = 1e-5;
+    const auto rotation = [&](double s) {
+        GaitSample g;
+        ev.sample(a.ref.alpha(), T, s, g);
+        return Eigen::Matrix3d(
+            a.model.linkPose(g.q, r.swing_foot_link, r.stance_foot_link).linear());
+    };
+    for (double s : {0.05, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95, 0.999}) {
+        GaitSample c, p, m;
+        ev.sample(a.ref.alpha(), T, s, c);
+        ev.sample(a.ref.alpha(), T, s + h, p);
+        ev.sample(a.ref.alpha(), T, s - h, m);
+        const Eigen::Vector3d v = (p.swing_position_m - m.swing_position_m) / (2 * h * T);
+        const Eigen::AngleAxisd d(rotation(s + h) * rotation(s - h).transpose());
+        const Eigen::Vector3d w = d.axis() * d.angle() / (2 * h * T);
+        EXPECT_LT((c.swing_velocity_m_s - v).norm(), 1e-6 * (1.0 + v.norm())) << s;
+        EXPECT_LT((c.swing_angular_velocity_rad_s - w).norm(), 1e-6 * (1.0 + w.norm())) << s;
+    }
 }
 
 // Started exactly on the reference, the proposed law (default M1) on the rigid flat-foot model
