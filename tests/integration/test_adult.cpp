@@ -574,3 +574,28 @@ TEST(AdultWalk, DISABLED_ProposedLawRepeatsTheReferenceGaitInBullet) {
         EXPECT_GT(s.min_cop_margin_m, 0.005) << i;
     }
 }
+
+// Periodicity on the bounded-touchdown reference (issue 15; libs/hzd/README.md, "Touchdown
+// options"): reference_gait_touchdown.txt (the swing sole lands at 1.0 m/s down, 0.3 m/s of slip,
+// <= 0.5 rad/s; the committed reference at 1.49 m/s, 4.56 m/s, 5.5 rad/s), Bullet's contact
+// sub-stepped (sim.solver substeps 4, contact_erp 0.005), the touchdown 1 mm pressed in and
+// M1(6) = -8 (config/overlays/adult_walk_touchdown.yaml): 12 steps without a fall, the q2 error at
+// every section below 5e-3 rad (4.0e-3 measured on stride-fast).
+TEST(AdultWalk, TouchdownReferenceWalksTwelveStepsInBullet) {
+    const Walk w = runWalk(
+        "adult_walk_touchdown", "adult_walk_touchdown",
+        {"adult_walk.yaml", "adult_walk_touchdown.yaml", "adult_walk_touchdown_start.yaml"});
+    ASSERT_FALSE(w.fell) << w.describe();
+    ASSERT_GE(w.touchdowns, 10) << w.describe();
+    EXPECT_GT(w.distance_m, 10 * 0.25 * 0.8);  // 0.25 m steps
+    EXPECT_EQ(w.no_torque_ticks, 0);
+    for (std::size_t i = 0; i + 1 < w.steps.size(); ++i) {
+        const auto& s = w.steps[i];
+        ASSERT_TRUE(s.crossed) << i;
+        EXPECT_LT(std::abs(s.q2_error), 5e-3) << i;
+        EXPECT_LT(std::abs(s.theta_rate_error), 0.1) << i;
+        EXPECT_NEAR(s.duration_s, 0.51, 0.04) << i;  // T = 0.510 s
+        EXPECT_LT(s.max_corner_m, 1e-3) << i;        // flat on its four corners (0.10 mm)
+        EXPECT_GT(s.min_cop_margin_m, 0.003) << i;   // 4.3 mm in step 7, 21.2 mm otherwise
+    }
+}
