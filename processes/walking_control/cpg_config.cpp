@@ -23,20 +23,15 @@ planning::StepPlanFollowerParams stepPlanParams(const common::Config& c, const g
 }  // namespace
 
 walking::KidWalkingParams cpgControlSettings(const common::Config& cfg, bool walk_enabled) {
-    walking::KidWalkingParams s;
+    // Keys, defaults and ranges: KidWalkingParams::describe() and the sets' own describe()s.
+    auto s = common::readParams<walking::KidWalkingParams>(cfg);
     s.walk_enabled = walk_enabled;
-    s.use_feedforward = cfg.get<bool>("use_feedforward", true);
-    s.feedforward_torques = cfg.get<bool>("feedforward_torques", true);
-    s.command_timeout_s = cfg.getInRange("command_timeout_s", 0.5, 0.01, 60.0);
     s.joint_command = common::readParams<gait::JointCommandParams>(cfg);
     s.cpg = common::readParams<gait::CpgParams>(cfg.optionalSection("cpg"));
     s.map = common::readParams<gait::MetricCommandMapParams>(cfg.optionalSection("command_map"));
-    auto fbc = cfg.optionalSection("feedback");
-    s.feedback_enabled = fbc.get<bool>("enabled", false);
+    const auto fbc = cfg.optionalSection("feedback");
     s.feedback = feedbackParams(fbc);
     const auto spc = cfg.optionalSection("step_plan");
-    s.step_plan_enabled = spc.get<bool>("enabled", false);
-    s.step_plan_turning = spc.get<bool>("turning", true);
     s.step_plan = stepPlanParams(spc, s.cpg, s.map);
     return s;
 }

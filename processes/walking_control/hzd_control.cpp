@@ -19,18 +19,6 @@ TorqueLaw hzdLaw(const std::string& controller) {
                               "' is not a steering-paper law (zmp, classical)");
 }
 
-hzd::SoleGeometry soleOf(const robot::RobotYaml& robot) {
-    const auto& size = robot.body.foot_size_m;
-    const auto& centre = robot.body.foot_centre_offset_m;
-    hzd::SoleGeometry s;
-    s.x_min_m = centre[0] - 0.5 * size[0];
-    s.x_max_m = centre[0] + 0.5 * size[0];
-    s.y_min_m = centre[1] - 0.5 * size[1];
-    s.y_max_m = centre[1] + 0.5 * size[1];
-    s.height_m = robot.body.sole_below_ankle_m;
-    return s;
-}
-
 namespace {
 
 // num_joints 0: the estimator has no joint state yet (skipped, not an error).
@@ -72,8 +60,8 @@ std::unique_ptr<hzd::TorqueWalker> makeWalker(const node::RobotInfo& robot, Torq
     }
     try {
         return std::make_unique<hzd::TorqueWalker>(
-            std::move(model), loadReference(robot, settings.reference_file), soleOf(robot),
-            std::move(friction), torque_limit, law, settings.walker);
+            std::move(model), loadReference(robot, settings.reference_file),
+            hzd::soleOf(robot.body), std::move(friction), torque_limit, law, settings.walker);
     } catch (const std::invalid_argument& e) {
         throw common::ConfigError(std::string("walking_control: ") + e.what());
     }

@@ -67,9 +67,6 @@ HzdControlSettings hzdControlSettings(const common::Config& section);
 /// "zmp" or "classical" -> the law; anything else throws common::ConfigError.
 TorqueLaw hzdLaw(const std::string& controller);
 
-/// The sole of robot.yaml (foot_size_m, foot_centre_offset_m, sole_below_ankle_m).
-hzd::SoleGeometry soleOf(const robot::RobotYaml& robot);
-
 class HzdControl : public node::Process {
   public:
     /// Throws common::ConfigError when the robot is not a torque-controlled 14-joint biped or the

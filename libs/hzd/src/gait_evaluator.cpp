@@ -16,6 +16,18 @@ Eigen::Vector3d rpy(const Eigen::Matrix3d& R) {
 
 }  // namespace
 
+SoleGeometry soleOf(const robot::BodyParams& body) {
+    const auto& size = body.foot_size_m;
+    const auto& centre = body.foot_centre_offset_m;
+    SoleGeometry s;
+    s.x_min_m = centre[0] - 0.5 * size[0];
+    s.x_max_m = centre[0] + 0.5 * size[0];
+    s.y_min_m = centre[1] - 0.5 * size[1];
+    s.y_max_m = centre[1] + 0.5 * size[1];
+    s.height_m = body.sole_below_ankle_m;
+    return s;
+}
+
 double SoleGeometry::margin(const Eigen::Vector2d& p) const {
     return std::min({p.x() - x_min_m, x_max_m - p.x(), p.y() - y_min_m, y_max_m - p.y()});
 }

@@ -15,8 +15,7 @@ struct Adult {
     model::RobotModel model = model::RobotModel::fromUrdfFile(dir() + "robot.urdf");
     BipedRoles roles{model, LegNames::withPrefix("left_"), LegNames::withPrefix("right_")};
     ReferenceGait ref = ReferenceGait::readFile(dir() + "reference_gait.txt");
-    // robot.yaml: 0.207 x 0.08 m sole, centre 0.02 m ahead of the ankle, 0.05925 m below it.
-    SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};
+    SoleGeometry sole = soleOf(robot::loadRobotYaml(dir() + "robot.yaml").body);
 };
 
 inline const Adult& adult() {

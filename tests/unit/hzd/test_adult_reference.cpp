@@ -22,13 +22,23 @@ struct Adult {
     model::RobotModel model = model::RobotModel::fromUrdfFile(kDir + "robot.urdf");
     BipedRoles roles{model, LegNames::withPrefix("left_"), LegNames::withPrefix("right_")};
     ReferenceGait ref = ReferenceGait::readFile(kDir + "reference_gait.txt");
-    // robot.yaml: 0.207 x 0.08 m sole, centre 0.02 m ahead of the ankle, 0.05925 m below it.
-    SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};
+    SoleGeometry sole = soleOf(robot::loadRobotYaml(kDir + "robot.yaml").body);
 };
 
 const Adult& adult() {
     static const Adult a;
     return a;
+}
+
+// robot.yaml's foot box (0.207 x 0.08 m, centre 0.02 m ahead of the ankle, sole 0.05925 m below
+// it) is the sole every controller and tool uses.
+TEST(AdultReference, TheSoleIsRobotYamlsFootBox) {
+    const SoleGeometry s = adult().sole;
+    EXPECT_NEAR(s.x_min_m, -0.0835, 1e-12);
+    EXPECT_NEAR(s.x_max_m, 0.1235, 1e-12);
+    EXPECT_NEAR(s.y_min_m, -0.04, 1e-12);
+    EXPECT_NEAR(s.y_max_m, 0.04, 1e-12);
+    EXPECT_NEAR(s.height_m, 0.05925, 1e-12);
 }
 
 TEST(AdultReference, PeriodicZmpInSoleMonotoneThetaFlatImpact) {

@@ -15,7 +15,7 @@ struct Adult {
     model::RobotModel model =
         model::RobotModel::fromUrdfFile(kDir + "robot.urdf", ref.jointNames());
     BipedRoles roles{model, LegNames::withPrefix("left_"), LegNames::withPrefix("right_")};
-    SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};
+    SoleGeometry sole = soleOf(robot::loadRobotYaml(kDir + "robot.yaml").body);
 };
 
 const Adult& adult() {

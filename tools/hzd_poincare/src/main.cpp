@@ -151,14 +151,16 @@ int main(int argc, char** argv) {
         "Restricted Poincare map, A^z and the M1 sweep of the steering paper (rigid model)"};
     const std::string dir = std::string(STRIDE_SOURCE_DIR) + "/config/robots/adult/";
     std::string urdf = dir + "robot.urdf", ref_path = dir + "reference_gait.txt";
+    std::string robot_yaml = dir + "robot.yaml";
     std::string out_dir;
-    SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};  // robot.yaml of the adult robot
     std::vector<double> m1;
     bool m1_zero = false, study = false, sweep = false, newton = false, yaw = false;
     double from = -8.0, to = 8.0, h = 1e-4;
     int count = 17, component = 0;
     PoincareMapParams pm;
     app.add_option("--urdf", urdf, "robot URDF");
+    app.add_option("--robot-yaml", robot_yaml,
+                   "robot.yaml (the sole: foot_size_m, foot_centre_offset_m)");
     app.add_option("--reference", ref_path, "reference gait file (stride-hzd-reference)");
     app.add_option("--m1", m1, "the 10 components of M1 (URDF signs; default: the controller's)")
         ->expected(10);
@@ -185,6 +187,7 @@ int main(int argc, char** argv) {
         const BipedRoles roles(model, LegNames::withPrefix("left_"),
                                LegNames::withPrefix("right_"));
         const ReferenceGait ref = ReferenceGait::readFile(ref_path);
+        const SoleGeometry sole = soleOf(robot::loadRobotYaml(robot_yaml).body);
         ZmpControllerParams cp;
         if (m1_zero) cp.partial_joint.m1.assign(10, 0.0);
         if (!m1.empty()) std::copy(m1.begin(), m1.end(), cp.partial_joint.m1.begin());

@@ -6,9 +6,9 @@
 namespace stride::hzd::tool {
 
 struct GaitSpec {
-    /// The adult robot's sole (config/robots/adult/robot.yaml: 0.207 x 0.08 m, centre 0.02 m ahead
-    /// of the ankle, 0.05925 m below it).
-    SoleGeometry sole{-0.0835, 0.1235, -0.04, 0.04, 0.05925};
+    /// The robot's sole, from its robot.yaml (hzd::soleOf; the adult's: 0.207 x 0.08 m, centre
+    /// 0.02 m ahead of the ankle, 0.05925 m below it).
+    SoleGeometry sole;
     /// Swing sole lands this far ahead of the stance sole (x). 0.30 m: IPOPT found no feasible
     /// point from the guess on the adult robot (local infeasibility at the touchdown height).
     double step_length_m = 0.25;

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -28,11 +29,10 @@ int main(int argc, char** argv) {
     app.add_option("--torso", torso_name, "torso (trunk) link");
     app.add_option("--step-length", spec.step_length_m, "step length (m)");
     app.add_option("--step-width", spec.step_width_m, "lateral distance of the soles (m)");
-    app.add_option("--sole-x-min", spec.sole.x_min_m, "heel x in the foot frame (m)");
-    app.add_option("--sole-x-max", spec.sole.x_max_m, "toe x in the foot frame (m)");
-    app.add_option("--sole-y-min", spec.sole.y_min_m, "sole y min in the foot frame (m)");
-    app.add_option("--sole-y-max", spec.sole.y_max_m, "sole y max in the foot frame (m)");
-    app.add_option("--sole-height", spec.sole.height_m, "ankle above the sole (m)");
+    std::string robot_yaml;
+    app.add_option("--robot-yaml", robot_yaml,
+                   "robot.yaml with the sole (foot_size_m, foot_centre_offset_m, "
+                   "sole_below_ankle_m); default: robot.yaml beside the URDF");
     app.add_option("--degree", spec.degree, "Bezier degree");
     app.add_option("--duration-min", spec.duration_min_s, "shortest step duration T (s)");
     app.add_option("--duration-max", spec.duration_max_s, "longest step duration T (s)");
@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
 
     try {
         const model::RobotModel m = model::RobotModel::fromUrdfFile(urdf);
+        if (robot_yaml.empty())
+            robot_yaml = std::filesystem::path(urdf).parent_path().append("robot.yaml").string();
+        spec.sole = soleOf(robot::loadRobotYaml(robot_yaml).body);
         const BipedRoles roles(m, LegNames::withPrefix(left), LegNames::withPrefix(right));
         const int torso = m.linkIndex(torso_name);
         tool::InitialGuess guess;

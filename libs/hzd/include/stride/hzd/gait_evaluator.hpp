@@ -15,6 +15,7 @@
 #include "stride/hzd/biped_roles.hpp"
 #include "stride/hzd/impact_map.hpp"
 #include "stride/hzd/zmp_model.hpp"
+#include "stride/robot/robot_yaml.hpp"
 
 namespace stride::hzd {
 
@@ -26,6 +27,10 @@ struct SoleGeometry {
     /// Smallest distance of p to the sole's edges (negative outside).
     double margin(const Eigen::Vector2d& p) const;
 };
+
+/// The sole of robot.yaml's foot box (foot_size_m, foot_centre_offset_m, sole_below_ankle_m):
+/// the one home of the sole for the controller and the off-line tools.
+SoleGeometry soleOf(const robot::BodyParams& body);
 
 /// Heights of the four corners of the swing sole above the stance sole plane (heel-right,
 /// heel-left, toe-right, toe-left order of the sole's x, y bounds).

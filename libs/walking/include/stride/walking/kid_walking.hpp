@@ -58,6 +58,41 @@ struct KidWalkingParams {
     bool step_plan_enabled = false;
     bool step_plan_turning = true;
     planning::StepPlanFollowerParams step_plan;
+
+    /// walking_control's own keys and the two switches of its `feedback` and `step_plan`
+    /// sections. The parameter sets above have describe()s of their own and are read beside
+    /// this (walking_control's cpg_config: the feedback gain table by name, the follower's
+    /// coupling derived from the command map).
+    template <class V>
+    void describe(V& v) {
+        v.flag("use_feedforward", use_feedforward,
+               "JOINT_CMD.use_feedforward: the servos' eq. (3) offsets");
+        v.flag("feedforward_torques", feedforward_torques, "false: zero feed-forward torques");
+        v.param("command_timeout_s", command_timeout_s, {0.01, 60.0}, "s",
+                "no walk command for this long: the gait stops");
+        FeedbackSwitch fb{feedback_enabled};
+        v.section("feedback", fb);
+        StepPlanSwitches sp{step_plan_enabled, step_plan_turning};
+        v.section("step_plan", sp);
+    }
+
+  private:
+    struct FeedbackSwitch {
+        bool& enabled;
+        template <class V>
+        void describe(V& v) {
+            v.flag("enabled", enabled, "the fused angle feedback (fused-angle paper §IV) on");
+        }
+    };
+    struct StepPlanSwitches {
+        bool& enabled;
+        bool& turning;
+        template <class V>
+        void describe(V& v) {
+            v.flag("enabled", enabled, "follow STEP_PLAN's step timing and landing");
+            v.flag("turning", turning, "follow the plan's turn per step too");
+        }
+    };
 };
 
 /// The newest walk command (WALK_CMD).
