@@ -54,6 +54,7 @@ step_planner:
   # The sections, empty: where to override (the tests' writeConfig and STRIDE_TEST_SET need them).
   limit_cycle: {}
   step_model: {}
+  deadband: {}
   lipm: {}
   nominal: {}
   adaptation: {}

@@ -14,3 +14,8 @@ walking_control:
       enabled: true            # of the long forward pushes, 6/12 vs 4/12 in S5PushTable)
   step_plan:
     enabled: true
+step_planner:
+  deadband:                    # the DCM residual through eq. (11) of the fused-angle paper
+    enabled: true              # (planning::DcmDeadband): on the demo course (fast runner) the
+    radius_x_m: 0.01           # step offsets off their limits 83.6 -> 97.6 % of the cycles, the
+    radius_y_m: 0.03           # end 0.197 -> 0.163 m from the closed loop without the plan

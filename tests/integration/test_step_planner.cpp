@@ -253,15 +253,22 @@ TEST(StepPlanner, DemoCourseOnThePlanEndsNearTheClosedLoopWithoutIt) {
     const auto& b = truth_off.back().base_pos_m;
     const double apart_m = std::hypot(a[0] - b[0], a[1] - b[1]);
 
-    const double max_offset =
-        readResolved(on.dir + "/config/walking_control.yaml")["step_plan.max_step_offset"];
-    ASSERT_GT(max_offset, 0.0);
-    int following = 0, off_limit = 0;
+    auto resolved = readResolved(on.dir + "/config/walking_control.yaml");
+    const double max_offset[2] = {resolved["step_plan.max_step_offset"],
+                                  resolved["step_plan.max_step_offset_lateral"]};
+    ASSERT_GT(max_offset[0], 0.0);
+    ASSERT_GT(max_offset[1], 0.0);
+    int following = 0, off_limit = 0, at_limit_axis[2] = {0, 0};
     for (const auto& g : log_on.decode<stride::gait_state_t>("GAIT_STATE")) {
         if (!g.following_step_plan) continue;
         ++following;
-        off_limit += std::max(std::abs(g.step_gcv_offset[0]), std::abs(g.step_gcv_offset[1])) <
-                     max_offset - 1e-6;
+        bool off_all = true;
+        for (int k = 0; k < 2; ++k)
+            if (std::abs(g.step_gcv_offset[k]) >= max_offset[k] - 1e-6) {
+                off_all = false;
+                ++at_limit_axis[k];
+            }
+        off_limit += off_all;
     }
     ASSERT_GT(following, 4000) << "the gait hardly followed the plan";
     // The planner's view of the undisturbed walk: landing - nominal RMS over the course (5-35 s).
@@ -279,10 +286,13 @@ TEST(StepPlanner, DemoCourseOnThePlanEndsNearTheClosedLoopWithoutIt) {
     const double off_fraction = static_cast<double>(off_limit) / following;
     std::printf(
         "demo course: ends on the plan at (%.3f, %.3f) m, without it at (%.3f, %.3f) m: %.3f m "
-        "apart; step offsets off their limit %.1f %% of %d following cycles\n",
-        a[0], a[1], b[0], b[1], apart_m, 100.0 * off_fraction, following);
+        "apart; step offsets off their limits %.1f %% of %d following cycles (at the sagittal "
+        "limit %.1f %%, at the lateral %.1f %%)\n",
+        a[0], a[1], b[0], b[1], apart_m, 100.0 * off_fraction, following,
+        100.0 * at_limit_axis[0] / following, 100.0 * at_limit_axis[1] / following);
     EXPECT_LT(apart_m, 0.2);
-    // Issue 19 asks for 95 %; the lateral offsets still reach their limit (the lateral DCM at
-    // touchdown scatters ~35 mm RMS about its limit cycle): 84 % measured when this was written.
-    EXPECT_GT(off_fraction, 0.8);
+    // Issue 19 asks for 95 %: 97.6 % measured with the DCM deadband of closed-loop.yaml (83.6 %
+    // without it: the lateral DCM scatters ~35 mm RMS about its limit cycle at touchdown, more
+    // than the 27 mm the lateral offset allows).
+    EXPECT_GE(off_fraction, 0.95);
 }

@@ -74,6 +74,10 @@ void validate(const DcmStepModelParams& p) {
             "min_gain_ratio", "needs 0 <= min_gain_ratio <= max_gain_ratio");
     require(std::isfinite(p.max_deviation_m) && p.max_deviation_m > 0, "max_deviation_m",
             "must be > 0");
+    require(std::isfinite(p.max_absorbed_x_m) && p.max_absorbed_x_m >= 0, "max_absorbed_x_m",
+            "must be >= 0");
+    require(std::isfinite(p.max_absorbed_y_m) && p.max_absorbed_y_m >= 0, "max_absorbed_y_m",
+            "must be >= 0");
 }
 
 DcmStepModel::DcmStepModel(const DcmStepModelParams& params) : params_(params) {
@@ -153,6 +157,16 @@ Eigen::Vector2d DcmStepModel::ratio(double phase_fraction, double lipm_gain) con
                                             params_.max_gain_ratio) -
                                  1.0);
     return r;
+}
+
+Eigen::Vector2d DcmStepModel::absorbed(const Eigen::Vector2d& residual_m,
+                                       const Eigen::Vector2d& ratio) const {
+    Eigen::Vector2d r = residual_m;
+    if (params_.absorption_limit_enabled) {
+        r.x() = std::clamp(r.x(), -params_.max_absorbed_x_m, params_.max_absorbed_x_m);
+        r.y() = std::clamp(r.y(), -params_.max_absorbed_y_m, params_.max_absorbed_y_m);
+    }
+    return (Eigen::Vector2d::Ones() - ratio).cwiseProduct(r);
 }
 
 Eigen::Vector2d nominalDcm(const NominalStep& nominal, double omega0_rad_s, double time_in_step_s) {

@@ -86,8 +86,9 @@ GaitCoupling coupleGait(const GaitCouplingParams& params, const PlannedStep& ste
 
 Eigen::Vector2d stepOffsetCommand(const GaitCouplingParams& params,
                                   const Eigen::Vector2d& landing_m,
-                                  const Eigen::Vector2d& nominal_landing_m, double max_offset) {
-    if (!landing_m.allFinite() || !nominal_landing_m.allFinite() || !(max_offset >= 0.0))
+                                  const Eigen::Vector2d& nominal_landing_m,
+                                  const Eigen::Vector2d& max_offset) {
+    if (!landing_m.allFinite() || !nominal_landing_m.allFinite() || !(max_offset.minCoeff() >= 0.0))
         return Eigen::Vector2d::Zero();
     const double per_unit_x =
         landing_m.x() >= 0.0 ? params.forward_step_per_unit_m : params.backward_step_per_unit_m;

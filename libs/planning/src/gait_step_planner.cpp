@@ -43,7 +43,8 @@ GaitStepPlanner::GaitStepPlanner(const GaitStepPlannerParams& params)
     : params_(params),
       planner_(params.planner),
       limit_cycle_(params.limit_cycle),
-      step_model_(params.step_model) {
+      step_model_(params.step_model),
+      deadband_(params.deadband) {
     validate(params_);
     // Capacity once, so that the per-cycle resizes do not allocate.
     out_.swing_time_s.reserve(static_cast<std::size_t>(params_.swing_samples));
@@ -158,8 +159,11 @@ const GaitStepPlannerOutput& GaitStepPlanner::step(const GaitStepPlannerInput& i
     const double lipm_gain =
         std::exp(planner_.omega() * std::max(0.0, before.nominal.duration_s - t_in_step));
     const Eigen::Vector2d ratio = step_model_.ratio(phase01, lipm_gain);
+    // Of the residual, the part beyond the deadband is answered (all of it when disabled: the
+    // last term is then exactly zero).
+    const Eigen::Vector2d answered = deadband_.apply(residual);
     const Eigen::Vector2d removed =
-        expected + (Eigen::Vector2d::Ones() - ratio).cwiseProduct(residual);
+        expected + step_model_.absorbed(residual, ratio) + ratio.cwiseProduct(residual - answered);
     const Eigen::Vector2d planned_world = dcm_world - before.stance.vectorToWorld(removed);
     const StepPlan& p = planner_.update(t, planned_world, in.velocity_m_s, yawRate(in));
 

@@ -16,6 +16,8 @@ void validate(const StepPlanFollowerParams& p) {
     require(std::isfinite(p.nominal_frequency_steps_s) && p.nominal_frequency_steps_s > 0,
             "nominal_frequency_steps_s", "must be > 0");
     require(std::isfinite(p.max_offset) && p.max_offset >= 0, "max_offset", "must be >= 0");
+    require(std::isfinite(p.max_offset_lateral) && p.max_offset_lateral >= 0, "max_offset_lateral",
+            "must be >= 0");
     require(std::isfinite(p.max_offset_rate_per_s) && p.max_offset_rate_per_s > 0,
             "max_offset_rate_per_s", "must be > 0");
     require(std::isfinite(p.max_plan_age_s) && p.max_plan_age_s > 0, "max_plan_age_s",
@@ -61,8 +63,9 @@ const StepPlanFollowerOutput& StepPlanFollower::update(double dt_s, const StepPl
                 out_.frequency_delta_steps_s =
                     c.frequency_steps_s - params_.nominal_frequency_steps_s;
             if (params_.location_enabled)
-                target = stepOffsetCommand(params_.coupling, plan.step.landing_m,
-                                           plan.nominal_landing_m, params_.max_offset);
+                target =
+                    stepOffsetCommand(params_.coupling, plan.step.landing_m, plan.nominal_landing_m,
+                                      {params_.max_offset, params_.max_offset_lateral});
         }
     }
     // Slew towards the target (zero when not following: fade out).

@@ -2,7 +2,7 @@ stride_add_gtest(NAME test_planning
   SOURCES test_lipm.cpp test_nominal_step.cpp test_step_adaptation.cpp test_swing_trajectory.cpp
           test_step_planner.cpp test_gait_coupling.cpp test_step_plan_follower.cpp
           test_dcm_limit_cycle.cpp test_steering.cpp test_support_odometry.cpp
-          test_gait_step_planner.cpp
+          test_gait_step_planner.cpp test_dcm_deadband.cpp
   DEPS stride_planning)
 
 # Allocation check of the per-cycle solves: malloc/calloc/realloc are wrapped at link time and

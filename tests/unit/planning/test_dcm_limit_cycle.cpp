@@ -160,3 +160,31 @@ TEST(DcmStepModel, WarmsUpIgnoresFallsAndUnexcitedBinsAndCanBeDisabled) {
     p.max_gain_ratio = -1.0;
     EXPECT_THROW(sp::DcmStepModel{p}, std::invalid_argument);
 }
+
+TEST(DcmStepModel, AbsorptionLimitPlansTheExcessOfAPushAtTheLipmsGain) {
+    sp::DcmStepModelParams p;
+    const sp::DcmStepModel unlimited(p);
+    p.absorption_limit_enabled = true;
+    p.max_absorbed_x_m = 0.02;
+    p.max_absorbed_y_m = 0.04;
+    const sp::DcmStepModel limited(p);
+    const double limit[2] = {p.max_absorbed_x_m, p.max_absorbed_y_m};
+    for (double ratio : {0.0, 0.3, 1.0, 1.4})
+        for (int i = -30; i <= 30; ++i) {
+            const Eigen::Vector2d d(0.005 * i, -0.004 * i);  // up to 0.15 / 0.12 m
+            const Eigen::Vector2d r = Eigen::Vector2d::Constant(ratio);
+            const Eigen::Vector2d a = limited.absorbed(d, r), u = unlimited.absorbed(d, r);
+            for (int k = 0; k < 2; ++k) {
+                SCOPED_TRACE("ratio " + std::to_string(ratio) + ", d " + std::to_string(d[k]));
+                // Without the limit the planner plans on ratio x d; with it, on ratio x d within
+                // the limit and on all of the excess beyond it.
+                EXPECT_NEAR(d[k] - u[k], ratio * d[k], 1e-15);
+                const double within = std::clamp(d[k], -limit[k], limit[k]);
+                EXPECT_NEAR(d[k] - a[k], ratio * within + (d[k] - within), 1e-15);
+                EXPECT_LE(std::abs(a[k]),
+                          (1.0 - ratio < 0 ? ratio - 1.0 : 1.0 - ratio) * limit[k] + 1e-15);
+            }
+        }
+    p.max_absorbed_y_m = -0.01;
+    EXPECT_THROW(sp::DcmStepModel{p}, std::invalid_argument);
+}

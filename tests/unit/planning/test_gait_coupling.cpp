@@ -106,18 +106,21 @@ TEST(GaitCoupling, InvalidOrMismatchedPlansAreNotUsed) {
 TEST(GaitCoupling, StepOffsetIsZeroOnTheNominalPlanAndScaledOtherwise) {
     sp::GaitCouplingParams p;  // 0.10 m forward, 0.075 m backward, 0.05 m sideways per unit
     const Eigen::Vector2d nominal(0.05, 0.15);
-    EXPECT_EQ(sp::stepOffsetCommand(p, nominal, nominal, 1.0), Eigen::Vector2d::Zero());
+    EXPECT_EQ(sp::stepOffsetCommand(p, nominal, nominal, {1.0, 1.0}), Eigen::Vector2d::Zero());
     // 3 cm longer and 1 cm wider than nominal.
-    const auto o = sp::stepOffsetCommand(p, Eigen::Vector2d(0.08, 0.16), nominal, 1.0);
+    const auto o = sp::stepOffsetCommand(p, Eigen::Vector2d(0.08, 0.16), nominal, {1.0, 1.0});
     EXPECT_NEAR(o.x(), 0.3, 1e-12);
     EXPECT_NEAR(o.y(), 0.2, 1e-12);
     // Walking backward: the backward calibration.
-    const auto b =
-        sp::stepOffsetCommand(p, Eigen::Vector2d(-0.09, 0.15), Eigen::Vector2d(-0.06, 0.15), 1.0);
+    const auto b = sp::stepOffsetCommand(p, Eigen::Vector2d(-0.09, 0.15),
+                                         Eigen::Vector2d(-0.06, 0.15), {1.0, 1.0});
     EXPECT_NEAR(b.x(), -0.4, 1e-12);
     // Clamped, and nothing from non-finite input.
-    const auto c = sp::stepOffsetCommand(p, Eigen::Vector2d(0.5, -0.3), nominal, 0.6);
+    const auto c = sp::stepOffsetCommand(p, Eigen::Vector2d(0.5, -0.3), nominal, {0.6, 0.6});
     EXPECT_EQ(c, Eigen::Vector2d(0.6, -0.6));
-    EXPECT_EQ(sp::stepOffsetCommand(p, Eigen::Vector2d(NAN, 0), nominal, 0.6),
+    // Each axis its own bound.
+    const auto d = sp::stepOffsetCommand(p, Eigen::Vector2d(0.5, -0.3), nominal, {0.6, 1.2});
+    EXPECT_EQ(d, Eigen::Vector2d(0.6, -1.2));
+    EXPECT_EQ(sp::stepOffsetCommand(p, Eigen::Vector2d(NAN, 0), nominal, {0.6, 0.6}),
               Eigen::Vector2d::Zero());
 }

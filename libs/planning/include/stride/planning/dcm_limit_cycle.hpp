@@ -81,11 +81,25 @@ struct DcmStepModelParams {
     double min_gain_ratio = 0.0;      ///< a(s) / LIPM gain is clamped to [min, max]
     double max_gain_ratio = 1.5;
     double max_deviation_m = 0.2;  ///< larger deviations (a fall) are not used in the fit
+    // Absorption limit: the fit sees the undisturbed walk, whose deviations (a few cm) the ZMP
+    // absorbs by moving within the sole; a push's deviation is larger than the sole can absorb,
+    // and beyond that the DCM diverges at the LIPM's rate. With the limit on, the part of the
+    // residual beyond max_absorbed_m (per axis) is planned on at the LIPM's gain, only the part
+    // within it at the fitted gain.
+    bool absorption_limit_enabled = false;
+    double max_absorbed_x_m = 0.03;  ///< sagittal deviation the gait's fitted gain applies to
+    double max_absorbed_y_m = 0.03;  ///< lateral deviation the gait's fitted gain applies to
 
     template <class V>
     void describe(V& v) {
         v.flag("enabled", enabled,
                "plan on the gait's fitted step-to-step DCM gain, not the LIPM's");
+        v.flag("absorption_limit_enabled", absorption_limit_enabled,
+               "the fitted gain only on the residual within max_absorbed_*_m, the LIPM's beyond");
+        v.param("max_absorbed_x_m", max_absorbed_x_m, {0.0, 1.0}, "m",
+                "sagittal residual the fitted gain applies to (the rest: the LIPM's)");
+        v.param("max_absorbed_y_m", max_absorbed_y_m, {0.0, 1.0}, "m",
+                "lateral residual the fitted gain applies to (the rest: the LIPM's)");
         v.param("bins", bins, {1, 1000}, "", "phase bins over the nominal step");
         v.param("forgetting", forgetting, {1e-4, 1.0}, "", "EW weight of a new step in the fit");
         v.param("warmup_steps", warmup_steps, {0, 1e6}, "", "steps before the gain is applied");
@@ -113,6 +127,10 @@ class DcmStepModel {
     /// The factor on the deviation the planner plans on, a(s) / lipm_gain clamped, faded in
     /// over the warm-up; 1 (the LIPM) when disabled or not identified.
     Eigen::Vector2d ratio(double phase_fraction, double lipm_gain) const;
+    /// The part of the residual the gait absorbs compared with the LIPM, (1 - ratio) x the
+    /// residual, the residual clamped to max_absorbed_*_m when the absorption limit is on: the
+    /// planner plans on the residual minus this.
+    Eigen::Vector2d absorbed(const Eigen::Vector2d& residual_m, const Eigen::Vector2d& ratio) const;
     int steps() const { return steps_; }
     void reset();
     const DcmStepModelParams& params() const { return params_; }

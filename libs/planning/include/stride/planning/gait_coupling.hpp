@@ -96,11 +96,13 @@ GaitCoupling coupleGait(const GaitCouplingParams& params, const PlannedStep& ste
 
 /// Step adjustment as a gait command offset (for a gait whose own command already walks the
 /// nominal step): (landing - nominal landing) / step per unit command, each axis clamped to
-/// [-max_offset, max_offset]. Undisturbed, the plan is nominal and the offset exactly zero, so a
-/// gait calibrated slightly differently from the planner's nominal step is not dragged to it.
-/// Sagittal uses the forward or backward calibration by the sign of the planned step.
+/// [-max_offset, max_offset] (sagittal, lateral). Undisturbed, the plan is nominal and the offset
+/// exactly zero, so a gait calibrated slightly differently from the planner's nominal step is not
+/// dragged to it. Sagittal uses the forward or backward calibration by the sign of the planned
+/// step.
 Eigen::Vector2d stepOffsetCommand(const GaitCouplingParams& params,
                                   const Eigen::Vector2d& landing_m,
-                                  const Eigen::Vector2d& nominal_landing_m, double max_offset);
+                                  const Eigen::Vector2d& nominal_landing_m,
+                                  const Eigen::Vector2d& max_offset);
 
 }  // namespace stride::planning

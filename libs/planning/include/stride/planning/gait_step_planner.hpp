@@ -17,6 +17,9 @@
 //   - step model: the deviation left after the limit cycle is scaled from the LIPM's step-to-step
 //     gain to the gait's own, fitted online (DcmStepModel), so the plan answers a deviation as
 //     much as this gait's DCM will carry it to the touchdown;
+//   - deadband (off by default): the step model acts on the residual through a smooth deadband
+//     (DcmDeadband, fused-angle paper eq. 11), so the gait's own scatter about its limit cycle
+//     is not answered;
 //   - walking direction: q0 of eq. (39), the mean yaw of the two feet (SupportOdometry, from the
 //     estimator's stance foot orientation) or, `steering.q0_from_feet` off, the trunk yaw (they
 //     differ by the hip yaws: 0.56° RMS at the touchdowns of the kid's S11 door run). With
@@ -32,6 +35,7 @@
 
 #include <vector>
 
+#include "stride/planning/dcm_deadband.hpp"
 #include "stride/planning/dcm_limit_cycle.hpp"
 #include "stride/planning/steering.hpp"
 #include "stride/planning/step_planner.hpp"
@@ -87,6 +91,7 @@ struct GaitStepPlannerParams {
     int swing_samples = 10;            ///< swing foot samples from now to touchdown
     DcmLimitCycleParams limit_cycle;
     DcmStepModelParams step_model;
+    DcmDeadbandParams deadband;
     bool heading_from_estimator = false;  ///< step frames from q0, the DCM by the trunk yaw
     bool steering_enabled = false;        ///< needs heading_from_estimator (q0 is measured)
     /// q0 of eq. (39) from the feet's yaws; false: the trunk yaw.
@@ -110,6 +115,7 @@ struct GaitStepPlannerParams {
                "heading");
         v.section("limit_cycle", limit_cycle);
         v.section("step_model", step_model);
+        v.section("deadband", deadband);
         v.section("lipm", planner.lipm);
         v.section("nominal", planner.nominal);
         StepAdaptationDescription adaptation{planner.adaptation};
@@ -201,6 +207,7 @@ class GaitStepPlanner {
     DcmStepPlanner planner_;
     DcmLimitCycle limit_cycle_;
     DcmStepModel step_model_;
+    DcmDeadband deadband_;
     // The last cycle's deviation from the limit cycle: d(T) of the step model at the touchdown.
     Eigen::Vector2d last_residual_m_ = Eigen::Vector2d::Zero();
     bool have_last_residual_ = false;

@@ -21,9 +21,14 @@ struct StepPlanFollowerParams {
     bool timing_enabled = true;              ///< planned touchdown time drives the phase rate
     bool location_enabled = true;            ///< planned landing point offsets the step size
     double nominal_frequency_steps_s = 2.0;  ///< the gait's own rate
-    double max_offset = 0.6;                 ///< |step offset| per axis, gait-command units
-    double max_offset_rate_per_s = 4.0;      ///< slew rate of the step offset
-    double max_plan_age_s = 0.05;            ///< older plans are not followed
+    double max_offset = 0.6;                 ///< |sagittal step offset|, gait-command units
+    /// |lateral step offset|, gait-command units. Its own bound: a unit lateral command is the
+    /// gait's full sideways step (max_sideways_m_s / f: 45 mm on the kid), which it walks
+    /// routinely, while 0.6 of it (27 mm) is less than the lateral DCM's undisturbed scatter
+    /// about its limit cycle (~35 mm RMS at touchdown, issue 19).
+    double max_offset_lateral = 0.6;
+    double max_offset_rate_per_s = 4.0;  ///< slew rate of the step offset
+    double max_plan_age_s = 0.05;        ///< older plans are not followed
     /// While the plan times the steps, the fused angle timing feedback (fused-angle paper eq.
     /// 15-17) is left out of the phase rate: two timing mechanisms on one rate overreact.
     bool supersedes_timing_feedback = true;
@@ -39,7 +44,9 @@ struct StepPlanFollowerParams {
         v.flag("supersedes_timing_feedback", supersedes_timing_feedback,
                "leave the fused angle timing feedback out while following");
         v.param("max_step_offset", max_offset, {0.0, 2.0}, "1",
-                "|step offset| per axis, gait-command units");
+                "|sagittal step offset|, gait-command units");
+        v.param("max_step_offset_lateral", max_offset_lateral, {0.0, 2.0}, "1",
+                "|lateral step offset|, gait-command units");
         v.param("max_step_offset_rate_per_s", max_offset_rate_per_s, {0.01, 100.0}, "1/s",
                 "slew rate of the step offset");
         v.param("max_plan_age_s", max_plan_age_s, {0.001, 1.0}, "s", "older plans not followed");
