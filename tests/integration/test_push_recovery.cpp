@@ -107,8 +107,8 @@ bool survives(bool adaptation, double dir_x, double dir_y, double impulse_ns) {
 }  // namespace
 
 TEST(StepPlanner, RightPushOnOff) {
-    // 2.0 N s: in the S8 table's gap on the shipped gait (closed-loop.yaml; adaptation on
-    // survives 2.25 N s, off falls at 1.875 N s).
+    // 2.0 N s: in the S8 table's gap on the shipped gait (closed-loop.yaml with the DCM deadband
+    // and the lateral absorption limit: adaptation on survives 2.0 N s, off falls at 1.875 N s).
     const bool on = survives(true, 0, -1, 2.0);
     const bool off = survives(false, 0, -1, 2.0);
     std::printf("2.0 N s push to the right while walking: step adaptation on %s, off %s\n",

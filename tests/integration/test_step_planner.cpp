@@ -291,8 +291,9 @@ TEST(StepPlanner, DemoCourseOnThePlanEndsNearTheClosedLoopWithoutIt) {
         a[0], a[1], b[0], b[1], apart_m, 100.0 * off_fraction, following,
         100.0 * at_limit_axis[0] / following, 100.0 * at_limit_axis[1] / following);
     EXPECT_LT(apart_m, 0.2);
-    // Issue 19 asks for 95 %: 97.6 % measured with the DCM deadband of closed-loop.yaml (83.6 %
-    // without it: the lateral DCM scatters ~35 mm RMS about its limit cycle at touchdown, more
-    // than the 27 mm the lateral offset allows).
+    // Issue 19 asks for 95 %: 96.4 % measured with the DCM deadband and the lateral absorption
+    // limit of closed-loop.yaml, 0.054 m apart (83.6 %, 0.197 m without both: the lateral DCM
+    // scatters ~35 mm RMS about its limit cycle at touchdown, more than the 27 mm the lateral
+    // offset allows).
     EXPECT_GE(off_fraction, 0.95);
 }
