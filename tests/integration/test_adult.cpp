@@ -462,6 +462,24 @@ Walk analyseWalk(const LogReader& log) {
     return w;
 }
 
+// Ten or more steps of 0.25 m without a fall, torque on every tick, and at every Poincaré
+// section: q2 within 5e-3 rad and θ̇ within 0.1 rad/s of the reference, the stance foot flat on
+// its four corners (1 mm), the centre of pressure at least min_cop_margin_m inside the sole.
+void expectPeriodicWalk(const Walk& w, double min_cop_margin_m) {
+    ASSERT_FALSE(w.fell) << w.describe();
+    ASSERT_GE(w.touchdowns, 10) << w.describe();
+    EXPECT_GT(w.distance_m, 10 * 0.25 * 0.8);  // 0.25 m steps
+    EXPECT_EQ(w.no_torque_ticks, 0);
+    for (std::size_t i = 0; i + 1 < w.steps.size(); ++i) {
+        const auto& s = w.steps[i];
+        ASSERT_TRUE(s.crossed) << i;
+        EXPECT_LT(std::abs(s.q2_error), 5e-3) << i;
+        EXPECT_LT(std::abs(s.theta_rate_error), 0.1) << i;
+        EXPECT_LT(s.max_corner_m, 1e-3) << i;
+        EXPECT_GT(s.min_cop_margin_m, min_cop_margin_m) << i;
+    }
+}
+
 Walk runWalk(const std::string& name, const std::string& scenario,
              const std::vector<std::string>& overlays) {
     std::string ov;
@@ -561,18 +579,7 @@ TEST(AdultS9, SoftFirstStepProposedKeepsTheFootFlatClassicalDoesNot) {
 TEST(AdultWalk, DISABLED_ProposedLawRepeatsTheReferenceGaitInBullet) {
     const Walk w =
         runWalk("adult_walk", "adult_walk", {"adult_walk.yaml", "adult_walk_start.yaml"});
-    ASSERT_FALSE(w.fell) << w.describe();
-    ASSERT_GE(w.touchdowns, 10) << w.describe();
-    EXPECT_GT(w.distance_m, 10 * 0.25 * 0.8);  // 0.25 m steps
-    EXPECT_EQ(w.no_torque_ticks, 0);
-    for (std::size_t i = 0; i + 1 < w.steps.size(); ++i) {
-        const auto& s = w.steps[i];
-        ASSERT_TRUE(s.crossed) << i;
-        EXPECT_LT(std::abs(s.q2_error), 5e-3) << i;
-        EXPECT_LT(std::abs(s.theta_rate_error), 0.1) << i;
-        EXPECT_LT(s.max_corner_m, 1e-3) << i;
-        EXPECT_GT(s.min_cop_margin_m, 0.005) << i;
-    }
+    expectPeriodicWalk(w, 0.005);
 }
 
 // Periodicity on the bounded-touchdown reference (issue 15; libs/hzd/README.md, "Touchdown
@@ -585,17 +592,8 @@ TEST(AdultWalk, TouchdownReferenceWalksTwelveStepsInBullet) {
     const Walk w = runWalk(
         "adult_walk_touchdown", "adult_walk_touchdown",
         {"adult_walk.yaml", "adult_walk_touchdown.yaml", "adult_walk_touchdown_start.yaml"});
-    ASSERT_FALSE(w.fell) << w.describe();
-    ASSERT_GE(w.touchdowns, 10) << w.describe();
-    EXPECT_GT(w.distance_m, 10 * 0.25 * 0.8);  // 0.25 m steps
-    EXPECT_EQ(w.no_torque_ticks, 0);
-    for (std::size_t i = 0; i + 1 < w.steps.size(); ++i) {
-        const auto& s = w.steps[i];
-        ASSERT_TRUE(s.crossed) << i;
-        EXPECT_LT(std::abs(s.q2_error), 5e-3) << i;
-        EXPECT_LT(std::abs(s.theta_rate_error), 0.1) << i;
-        EXPECT_NEAR(s.duration_s, 0.51, 0.04) << i;  // T = 0.510 s
-        EXPECT_LT(s.max_corner_m, 1e-3) << i;        // flat on its four corners (0.10 mm)
-        EXPECT_GT(s.min_cop_margin_m, 0.003) << i;   // 4.3 mm in step 7, 21.2 mm otherwise
-    }
+    // The CoP margin: 4.3 mm in step 7, 21.2 mm otherwise; the corners within 0.10 mm.
+    expectPeriodicWalk(w, 0.003);
+    for (std::size_t i = 0; i + 1 < w.steps.size(); ++i)
+        EXPECT_NEAR(w.steps[i].duration_s, 0.51, 0.04) << i;  // T = 0.510 s
 }
