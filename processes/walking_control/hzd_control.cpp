@@ -2,6 +2,7 @@
 
 #include "stride/common/config.hpp"
 #include "stride/common/params.hpp"
+#include "stride/node/message_checks.hpp"
 #include "stride/node/node.hpp"
 #include "stride/node/options.hpp"
 #include "stride/node/wire_vectors.hpp"
@@ -20,15 +21,6 @@ TorqueLaw hzdLaw(const std::string& controller) {
 }
 
 namespace {
-
-// num_joints 0: the estimator has no joint state yet (skipped, not an error).
-std::string checkEst(const est_state_t& m, std::size_t joints) {
-    if (!node::allFinite(m.joint_pos_rad) || !node::allFinite(m.joint_vel_rad_s)) return "nan";
-    if (m.num_joints != 0 && static_cast<std::size_t>(m.num_joints) != joints) return "size";
-    if (m.joint_pos_rad.size() != m.joint_vel_rad_s.size()) return "size";
-    if (!common::fromWire(m.support_foot).ok) return "range";
-    return "";
-}
 
 hzd::ReferenceGait loadReference(const node::RobotInfo& robot, const std::string& file) {
     const std::string path = file.empty() || file[0] == '/' ? file : robot.dir + "/" + file;
@@ -75,7 +67,7 @@ HzdControl::HzdControl(node::Node& n, const node::RobotInfo& robot, TorqueLaw la
     const std::size_t nj = robot_.joint_names.size();
     n.subscribe<est_state_t>(
         "EST_STATE", [this](const est_state_t& m) { onEst(m); },
-        [nj](const est_state_t& m) { return checkEst(m, nj); });
+        [nj](const est_state_t& m) { return node::checkEstStateJoints(m, nj); });
 
     const std::string name = law == TorqueLaw::kZmp ? "zmp" : "classical";
     cmd_.num_joints = static_cast<int32_t>(nj);
@@ -122,7 +114,8 @@ void HzdControl::tick(int64_t now_us) {
     in_.q = Eigen::Map<const Eigen::VectorXd>(est_.joint_pos_rad.data(), n);
     in_.qd = Eigen::Map<const Eigen::VectorXd>(est_.joint_vel_rad_s.data(), n);
     in_.t_s = static_cast<double>(est_.utime) * 1e-6;
-    in_.estimator_stance = common::fromWire(est_.support_foot).side;  // checked in checkEst
+    in_.estimator_stance =
+        common::fromWire(est_.support_foot).side;  // checked by checkEstStateJoints
     in_.contact_left = est_.contact_left;
     in_.contact_right = est_.contact_right;
     const auto& out = walker_->step(in_);

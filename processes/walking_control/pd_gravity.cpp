@@ -28,16 +28,6 @@ PdGravitySettings pdGravitySettings(const common::Config& section) {
 
 namespace {
 
-// The shared EST_STATE check and the joints. num_joints 0: the estimator has no joint state yet
-// (not an error; the message is skipped).
-std::string checkEst(const est_state_t& m, std::size_t joints) {
-    const std::string why = node::checkEstState(m);
-    if (!why.empty()) return why;
-    if (!node::allFinite(m.joint_pos_rad)) return "nan";
-    if (m.num_joints != 0 && static_cast<std::size_t>(m.num_joints) != joints) return "size";
-    return "";
-}
-
 class PdGravityControl : public node::Process {
   public:
     PdGravityControl(node::Node& n, node::RobotInfo robot, PdGravitySettings settings,
@@ -62,7 +52,7 @@ class PdGravityControl : public node::Process {
                 est_ = m;
                 have_est_ = true;
             },
-            [nj](const est_state_t& m) { return checkEst(m, nj); });
+            [nj](const est_state_t& m) { return node::checkEstStateJoints(m, nj); });
         cmd_.num_joints = static_cast<int32_t>(nj);
         cmd_.name = robot_.joint_names;
         cmd_.mode = joint_cmd_t::MODE_TORQUE;

@@ -14,6 +14,7 @@
 
 using namespace stride;
 using stride::node::checkEstState;
+using stride::node::checkEstStateJoints;
 using stride::node::checkGaitState;
 using stride::node::checkStepPlan;
 using stride::node::checkWalkCmd;
@@ -118,6 +119,39 @@ TEST(MessageChecks, EstStateRefusesABadSideNonFiniteStateAndOmegaOutOfRange) {
         m.omega0_rad_s = omega0;
         EXPECT_EQ(checkEstState(m), why) << "omega0 " << omega0;
     }
+}
+
+// The joint-space controllers' EST_STATE check: everything the shared check refuses, and the
+// joints: non-finite positions or velocities, a joint count other than the robot's (0 = no joint
+// state yet passes, the caller skips it), fewer velocities than positions.
+TEST(MessageChecks, EstStateJointsAddsFiniteJointsOfTheRobotsCountToTheSharedCheck) {
+    auto valid = validEst();
+    valid.num_joints = 3;
+    valid.joint_pos_rad = {0.1, -0.2, 0.3};
+    valid.joint_vel_rad_s = {0.0, 1.0, -1.0};
+    ASSERT_EQ(checkEstStateJoints(valid, 3), "");
+    expectOnlyTheTwoSidesPass<est_state_t>(
+        valid, [](const est_state_t& m) { return checkEstStateJoints(m, 3); });
+    auto shared = valid;
+    shared.omega0_rad_s = -1.0;
+    EXPECT_EQ(checkEstStateJoints(shared, 3), checkEstState(shared));
+    using F = std::function<double&(est_state_t&)>;
+    std::vector<F> fields;
+    for (std::size_t k = 0; k < 3; ++k) {
+        fields.push_back([k](est_state_t& m) -> double& { return m.joint_pos_rad[k]; });
+        fields.push_back([k](est_state_t& m) -> double& { return m.joint_vel_rad_s[k]; });
+    }
+    expectNonFiniteIsNan<est_state_t>(
+        valid, [](const est_state_t& m) { return checkEstStateJoints(m, 3); }, fields);
+    EXPECT_EQ(checkEstStateJoints(valid, 14), "size");
+    auto none = valid;
+    none.num_joints = 0;
+    none.joint_pos_rad.clear();
+    none.joint_vel_rad_s.clear();
+    EXPECT_EQ(checkEstStateJoints(none, 14), "");
+    auto short_vel = valid;
+    short_vel.joint_vel_rad_s.pop_back();
+    EXPECT_EQ(checkEstStateJoints(short_vel, 3), "size");
 }
 
 TEST(MessageChecks, GaitStateRefusesABadSideNonFinitePhaseAndAPhaseBeyondPi) {

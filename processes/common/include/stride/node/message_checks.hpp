@@ -60,6 +60,19 @@ inline std::string checkEstState(const est_state_t& m) {
     return "";
 }
 
+// EST_STATE for a joint-space controller (pd_gravity, the steering paper's laws): the shared
+// check, the joints' positions and velocities finite, as many velocities as positions, and
+// num_joints the robot's `joints` (0: the estimator has no joint state yet; the caller skips the
+// message, it is not an error).
+inline std::string checkEstStateJoints(const est_state_t& m, std::size_t joints) {
+    const std::string why = checkEstState(m);
+    if (!why.empty()) return why;
+    if (!allFinite(m.joint_pos_rad) || !allFinite(m.joint_vel_rad_s)) return "nan";
+    if (m.joint_pos_rad.size() != m.joint_vel_rad_s.size()) return "size";
+    if (m.num_joints != 0 && static_cast<std::size_t>(m.num_joints) != joints) return "size";
+    return "";
+}
+
 // GAIT_STATE: the phase (in [-pi, pi]) and the step frequency finite; support_foot 0 or 1.
 inline std::string checkGaitState(const gait_state_t& m) {
     if (!std::isfinite(m.phase_rad) || !std::isfinite(m.gait_frequency_hz)) return "nan";
