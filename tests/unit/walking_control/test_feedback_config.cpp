@@ -2,7 +2,11 @@
 // the K_a entries by name, and errors naming the key; the shipped config parses.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "feedback_config.hpp"
+#include "stride/common/params.hpp"
 
 namespace sc = stride::common;
 namespace sg = stride::gait;
@@ -114,4 +118,46 @@ TEST(FeedbackConfig, TheShippedConfigParses) {
     f.get<bool>("enabled", false);
     EXPECT_NO_THROW(wc::feedbackParams(f));
     EXPECT_NO_THROW(f.finish());
+}
+
+namespace {
+// The described keys of P (dotted names) that `section` does not list.
+template <class P>
+std::vector<std::string> unlisted(const sc::Config& section) {
+    std::vector<std::string> missing;
+    for (const auto& row : sc::paramTable<P>()) {
+        sc::Config c = section;
+        std::string rest = row.name;
+        for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
+            const std::string head = rest.substr(0, dot);
+            if (!c.has(head)) break;
+            c = c.section(head);
+            rest = rest.substr(dot + 1);
+        }
+        if (rest.find('.') != std::string::npos || !c.has(rest)) missing.push_back(row.name);
+    }
+    return missing;
+}
+}  // namespace
+
+// processes.yaml's feedback section is the tuned record of every mechanism (the tests and the
+// tuning tool build on it): each of its mechanisms lists every key its params struct declares
+// (the excitation, off and used only by tools/tune, takes the declared defaults).
+TEST(FeedbackConfig, TheShippedConfigListsEveryDeclaredKeyOfEachMechanism) {
+    const auto all =
+        sc::Config::loadFile(std::string(STRIDE_SOURCE_DIR) + "/config/processes.yaml");
+    const auto f = all.section("walking_control").section("feedback");
+    auto expectAll = [&](const char* name, const std::vector<std::string>& missing) {
+        std::string list;
+        for (const auto& m : missing) list += " " + m;
+        EXPECT_TRUE(missing.empty()) << "walking_control.feedback." << name << " lacks" << list;
+    };
+    expectAll("limit_cycle", unlisted<sg::LimitCycleParams>(f.section("limit_cycle")));
+    expectAll("proportional", unlisted<sg::ProportionalFeedbackParams>(f.section("proportional")));
+    expectAll("derivative", unlisted<sg::DerivativeFeedbackParams>(f.section("derivative")));
+    expectAll("integral", unlisted<sg::IntegralFeedbackParams>(f.section("integral")));
+    expectAll("actions", unlisted<sg::CorrectiveActionParams>(f.section("actions")));
+    expectAll("support_fade", unlisted<sg::SupportFootFadeParams>(f.section("support_fade")));
+    expectAll("timing", unlisted<sg::TimingFeedbackParams>(f.section("timing")));
+    expectAll("virtual_slope", unlisted<sg::VirtualSlopeParams>(f.section("virtual_slope")));
 }
