@@ -72,6 +72,13 @@ inline GroupRun prepareRun(const std::string& name) {
     return run;
 }
 
+// The first line of a during-script: wait (at most 10 s) until the launcher's run record says
+// the group is running, so that `stride-launch nsexec --run $RUN` can join it.
+inline std::string waitUntilRunning() {
+    return "for i in $(seq 100); do grep -q '^state[[:space:]]running' $RUN/launcher.state "
+           "2>/dev/null && break; sleep 0.1; done; ";
+}
+
 // Starts the group in the background and runs `during` (a shell snippet; $RUN is the run folder,
 // $BIN the binaries) while it runs; returns when the group has ended.
 inline GroupRun runGroupWhile(const std::string& name, const std::string& scenario,

@@ -25,10 +25,10 @@ TEST(Fuzz, MutatedInputOnEveryChannelWhileWalkingIsCountedWhereItBelongs) {
     const double walk_end_s = 24.5;
     auto run =
         runGroupWhile("fuzz-walk", walkScenario("fuzz-walk", walk_end_s),
-                      "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; "
-                      "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode mutate "
-                      "--start 3.5 --end 24 "
-                      "--rate 1500 --min-wall-rate 1000 --seed 13 --report $RUN/fuzz.txt",
+                      waitUntilRunning() +
+                          "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode mutate "
+                          "--start 3.5 --end 24 "
+                          "--rate 1500 --min-wall-rate 1000 --seed 13 --report $RUN/fuzz.txt",
                       {closedLoop()});
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     std::printf("%s", readFile(run.dir + "/during.out").c_str());

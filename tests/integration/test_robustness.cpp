@@ -168,9 +168,13 @@ TEST(Robustness, ForgedClockMovesNoProcessAndDoesNotEndTheScenario) {
     // and a SIM_SYNC for every participant that says it is not due for 30 s.
     auto run = runGroupWhile(
         "forged-clock", "stand",
-        "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; "
-        "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode forge-clock --start 4 "
-        "--jump 30");
+        waitUntilRunning() +
+            "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode forge-clock --start 4 "
+            "--jump 30",
+        // At most wall-clock pace: the forger joins ~1 s of wall time after the group starts, and
+        // an unloaded lockstep group can be past t = 4 s by then (it then waits for a clock that
+        // has stopped and says so).
+        {"CONFIG_OVERLAY=" + sourceDir() + "/config/overlays/interactive.yaml"});
     ASSERT_EQ(run.exit_code, 0) << readFile(run.launcherLog());
     const std::string during = readFile(run.dir + "/during.out");
     std::printf("%s", during.c_str());
@@ -213,16 +217,16 @@ TEST(Robustness, ForgedClockMovesNoProcessAndDoesNotEndTheScenario) {
 TEST(Robustness, SimulatorDeathStopsTheGroupNamingIt) {
     // The simulator is essential (config/groups/sim.yaml): killed mid-run, the launcher stops
     // the group with a message naming it instead of waiting for a clock that will not come.
-    auto run =
-        runGroupWhile("sim-dies", walkScenario("sim-dies", 60.0),
-                      "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; "
-                      "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode wait "
-                      "--start 4; "
-                      "P=$($BIN/stride-launch status --run $RUN | awk '$1==\"sim\"{print $3}'); "
-                      "echo killing $P; T0=$(date +%s%N); kill -9 $P; "
-                      "while kill -0 $L 2>/dev/null; do sleep 0.02; done; "
-                      "echo group stopped after $(( ($(date +%s%N) - T0) / 1000000 )) ms",
-                      {closedLoop()});
+    auto run = runGroupWhile(
+        "sim-dies", walkScenario("sim-dies", 60.0),
+        waitUntilRunning() +
+            "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode wait "
+            "--start 4; "
+            "P=$($BIN/stride-launch status --run $RUN | awk '$1==\"sim\"{print $3}'); "
+            "echo killing $P; T0=$(date +%s%N); kill -9 $P; "
+            "while kill -0 $L 2>/dev/null; do sleep 0.02; done; "
+            "echo group stopped after $(( ($(date +%s%N) - T0) / 1000000 )) ms",
+        {closedLoop()});
     const std::string during = readFile(run.dir + "/during.out");
     const std::string launcher = readFile(run.launcherLog());
     std::printf("%s", during.c_str());
@@ -240,8 +244,7 @@ TEST(Robustness, EveryRespawnedProcessRejoinsWhileWalking) {
     const std::vector<std::string> victims = {"walking_control", "state_estimator", "servo_driver",
                                               "step_planner"};
     // One kill every 4 s of simulated time from t = 4 s, while walking (2 s .. 24 s).
-    std::string during =
-        "for i in $(seq 100); do [ -f $RUN/netns.pid ] && break; sleep 0.1; done; ";
+    std::string during = waitUntilRunning();
     double t_kill = 4.0;
     for (const auto& v : victims) {
         during += "$BIN/stride-launch nsexec --run $RUN -- $BIN/stride-fuzz --mode wait --start " +

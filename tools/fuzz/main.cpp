@@ -38,6 +38,9 @@
 #include <stride/step_plan_t.hpp>
 #include <stride/walk_cmd_t.hpp>
 
+#include <chrono>
+#include <cstdio>
+
 #include "mutator.hpp"
 #include "stride/lcmschema/check.hpp"
 #include "stride/lcmtypes/checked.hpp"
@@ -354,7 +357,8 @@ class MutateRun {
   public:
     // wait mode.
     int waitFor(double start_s) {
-        while (clock_us_ < static_cast<int64_t>(start_s * 1e6)) lc_.handleTimeout(20);
+        while (clock_us_ < static_cast<int64_t>(start_s * 1e6))
+            if (!pump()) return clockLost(start_s);
         return 0;
     }
 
@@ -362,9 +366,11 @@ class MutateRun {
     int forgeClock(double start_s, double jump_s) {
         const auto start_us = static_cast<int64_t>(start_s * 1e6);
         // Listen for 0.1 s of simulated time at least: every participant answers within it.
-        while (clock_us_ < 0) lc_.handleTimeout(20);
+        while (clock_us_ < 0)
+            if (!pump()) return clockLost(start_s);
         const int64_t listen_from = clock_us_;
-        while (clock_us_ < start_us || clock_us_ - listen_from < 100000) lc_.handleTimeout(20);
+        while (clock_us_ < start_us || clock_us_ - listen_from < 100000)
+            if (!pump()) return clockLost(start_s);
         const int64_t jump_us = static_cast<int64_t>(jump_s * 1e6);
         stride::sim_clock_t c = last_clock_;
         const stride::sim_clock_t live = c;
@@ -394,6 +400,25 @@ class MutateRun {
     }
 
   private:
+    // One wait for LCM; false once SIM_CLOCK has not advanced for kClockLostS of wall time (the
+    // group ended, or never started, before the awaited time: an error, not a hang).
+    bool pump() {
+        static constexpr double kClockLostS = 10.0;
+        const int64_t before = clock_us_;
+        lc_.handleTimeout(20);
+        const auto now = std::chrono::steady_clock::now();
+        if (clock_us_ != before) last_advance_ = now;
+        return std::chrono::duration<double>(now - last_advance_).count() < kClockLostS;
+    }
+    int clockLost(double start_s) const {
+        std::fprintf(stderr,
+                     "stride-fuzz: the simulated clock stopped at %.3f s before %.3f s "
+                     "(no SIM_CLOCK for 10 s)\n",
+                     static_cast<double>(clock_us_) * 1e-6, start_s);
+        return 1;
+    }
+
+    std::chrono::steady_clock::time_point last_advance_ = std::chrono::steady_clock::now();
     std::map<std::string, stride::sim_sync_t> syncs_;
     stride::sim_clock_t last_clock_{};
 
