@@ -563,9 +563,10 @@ TEST(Feedback, TopSpeedOnTheShippedGaitFor60s) {
     // beyond the open-loop calibration (command_map max_forward_m_s 0.2 at v_g.x = 1, where the
     // limiter's norm bound holds v_g.x): the step planner plans the commanded speed's steps and
     // the step follower lengthens the CPG's steps to them (its offset, up to max_step_offset).
-    // Measured on stride-fast (forward speed over the last 30 s): 0.33 m/s walks at 0.301 m/s,
-    // 0.35 at 0.315, 0.36 falls at 8.1 s (ramped up from 0.15 over 6 s: at 55.5 s); v_g.x past 1
-    // through the limiter instead (0.30 m/s at v_g.x 1.5) fell at 7.7 s.
+    // Measured on stride-fast (forward speed over the last 30 s): 0.35 m/s walks at 0.323 m/s,
+    // 0.40 at 0.363, 0.50 at 0.386 (the plan's step limits; the robot yaws ~1 rad while it speeds
+    // up, then walks straight on). Before the step planner's DCM deadband: 0.35 -> 0.315, 0.36
+    // fell at 8.1 s. v_g.x past 1 through the limiter instead (0.30 m/s at v_g.x 1.5) fell.
     constexpr double kCommand_m_s = 0.35, kTopSpeed_m_s = 0.30;
     char walk[96];
     std::snprintf(walk, sizeof walk, "{t: 2.0, walk: {vx_m_s: %.3f, vy_m_s: 0.0, wz_rad_s: 0.0}}",
@@ -588,13 +589,13 @@ TEST(Feedback, TopSpeedOnTheShippedGaitFor60s) {
 TEST(Feedback, FlatTopLiftRaisesTheTopSpeed) {
     // Issue 19 item 6, the lift-shape candidate (CpgParams::lift_ramp_fraction, off in the
     // shipped gait): a flat-top lift (rise and fall over 0.3 of the swing each, area 0.7 of the
-    // swing instead of the (1 - cos) bump's 0.5) on the shipped closed loop. At a 0.40 m/s
-    // command the shipped gait falls; with the flat top it walks the minute. Measured on
-    // stride-fast (forward speed over the last 30 s): flat top 0.36 m/s -> 0.323, 0.38 -> 0.335,
-    // 0.40 -> 0.351; the shipped bump falls from 0.36 (8.1 s). The other candidates at 0.36 /
-    // 0.40: the forward swing at rest 0.25 rad before touchdown (swing_stop_advance_rad) walks
-    // / falls at 9.3 s; the lift angle (lift_angle_ratio 0.75) falls at 8.7 s / -.
-    const std::string walk = "{t: 2.0, walk: {vx_m_s: 0.40, vy_m_s: 0.0, wz_rad_s: 0.0}}";
+    // swing instead of the (1 - cos) bump's 0.5) on the shipped closed loop, both at a 0.50 m/s
+    // command (beyond what the planner lets either reach). Measured on stride-fast on the
+    // shipped default with the DCM deadband (forward speed over the last 30 s): shipped lift
+    // 0.40 -> 0.363, 0.50 -> 0.386 (0.55 the same: the plan's step limits); flat top 0.45 ->
+    // 0.403, 0.50 -> 0.419. Before the deadband the shipped lift fell from a 0.36 command
+    // (8.1 s) and the flat top walked 0.40 at 0.351.
+    const std::string walk = "{t: 2.0, walk: {vx_m_s: 0.50, vy_m_s: 0.0, wz_rad_s: 0.0}}";
     const std::string overlay =
         "CONFIG_OVERLAY=" + sourceDir() + "/config/overlays/closed-loop.yaml";
     const auto flat =
@@ -602,14 +603,17 @@ TEST(Feedback, FlatTopLiftRaisesTheTopSpeed) {
                  {{"walking_control.cpg.lift_ramp_fraction", "0.3"}}, Runner::kFast, {overlay});
     const auto bump = runTrial("top_speed_bump_lift", 66.0, {walk, "{t: 62.0, stop: {}}"}, {},
                                Runner::kFast, {overlay});
-    const auto v = walkSpeed(flat.dir, 32.0, flat.fell ? std::min(62.0, flat.fall_time_s) : 62.0);
+    const auto end = [](const auto& r) { return r.fell ? std::min(62.0, r.fall_time_s) : 62.0; };
+    const auto vf = walkSpeed(flat.dir, 32.0, end(flat));
+    const auto vb = walkSpeed(bump.dir, 32.0, end(bump));
     std::printf(
-        "60 s at a 0.40 m/s command: flat-top lift %s (forward %.3f m/s over the last 30 s), "
-        "the shipped lift %s\n",
-        flat.fell ? "fell" : "walked on", v.forward_m_s, bump.fell ? "fell" : "walked on");
+        "60 s at a 0.50 m/s command, forward speed over the last 30 s: flat-top lift %s %.3f "
+        "m/s, the shipped lift %s %.3f m/s\n",
+        flat.fell ? "fell" : "walked on", vf.forward_m_s, bump.fell ? "fell" : "walked on",
+        vb.forward_m_s);
     EXPECT_FALSE(flat.fell) << "fell at t = " << flat.fall_time_s << " s";
-    EXPECT_GE(v.forward_m_s, 0.34);
-    EXPECT_TRUE(bump.fell) << "the shipped lift walked 0.40 m/s too: nothing shown by the shape";
+    EXPECT_FALSE(bump.fell) << "fell at t = " << bump.fall_time_s << " s";
+    EXPECT_GE(vf.forward_m_s, vb.forward_m_s + 0.02) << "the flat top is not faster";
 }
 
 TEST(Feedback, PushTable) {
